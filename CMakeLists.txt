@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(hydestoc VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+add_compile_options(-Wall -Wextra)
+
+# Imported targets are directory-scoped, so every dependency is found here.
+find_package(Simbody 3.7 REQUIRED CONFIG)
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(Ceres 2.1 REQUIRED CONFIG)
+find_package(spdlog REQUIRED CONFIG)
+find_package(GTest 1.12 REQUIRED CONFIG)
+find_package(CycloneDDS 0.10 REQUIRED CONFIG)
+find_package(yaml-cpp REQUIRED CONFIG)
+find_package(CLI11 CONFIG QUIET)
+find_package(nlohmann_json 3.11 REQUIRED CONFIG)
+find_package(benchmark REQUIRED CONFIG)
+if(NOT CLI11_FOUND)
+  find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
+  add_library(CLI11::CLI11 INTERFACE IMPORTED)
+  target_include_directories(CLI11::CLI11 INTERFACE ${CLI11_INCLUDE_DIR})
+endif()
+
+# Debian builds Simbody without NDEBUG and a Simbody header adds data members
+# under #ifndef NDEBUG: every file that includes Simbody must see NDEBUG
+# undefined, or realizeTopology() crashes. Simbody 3.7's index types also
+# make operator== ambiguous under C++20's rewritten comparisons, so the one
+# library that includes Simbody (kept behind a pimpl) compiles as C++17
+# (sim/CMakeLists.txt). Link Simbody only through this target.
+add_library(simbody_debian INTERFACE)
+target_link_libraries(simbody_debian INTERFACE SimTKsimbody)
+target_compile_options(simbody_debian INTERFACE -UNDEBUG)
+
+enable_testing()
+include(GoogleTest)
+
+add_subdirectory(sim)
+add_subdirectory(components)
+add_subdirectory(tests)

@@ -1,0 +1,141 @@
+#include "components/arbiter/arbiter.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "sim/base/input_error.h"
+#include "sim/planar.h"
+
+namespace hydestoc {
+namespace {
+
+bool usable(const GuidanceCommands& commands, const std::string& source) {
+  const auto it = commands.find(source);
+  if (it == commands.end()) return false;
+  const ActuatorCommand& c = it->second;
+  return std::isfinite(c.fe) && std::isfinite(c.fs) && std::isfinite(c.psi_rad);
+}
+
+}  // namespace
+
+std::string_view mode_name(GuidanceMode mode) {
+  switch (mode) {
+    case GuidanceMode::kPid:
+      return "pid";
+    case GuidanceMode::kDdpg:
+      return "ddpg";
+    case GuidanceMode::kHydestoc:
+      return "hydestoc";
+  }
+  return "unknown";
+}
+
+GuidanceMode parse_mode(const std::string& name, const std::string& what) {
+  for (GuidanceMode mode : {GuidanceMode::kPid, GuidanceMode::kDdpg, GuidanceMode::kHydestoc}) {
+    if (name == mode_name(mode)) return mode;
+  }
+  throw InputError(fmt::format("{}: expected pid, ddpg or hydestoc, got '{}'", what, name));
+}
+
+ArbiterChange parse_change(const std::string& text, const std::string& what) {
+  ArbiterChange change;
+  std::stringstream parts(text);
+  std::string part;
+  bool any = false;
+  while (std::getline(parts, part, '+')) {
+    const auto eq = part.find('=');
+    const std::string key = part.substr(0, eq);
+    const std::string value = eq == std::string::npos ? "" : part.substr(eq + 1);
+    if (key == "mode") {
+      change.mode = parse_mode(value, what + " mode");
+    } else if (key == "h_switch") {
+      char* end = nullptr;
+      const double h = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != '\0' || !std::isfinite(h) || h < 0.0) {
+        throw InputError(fmt::format("{}: h_switch: expected a height >= 0 in metres, got '{}'",
+                                     what, value));
+      }
+      change.h_switch_m = h;
+    } else if (key == "tvc") {
+      if (value != "on" && value != "off") {
+        throw InputError(fmt::format("{}: tvc: expected on or off, got '{}'", what, value));
+      }
+      change.tvc = value == "on";
+    } else {
+      throw InputError(fmt::format(
+          "{}: expected mode=..., h_switch=... or tvc=... joined by '+', got '{}'", what, part));
+    }
+    any = true;
+  }
+  if (!any) throw InputError(fmt::format("{}: expected a change, got '{}'", what, text));
+  return change;
+}
+
+Arbiter::Arbiter(const ArbiterSettings& settings, const VehicleConfig& vehicle)
+    : configured_(settings),
+      settings_(settings),
+      foot_m_(vehicle.leg_foot_m),
+      nozzle_max_rad_(vehicle.nozzle_max_angle_rad) {}
+
+void Arbiter::reset() {
+  settings_ = configured_;
+  latched_ = false;
+  fallbacks_ = 0;
+}
+
+void Arbiter::apply(const ArbiterChange& change) {
+  if (change.mode) settings_.mode = *change.mode;
+  if (change.h_switch_m) settings_.h_switch_m = *change.h_switch_m;
+  if (change.tvc) settings_.tvc = *change.tvc;
+}
+
+double Arbiter::altitude_m(const Measurement& m) const {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (double side : {-1.0, 1.0}) {
+    lowest = std::min(lowest, m.y_m + planar::rotate(m.theta_rad, {side * foot_m_[0], foot_m_[1]})[1]);
+  }
+  return lowest;
+}
+
+ActuatorCommand Arbiter::clamp(const ActuatorCommand& c) const {
+  ActuatorCommand out;
+  out.fe = std::clamp(c.fe, 0.0, 1.0);
+  out.fs = std::clamp(c.fs, -1.0, 1.0);
+  out.psi_rad = settings_.tvc ? std::clamp(c.psi_rad, -nozzle_max_rad_, nozzle_max_rad_) : 0.0;
+  return out;
+}
+
+Selection Arbiter::select(const Measurement& m, const GuidanceCommands& commands) {
+  std::string wanted = kPidSource;
+  switch (settings_.mode) {
+    case GuidanceMode::kPid:
+      break;
+    case GuidanceMode::kDdpg:
+      wanted = kDdpgSource;
+      break;
+    case GuidanceMode::kHydestoc: {
+      const bool below = altitude_m(m) <= settings_.h_switch_m;
+      if (below && settings_.latch) latched_ = true;
+      wanted = below || latched_ ? kPidSource : kDdpgSource;
+      break;
+    }
+  }
+  Selection s;
+  const std::string other = wanted == kPidSource ? kDdpgSource : kPidSource;
+  if (usable(commands, wanted)) {
+    s.source = wanted;
+  } else if (usable(commands, other)) {
+    s.source = other;
+    s.fell_back = true;
+    ++fallbacks_;
+  } else {
+    return s;
+  }
+  s.command = clamp(commands.at(s.source));
+  return s;
+}
+
+}  // namespace hydestoc

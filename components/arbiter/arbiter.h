@@ -1,0 +1,92 @@
+#pragma once
+
+// The HYDESTOC arbiter: picks each step's actuator command from the
+// guidance sources its mode needs.
+//   pid:      the source "pid";
+//   ddpg:     the source "ddpg";
+//   hydestoc: "ddpg" while the lower foot is above h_switch, "pid" at or
+//             below it, re-tested every step (optionally latched: once PID
+//             has taken over it keeps the vehicle);
+// the altitude is computed from the measurement, never the truth. A missing
+// or non-finite command from the selected source falls back to the other
+// source and is counted; with no usable source the step is a rig fault.
+// Every command is clamped to its range, and with TVC off the nozzle is held
+// at zero.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "sim/signals.h"
+#include "sim/vehicle_config.h"
+
+namespace hydestoc {
+
+enum class GuidanceMode { kPid, kDdpg, kHydestoc };
+
+/// "pid", "ddpg", "hydestoc".
+std::string_view mode_name(GuidanceMode mode);
+/// Parses a mode name; an unknown one is refused naming `what`.
+GuidanceMode parse_mode(const std::string& name, const std::string& what);
+
+struct ArbiterSettings {
+  GuidanceMode mode = GuidanceMode::kPid;
+  double h_switch_m = 8.0;
+  bool tvc = true;
+  bool latch = false;
+};
+
+/// A live change: any of mode, h_switch and TVC.
+struct ArbiterChange {
+  std::optional<GuidanceMode> mode;
+  std::optional<double> h_switch_m;
+  std::optional<bool> tvc;
+};
+
+/// Parses "mode=pid", "h_switch=5", "tvc=off", or several joined by '+'
+/// ("mode=hydestoc+h_switch=5"); an unknown key or value is refused naming
+/// `what`.
+ArbiterChange parse_change(const std::string& text, const std::string& what);
+
+/// The guidance commands of one step, by source name; a source that sent
+/// nothing is absent.
+using GuidanceCommands = std::map<std::string, ActuatorCommand>;
+
+struct Selection {
+  std::optional<ActuatorCommand> command;  ///< none: a rig fault
+  std::string source;                      ///< the source used
+  bool fell_back = false;
+};
+
+inline constexpr const char* kPidSource = "pid";
+inline constexpr const char* kDdpgSource = "ddpg";
+
+/// Copyable.
+class Arbiter {
+ public:
+  Arbiter(const ArbiterSettings& settings, const VehicleConfig& vehicle);
+
+  /// A new episode: settings back to the configured ones, latch and
+  /// counters cleared.
+  void reset();
+  void apply(const ArbiterChange& change);
+  Selection select(const Measurement& m, const GuidanceCommands& commands);
+
+  const ArbiterSettings& settings() const { return settings_; }
+  std::int64_t fallbacks() const { return fallbacks_; }
+  /// Height of the lower foot above the pad, from the measurement.
+  double altitude_m(const Measurement& m) const;
+
+ private:
+  ActuatorCommand clamp(const ActuatorCommand& c) const;
+
+  ArbiterSettings configured_;
+  ArbiterSettings settings_;
+  std::array<double, 2> foot_m_;
+  double nozzle_max_rad_;
+  bool latched_ = false;
+  std::int64_t fallbacks_ = 0;
+};
+
+}  // namespace hydestoc

@@ -1,0 +1,56 @@
+#pragma once
+
+// The reference three-loop PID of vehicle.md on the normalised state
+// (sim/normalised_state.h). Each loop is out = kp e + ki I + kd e', with e'
+// the velocity-like signal of the table (not a numerical derivative) and I
+// the running sum of e over steps clamped to +-integral_limit, which is the
+// anti-windup: the sum cannot run away while an actuator saturates.
+//   main engine:    e = target_dy - dy + c dx,  e' = -vy + c vx,
+//                   fe = out (x_gain |dx| + 1)
+//   side thrusters: e = -theta + c dx,  e' = -omega + c vx,  fs = -out
+//   nozzle:         e = theta - c dx,   e' = omega - c vx  (coupling only when
+//                   |dx| > dx_min and dy < dy_max), psi = out
+// With a foot down every command is zero and the sums stand still.
+
+#include <filesystem>
+
+#include "sim/base/config_reader.h"
+#include "sim/signals.h"
+
+namespace hydestoc {
+
+struct PidLoopGains {
+  double kp = 0.0, ki = 0.0, kd = 0.0;
+  double x_coupling = 0.0;
+};
+
+struct PidGains {
+  double integral_limit = 0.0;
+  PidLoopGains main;
+  double main_target_dy = 0.0;
+  double main_x_gain = 0.0;
+  PidLoopGains side;
+  PidLoopGains nozzle;
+  double nozzle_dx_min = 0.0;
+  double nozzle_dy_max = 0.0;
+};
+
+PidGains load_pid_gains(const std::filesystem::path& file);
+PidGains parse_pid_gains(const ConfigNode& root);
+
+/// Copyable; reset() clears the integrators.
+class Pid {
+ public:
+  explicit Pid(const PidGains& gains) : gains_(gains) {}
+  void reset();
+  ActuatorCommand command(const Measurement& m);
+  const PidGains& gains() const { return gains_; }
+
+ private:
+  double loop(const PidLoopGains& g, double e, double e_dot, double& sum) const;
+
+  PidGains gains_;
+  double sum_main_ = 0.0, sum_side_ = 0.0, sum_nozzle_ = 0.0;
+};
+
+}  // namespace hydestoc

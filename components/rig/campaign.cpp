@@ -1,0 +1,157 @@
+#include "components/rig/campaign.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <nlohmann/json.hpp>
+
+#include "components/rig/progress.h"
+#include "components/rig/trajectory_csv.h"
+#include "sim/base/input_error.h"
+#include "sim/base/staged_dir.h"
+
+#ifndef HYDESTOC_CONFIG_DIR
+#error "HYDESTOC_CONFIG_DIR must name the shipped config folder"
+#endif
+
+namespace hydestoc {
+
+namespace fs = std::filesystem;
+
+fs::path shipped_config_dir() { return fs::path(HYDESTOC_CONFIG_DIR); }
+
+void add_campaign_options(CLI::App& app, CampaignOptions& o) {
+  app.add_option("--controller", o.controller, "guidance law: pid, ddpg or hydestoc")
+      ->capture_default_str();
+  app.add_option("--scenario", o.scenario, "scenario set of the scenarios file")
+      ->capture_default_str();
+  app.add_option("--episodes", o.episodes, "number of episodes")->capture_default_str();
+  app.add_option("--first-episode", o.first_episode,
+                 "index of the first episode (re-run episode K alone: --first-episode K "
+                 "--episodes 1)")
+      ->capture_default_str();
+  app.add_option("--seed", o.seed, "base seed of the campaign")->capture_default_str();
+  app.add_option("--h-switch", o.h_switch_m, "HYDESTOC switching altitude, m (lower foot)")
+      ->capture_default_str();
+  app.add_option("--tvc", o.tvc, "thrust vector control: on or off")->capture_default_str();
+  app.add_flag("--latch", o.latch, "HYDESTOC: once PID takes over it keeps the vehicle");
+  app.add_option("--wind", o.wind, "a wind of the scenarios file, replacing the set's own");
+  app.add_option("--vehicle", o.vehicle_file, "vehicle file (default: the shipped one)");
+  app.add_option("--scenarios", o.scenarios_file, "scenarios file (default: the shipped one)");
+  app.add_option("--gains", o.gains_file, "PID gains file (default: the shipped one)");
+  app.add_option("--switch-at", o.switch_at,
+                 "STEP:CHANGE, a live change at a step of every episode "
+                 "(mode=pid|ddpg|hydestoc, h_switch=M, tvc=on|off, joined by '+')");
+  app.add_option("--trajectories", o.trajectories,
+                 "episode indices whose per-step trajectories to write")
+      ->delimiter(',');
+  app.add_option("--out", o.out, "run folder to write")->required();
+  app.add_flag("--replace", o.replace, "replace the run folder if it exists");
+}
+
+RigSetup make_rig_setup(const CampaignOptions& o) {
+  const fs::path config = shipped_config_dir();
+  RigSetup setup;
+  setup.vehicle = load_vehicle_config(o.vehicle_file.empty() ? config / "vehicle.yaml" : o.vehicle_file);
+  setup.scenarios =
+      load_scenario_file(o.scenarios_file.empty() ? config / "scenarios.yaml" : o.scenarios_file);
+  setup.gains = load_pid_gains(o.gains_file.empty() ? config / "pid_gains.yaml" : o.gains_file);
+  setup.scenario_set = o.scenario;
+  setup.scenarios.set(o.scenario);  // refuses an unknown name
+  if (!o.wind.empty()) {
+    setup.scenarios.wind(o.wind);
+    setup.wind = o.wind;
+  }
+  setup.arbiter.mode = parse_mode(o.controller, "--controller");
+  if (!(o.h_switch_m >= 0.0) || !std::isfinite(o.h_switch_m)) {
+    throw InputError(fmt::format("--h-switch: expected a height >= 0 in metres, got {}", o.h_switch_m));
+  }
+  setup.arbiter.h_switch_m = o.h_switch_m;
+  if (o.tvc != "on" && o.tvc != "off") {
+    throw InputError(fmt::format("--tvc: expected on or off, got '{}'", o.tvc));
+  }
+  setup.arbiter.tvc = o.tvc == "on";
+  setup.arbiter.latch = o.latch;
+  for (const std::string& text : o.switch_at) {
+    setup.schedule.push_back(parse_scheduled_change(text, "--switch-at"));
+  }
+  // DDPG guidance arrives with its own component; until then refuse any
+  // configuration that would need it rather than silently fall back to PID.
+  bool needs_ddpg = setup.arbiter.mode != GuidanceMode::kPid;
+  for (const ScheduledChange& c : setup.schedule) {
+    needs_ddpg = needs_ddpg || (c.change.mode && *c.change.mode != GuidanceMode::kPid);
+  }
+  if (needs_ddpg) {
+    throw InputError(
+        "--controller/--switch-at: ddpg and hydestoc need the DDPG guidance source, which this "
+        "build does not have yet; use pid");
+  }
+  if (o.episodes == 0) throw InputError("--episodes: expected at least 1, got 0");
+  return setup;
+}
+
+CampaignColumns campaign_columns(const CampaignOptions& o, const std::string& wind) {
+  return CampaignColumns{o.controller, o.h_switch_m, o.tvc == "on", wind};
+}
+
+Summary run_local_campaign(const CampaignOptions& o) {
+  const RigSetup setup = make_rig_setup(o);
+  for (std::uint64_t index : o.trajectories) {
+    if (index < o.first_episode || index >= o.first_episode + o.episodes) {
+      throw InputError(fmt::format("--trajectories: episode {} is not in this campaign ({}..{})",
+                                   index, o.first_episode, o.first_episode + o.episodes - 1));
+    }
+  }
+  StagedDir out(o.out, o.replace);
+  LocalRig rig(setup);
+  const CampaignColumns columns = campaign_columns(o, rig.wind_name());
+
+  std::string csv = episodes_csv_header();
+  std::vector<EpisodeRow> rows;
+  Progress progress("episodes", o.episodes);
+  std::size_t landed = 0;
+  if (!o.trajectories.empty()) fs::create_directories(out.path() / "trajectories");
+  for (std::uint64_t i = 0; i < o.episodes; ++i) {
+    const std::uint64_t index = o.first_episode + i;
+    const bool record = std::find(o.trajectories.begin(), o.trajectories.end(), index) !=
+                        o.trajectories.end();
+    TrajectoryCsv trajectory;
+    StepObserver observer;
+    if (record) observer = [&trajectory](const StepRecord& r) { trajectory.add(r); };
+    const EpisodeRecord rec = rig.run_episode(o.seed, index, observer);
+    if (record) {
+      trajectory.add_final(rec.final_state);
+      write_file_atomically(out.path() / "trajectories" / fmt::format("episode_{:06d}.csv", index),
+                            trajectory.text());
+    }
+    EpisodeRow row{index, rec.scenario.seed, rec.scenario.set_name, rec.result, rec.fallbacks};
+    spdlog::debug("episode {}: {} ({}), miss {:.3f} m, td_vy {:.2f} m/s", index,
+                  outcome_name(rec.result.outcome), rec.result.reason, rec.result.miss_m,
+                  rec.result.td_vy_mps);
+    csv += episodes_csv_row(columns, row);
+    if (rec.result.outcome == Outcome::kLanded) ++landed;
+    rows.push_back(std::move(row));
+    progress.update(i + 1, fmt::format("{} landed", landed));
+  }
+
+  const Summary summary = summarise(rows);
+  write_file_atomically(out.path() / "episodes.csv", csv);
+  write_file_atomically(out.path() / "summary.json",
+                        summary_json(columns, o.scenario, o.seed, summary));
+  write_file_atomically(out.path() / "summary.txt", summary_table(summary));
+  nlohmann::ordered_json campaign{{"controller", o.controller},
+                                  {"scenario", o.scenario},
+                                  {"episodes", o.episodes},
+                                  {"first_episode", o.first_episode},
+                                  {"seed", o.seed},
+                                  {"h_switch_m", o.h_switch_m},
+                                  {"tvc", o.tvc},
+                                  {"latch", o.latch},
+                                  {"wind", rig.wind_name()},
+                                  {"switch_at", o.switch_at}};
+  write_file_atomically(out.path() / "campaign.json", campaign.dump(2) + "\n");
+  out.commit();
+  return summary;
+}
+
+}  // namespace hydestoc

@@ -1,0 +1,55 @@
+#pragma once
+
+// A Monte Carlo campaign on the local rig: N episodes of a scenario set from
+// a base seed under one controller configuration, written to a run folder
+// (episodes.csv, summary.json, summary.txt, campaign.json, and per-step
+// trajectories of chosen episodes) that appears complete or not at all.
+// The command-line options are shared with every tool that runs campaigns.
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "components/rig/local_rig.h"
+#include "components/rig/results.h"
+
+namespace hydestoc {
+
+/// What the user asks for on the command line.
+struct CampaignOptions {
+  std::string controller = "pid";
+  std::string scenario = "reference";
+  std::uint64_t episodes = 100;
+  std::uint64_t first_episode = 0;
+  std::uint64_t seed = 1;
+  double h_switch_m = 8.0;
+  std::string tvc = "on";
+  bool latch = false;
+  std::string wind;  ///< empty: the set's own
+  std::filesystem::path vehicle_file;
+  std::filesystem::path scenarios_file;
+  std::filesystem::path gains_file;
+  std::vector<std::string> switch_at;
+  std::vector<std::uint64_t> trajectories;
+  std::filesystem::path out;
+  bool replace = false;
+};
+
+/// The folder of the shipped configuration files.
+std::filesystem::path shipped_config_dir();
+
+/// Adds --controller, --scenario, --episodes, --first-episode, --seed,
+/// --h-switch, --tvc, --latch, --wind, --vehicle, --scenarios, --gains,
+/// --switch-at, --trajectories, --out and --replace.
+void add_campaign_options(CLI::App& app, CampaignOptions& options);
+
+/// Loads and validates every file and argument; throws InputError.
+RigSetup make_rig_setup(const CampaignOptions& options);
+CampaignColumns campaign_columns(const CampaignOptions& options, const std::string& wind);
+
+/// Runs the campaign, writes the run folder and returns its summary.
+Summary run_local_campaign(const CampaignOptions& options);
+
+}  // namespace hydestoc

@@ -1,0 +1,96 @@
+#pragma once
+
+// The local rig: every component's logic driven in-process, in the lockstep
+// order of DESIGN.md. For step k:
+//   1. scheduled live changes for step k reach the arbiter;
+//   2. wind turns VehicleState_k into WindForce_k; the sensor turns it into
+//      Measurement_k;
+//   3. every guidance source turns Measurement_k into its command (PID runs
+//      every step, selected or not, so that a hand-over is bumpless);
+//   4. the arbiter selects ActuatorCommand_k;
+//   5. dynamics integrates it with WindForce_k to VehicleState_{k+1}.
+// This is the reference the DDS rig must match bit for bit; the offline
+// tools use it too.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "components/arbiter/arbiter.h"
+#include "components/dynamics/dynamics.h"
+#include "components/pid/pid.h"
+#include "components/sensor/sensor.h"
+#include "components/wind/wind.h"
+#include "sim/scenario.h"
+#include "sim/vehicle_config.h"
+
+namespace hydestoc {
+
+/// A live change at a step of every episode (--switch-at STEP:CHANGE).
+struct ScheduledChange {
+  std::int64_t step = 0;
+  ArbiterChange change;
+};
+
+/// Parses "STEP:CHANGE" (parse_change() for CHANGE); refused naming `what`.
+ScheduledChange parse_scheduled_change(const std::string& text, const std::string& what);
+
+struct RigSetup {
+  VehicleConfig vehicle;
+  ScenarioFile scenarios;
+  PidGains gains;
+  ArbiterSettings arbiter;
+  std::string scenario_set;
+  std::optional<std::string> wind;  ///< replaces the set's wind
+  std::vector<ScheduledChange> schedule;
+  /// Commands held from the start to the end instead of guidance (the
+  /// study's open-loop validation); the arbiter is bypassed.
+  std::optional<ActuatorCommand> open_loop;
+};
+
+/// One step as the rig saw it, for trajectory files.
+struct StepRecord {
+  const VehicleState& state;
+  const Measurement& measurement;
+  const WindForce& wind;
+  const ActuatorCommand& command;
+  const std::string& source;
+};
+using StepObserver = std::function<void(const StepRecord&)>;
+
+struct EpisodeRecord {
+  Scenario scenario;
+  EpisodeResult result;
+  std::int64_t fallbacks = 0;
+  VehicleState final_state;
+};
+
+/// Move-only (it owns the Simbody model through Dynamics).
+class LocalRig {
+ public:
+  /// Refuses (InputError) an unknown scenario set or wind.
+  explicit LocalRig(const RigSetup& setup);
+
+  /// Runs episode `index` of the campaign seeded `base_seed`; the result
+  /// depends only on the setup and these two numbers.
+  EpisodeRecord run_episode(std::uint64_t base_seed, std::uint64_t index,
+                            const StepObserver& observer = nullptr);
+
+  const RigSetup& setup() const { return setup_; }
+  /// The name of the wind the episodes use.
+  const std::string& wind_name() const { return wind_spec_.name; }
+
+ private:
+  RigSetup setup_;
+  const ScenarioSet* set_;
+  WindSpec wind_spec_;
+  Dynamics dynamics_;
+  Sensor sensor_;
+  Wind wind_;
+  Pid pid_;
+  Arbiter arbiter_;
+};
+
+}  // namespace hydestoc

@@ -1,0 +1,58 @@
+#pragma once
+
+// Campaign results as files: episodes.csv (one row per episode) and the
+// summary (a table for people, summary.json for programs). Both rigs write
+// through these functions, so their files can be compared byte for byte.
+// Formats: config/FORMATS.md. Numbers are written in the shortest form that
+// reads back to the same double.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/episode_result.h"
+
+namespace hydestoc {
+
+/// The configuration columns of every row, so rows of a sweep tell apart.
+struct CampaignColumns {
+  std::string controller;
+  double h_switch_m = 0.0;
+  bool tvc = true;
+  std::string wind;
+};
+
+struct EpisodeRow {
+  std::uint64_t episode = 0;
+  std::uint64_t seed = 0;
+  std::string scenario;
+  EpisodeResult result;
+  std::int64_t fallbacks = 0;
+};
+
+std::string episodes_csv_header();
+std::string episodes_csv_row(const CampaignColumns& columns, const EpisodeRow& row);
+
+/// Mean, spread and quantiles of one quantity over the landed episodes.
+struct Stat {
+  double mean = 0.0, std = 0.0, median = 0.0, p95 = 0.0;
+  std::size_t n = 0;
+};
+
+struct Summary {
+  std::size_t episodes = 0;
+  std::array<std::size_t, 6> outcome_counts{};  ///< in kAllOutcomes order
+  Stat miss_m, td_speed_mps, td_vx_abs_mps, td_tilt_abs_deg, max_tilt_deg, fuel_kg, time_s;
+  double mean_fitness = 0.0;
+  std::int64_t fallbacks = 0;
+};
+
+/// Statistics of the quantities over landed episodes (outcome `landed`);
+/// the outcome counts and the mean fitness over all.
+Summary summarise(const std::vector<EpisodeRow>& rows);
+std::string summary_json(const CampaignColumns& columns, const std::string& scenario,
+                         std::uint64_t seed, const Summary& summary);
+std::string summary_table(const Summary& summary);
+
+}  // namespace hydestoc

@@ -1,0 +1,27 @@
+#pragma once
+
+// The sensor component: measurement = truth + bias + sigma * N(0, 1) on x,
+// y, vx, vy, theta and omega; foot contacts pass through. Six normals are
+// drawn every step from the stream "sensor" of the episode's seed, whatever
+// the sigmas, so that a change of one sigma leaves the others' draws alone.
+
+#include <cstdint>
+
+#include "sim/base/rng.h"
+#include "sim/scenario.h"
+#include "sim/signals.h"
+
+namespace hydestoc {
+
+/// Copyable.
+class Sensor {
+ public:
+  void reset(const SensorSpec& spec, std::uint64_t episode_seed);
+  Measurement measure(const VehicleState& truth);
+
+ private:
+  SensorSpec spec_;
+  Rng rng_{0};
+};
+
+}  // namespace hydestoc

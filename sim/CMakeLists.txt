@@ -1,0 +1,29 @@
+add_library(hydestoc_base STATIC
+  base/config_reader.cpp
+  base/logging.cpp
+  base/rng.cpp
+  base/staged_dir.cpp)
+target_include_directories(hydestoc_base PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hydestoc_base PUBLIC yaml-cpp spdlog::spdlog)
+
+# The frame of every executable (command line, logging, exit codes).
+add_library(hydestoc_tool STATIC base/tool_main.cpp)
+target_link_libraries(hydestoc_tool PUBLIC hydestoc_base CLI11::CLI11)
+
+add_library(hydestoc_vehicle STATIC
+  actuators.cpp
+  mass_properties.cpp
+  vehicle_config.cpp)
+target_link_libraries(hydestoc_vehicle PUBLIC hydestoc_base)
+
+# The only code that sees Simbody's headers: C++17 (see simbody_debian).
+add_library(hydestoc_simbody_model STATIC vehicle_model.cpp)
+set_target_properties(hydestoc_simbody_model PROPERTIES CXX_STANDARD 17)
+target_link_libraries(hydestoc_simbody_model PUBLIC hydestoc_vehicle PRIVATE simbody_debian)
+
+add_library(hydestoc_sim STATIC
+  episode_monitor.cpp
+  episode_rules.cpp
+  fitness.cpp
+  scenario.cpp)
+target_link_libraries(hydestoc_sim PUBLIC hydestoc_simbody_model)

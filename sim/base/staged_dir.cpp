@@ -1,0 +1,71 @@
+#include "sim/base/staged_dir.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "sim/base/input_error.h"
+
+namespace hydestoc {
+
+namespace fs = std::filesystem;
+
+StagedDir::StagedDir(fs::path final_dir, bool replace)
+    : final_(std::move(final_dir)), replace_(replace) {
+  if (final_.empty()) throw InputError("--out: expected a folder name, got an empty one");
+  if (fs::exists(final_) && !replace_) {
+    throw InputError(fmt::format(
+        "{}: the output folder exists already; choose another or pass --replace", final_.string()));
+  }
+  if (fs::exists(final_) && !fs::is_directory(final_)) {
+    throw InputError(fmt::format("{}: exists and is not a folder", final_.string()));
+  }
+  staging_ = final_;
+  staging_ += fmt::format(".tmp-{}", ::getpid());
+  std::error_code error;
+  fs::remove_all(staging_, error);
+  fs::create_directories(staging_, error);
+  if (error) {
+    throw InputError(
+        fmt::format("{}: cannot create the output folder: {}", staging_.string(), error.message()));
+  }
+}
+
+StagedDir::StagedDir(StagedDir&& other) noexcept
+    : final_(std::move(other.final_)),
+      staging_(std::move(other.staging_)),
+      replace_(other.replace_),
+      done_(other.done_) {
+  other.done_ = true;
+}
+
+StagedDir::~StagedDir() {
+  if (done_) return;
+  std::error_code ignored;
+  fs::remove_all(staging_, ignored);
+}
+
+void StagedDir::commit() {
+  fs::path old = final_;
+  old += fmt::format(".old-{}", ::getpid());
+  const bool had_old = fs::exists(final_);
+  if (had_old) fs::rename(final_, old);
+  fs::rename(staging_, final_);
+  if (had_old) fs::remove_all(old);
+  done_ = true;
+}
+
+void write_file_atomically(const fs::path& file, const std::string& content) {
+  fs::path temp = file;
+  temp += fmt::format(".tmp-{}", ::getpid());
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.flush();
+    if (!out) throw std::runtime_error(fmt::format("{}: write failed", temp.string()));
+  }
+  fs::rename(temp, file);
+}
+
+}  // namespace hydestoc
