@@ -55,9 +55,11 @@ contact:                        # each foot against the surface
   stiffness_n_per_m1_5: 2.0e5   # Hunt-Crossley: ~8 mm static sink per foot at full tank
   dissipation_s_per_m: 2.0
   friction: 0.8
-  slip_speed_mps: 0.02
+  slip_speed_mps: 0.05
 
-integrator:
-  method: runge_kutta_merson    # runge_kutta_merson | runge_kutta_3 | runge_kutta_2
-  accuracy: 1.0e-6              # relative, for error-controlled stepping
-  fixed_substep_s: 0.0          # > 0: fixed sub-steps of this size instead
+integrator:                     # see config/FORMATS.md for the measurements behind this
+  method: runge_kutta_2         # runge_kutta_2 | runge_kutta_3 (fixed steps) | runge_kutta_merson
+  accuracy: 1.0e-6              # runge_kutta_merson only
+  substeps_in_flight: 1         # fixed-step methods: steps per control step in free flight
+  substeps_near_ground: 4       # ... and while a foot is near or on the surface
+  near_ground_m: 0.1

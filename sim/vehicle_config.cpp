@@ -34,7 +34,9 @@ IntegratorConfig parse_integrator(const ConfigNode& node) {
                : method == "runge_kutta_3"    ? IntegratorConfig::Method::kRungeKutta3
                                               : IntegratorConfig::Method::kRungeKutta2;
   out.accuracy = node.number("accuracy", 1e-12, 1e-1);
-  out.fixed_substep_s = node.number("fixed_substep_s", 0.0, 1.0);
+  out.substeps_in_flight = static_cast<int>(node.integer("substeps_in_flight", 1, 1000));
+  out.substeps_near_ground = static_cast<int>(node.integer("substeps_near_ground", 1, 1000));
+  out.near_ground_m = node.number("near_ground_m", 0.0, 1e3);
   return out;
 }
 

@@ -7,12 +7,18 @@
 
 namespace hydestoc {
 
-/// Which Simbody integrator advances the model, and how finely.
+/// Which Simbody integrator advances the model, and how finely. The
+/// fixed-step methods split each control step into `substeps_in_flight`
+/// steps, or `substeps_near_ground` while a foot is within `near_ground_m`
+/// (plus the distance it falls in one control step) of the surface, where
+/// the stiff contact needs them. Merson is error-controlled instead.
 struct IntegratorConfig {
   enum class Method { kRungeKuttaMerson, kRungeKutta3, kRungeKutta2 };
   Method method{};
-  double accuracy{};      ///< error-controlled methods only
-  double fixed_substep_s{};  ///< > 0: fixed step of this size; 0: error-controlled
+  double accuracy{};  ///< runge_kutta_merson only
+  int substeps_in_flight{};
+  int substeps_near_ground{};
+  double near_ground_m{};
 };
 
 /// Compliant contact of a foot with the surface (pad or sea): Hunt-Crossley

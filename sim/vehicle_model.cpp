@@ -146,7 +146,7 @@ SimTK::Body::Rigid nominal_body(const MassProperties2d& nominal) {
       SimTK::Inertia(SimTK::Vec3(izz_origin, 0.01 * izz_origin, izz_origin))));
 }
 
-std::unique_ptr<SimTK::Integrator> make_integrator(const IntegratorConfig& c,
+std::unique_ptr<SimTK::Integrator> make_integrator(const IntegratorConfig& c, double control_step_s,
                                                    const SimTK::MultibodySystem& system) {
   std::unique_ptr<SimTK::Integrator> integ;
   switch (c.method) {
@@ -161,7 +161,13 @@ std::unique_ptr<SimTK::Integrator> make_integrator(const IntegratorConfig& c,
       break;
   }
   integ->setAccuracy(c.accuracy);
-  if (c.fixed_substep_s > 0.0) integ->setFixedStepSize(c.fixed_substep_s);
+  // Each control step restarts the integrator (its inputs change); start
+  // from a whole control step so that smooth flight takes one step.
+  if (c.method == IntegratorConfig::Method::kRungeKuttaMerson) {
+    integ->setInitialStepSize(control_step_s);
+  } else {
+    integ->setFixedStepSize(control_step_s / c.substeps_in_flight);
+  }
   // Every control step must end on the true trajectory, not an interpolant.
   integ->setAllowInterpolation(false);
   return integ;
@@ -178,7 +184,22 @@ struct VehicleModel::Impl {
     physics = new VehicleForces(c, body, forces.getMySubsystemIndex());
     SimTK::Force::Custom(forces, physics);  // the subsystem owns `physics`
     system.realizeTopology();
-    integrator = make_integrator(c.integrator, system);
+    integrator = make_integrator(c.integrator, c.step_s, system);
+  }
+
+  /// Fixed-step methods: fine steps while a foot is near the surface.
+  void choose_substep(double duration_s) {
+    const IntegratorConfig& ic = config.integrator;
+    if (ic.method == IntegratorConfig::Method::kRungeKuttaMerson) return;
+    const SimTK::State& s = integrator->getState();
+    const SimTK::Vec3 q = body.getQ(s), u = body.getU(s);
+    const double reach = ic.near_ground_m + std::max(0.0, -u[2]) * duration_s;
+    bool near = false;
+    for (const Vec2d& foot : physics->geometry().feet) {
+      near = near || q[2] + rotate(q[0], foot)[1] < reach;
+    }
+    const int n = near ? ic.substeps_near_ground : ic.substeps_in_flight;
+    integrator->setFixedStepSize(config.step_s / n);
   }
 
   void set_inputs(const VehicleInputs& inputs) {
@@ -224,6 +245,7 @@ VehicleModel::Advance VehicleModel::advance_to(double t_end_s, const VehicleInpu
   if (runs_dry) out.burn_s = propellant / inputs.flow_kgps;
   VehicleInputs dry = inputs;
   dry.main_thrust_n = dry.main_lateral_n = dry.side_force_n = dry.flow_kgps = 0.0;
+  impl_->choose_substep(duration);
   impl_->set_inputs(out.burn_s > 0.0 ? inputs : dry);
   out.start_acceleration = acceleration();
   if (runs_dry) {
