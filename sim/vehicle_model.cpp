@@ -202,10 +202,9 @@ struct VehicleModel::Impl {
     integrator->setFixedStepSize(config.step_s / n);
   }
 
-  void set_inputs(const VehicleInputs& inputs) {
+  void set_inputs(const VehicleInputs& inputs, double propellant_kg) {
     SimTK::State& state = integrator->updAdvancedState();
-    const double propellant = physics->propellant_at(state);
-    physics->upd_step_inputs(state) = StepInputs{inputs, state.getTime(), propellant};
+    physics->upd_step_inputs(state) = StepInputs{inputs, state.getTime(), propellant_kg};
     integrator->reinitialize(SimTK::Stage::Dynamics, false);
   }
 
@@ -246,11 +245,11 @@ VehicleModel::Advance VehicleModel::advance_to(double t_end_s, const VehicleInpu
   VehicleInputs dry = inputs;
   dry.main_thrust_n = dry.main_lateral_n = dry.side_force_n = dry.flow_kgps = 0.0;
   impl_->choose_substep(duration);
-  impl_->set_inputs(out.burn_s > 0.0 ? inputs : dry);
+  impl_->set_inputs(out.burn_s > 0.0 ? inputs : dry, propellant);
   out.start_acceleration = acceleration();
   if (runs_dry) {
     impl_->run_to(t_start + out.burn_s);
-    impl_->set_inputs(dry);
+    impl_->set_inputs(dry, 0.0);  // empty, exactly
   }
   impl_->run_to(t_end_s);
   return out;
