@@ -231,6 +231,9 @@ void VehicleModel::reset(const RigidPose& pose, double propellant_kg) {
   impl_->body.setQ(state, SimTK::Vec3(pose.theta_rad, pose.x_m, pose.y_m));
   impl_->body.setU(state, SimTK::Vec3(pose.omega_radps, pose.vx_mps, pose.vy_mps));
   impl_->physics->upd_step_inputs(state) = StepInputs{VehicleInputs{}, 0.0, propellant_kg};
+  // A fresh integrator: one that ran an earlier episode keeps history (its
+  // step-size state) that changes the last bits of the next episode.
+  impl_->integrator = make_integrator(impl_->config.integrator, impl_->config.step_s, impl_->system);
   impl_->integrator->initialize(state);
 }
 

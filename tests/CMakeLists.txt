@@ -8,6 +8,13 @@ function(hydestoc_test name)
 endfunction()
 
 hydestoc_test(sim_tests
+  sim/config_test.cpp
   sim/vehicle_physics_test.cpp)
+hydestoc_test(component_tests
+  components/arbiter_test.cpp
+  components/pid_test.cpp
+  components/sensor_wind_test.cpp)
+hydestoc_test(rig_tests
+  rig/campaign_test.cpp)
 
 add_subdirectory(bench)

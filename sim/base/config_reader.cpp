@@ -59,10 +59,10 @@ void ConfigNode::fail(std::string_view key, std::string_view expected,
       fmt::format("{}: {}: expected {}, got {}", origin_, path_of(key), expected, describe(got)));
 }
 
-YAML::Node ConfigNode::required(std::string_view key) const {
+YAML::Node ConfigNode::required(std::string_view key, std::string_view expected) const {
   const YAML::Node& self = node_;
   YAML::Node value = self[std::string(key)];
-  if (!value.IsDefined()) fail(key, "a value", value);
+  if (!value.IsDefined()) fail(key, expected, value);
   read_keys_->insert(path_of(key));
   return value;
 }
@@ -73,8 +73,8 @@ bool ConfigNode::has(std::string_view key) const {
 }
 
 double ConfigNode::number(std::string_view key, double min, double max) const {
-  const YAML::Node value = required(key);
   const std::string range = fmt::format("a number in [{}, {}]", min, max);
+  const YAML::Node value = required(key, range);
   double parsed = 0.0;
   if (!value.IsScalar()) fail(key, range, value);
   try {
@@ -87,8 +87,8 @@ double ConfigNode::number(std::string_view key, double min, double max) const {
 }
 
 long long ConfigNode::integer(std::string_view key, long long min, long long max) const {
-  const YAML::Node value = required(key);
   const std::string range = fmt::format("an integer in [{}, {}]", min, max);
+  const YAML::Node value = required(key, range);
   long long parsed = 0;
   if (!value.IsScalar()) fail(key, range, value);
   try {
@@ -101,7 +101,7 @@ long long ConfigNode::integer(std::string_view key, long long min, long long max
 }
 
 bool ConfigNode::boolean(std::string_view key) const {
-  const YAML::Node value = required(key);
+  const YAML::Node value = required(key, "true or false");
   bool parsed = false;
   if (!value.IsScalar()) fail(key, "true or false", value);
   try {
@@ -113,17 +113,17 @@ bool ConfigNode::boolean(std::string_view key) const {
 }
 
 std::string ConfigNode::text(std::string_view key) const {
-  const YAML::Node value = required(key);
+  const YAML::Node value = required(key, "a non-empty text");
   if (!value.IsScalar() || value.Scalar().empty()) fail(key, "a non-empty text", value);
   return value.Scalar();
 }
 
 std::string ConfigNode::choice(std::string_view key,
                                std::initializer_list<std::string_view> allowed) const {
-  const YAML::Node value = required(key);
   std::string names;
   for (std::string_view name : allowed) names += fmt::format("{}'{}'", names.empty() ? "" : ", ", name);
   const std::string expected = fmt::format("one of {}", names);
+  const YAML::Node value = required(key, expected);
   if (!value.IsScalar()) fail(key, expected, value);
   const std::string got = value.Scalar();
   if (std::find(allowed.begin(), allowed.end(), got) == allowed.end()) fail(key, expected, value);
@@ -132,8 +132,8 @@ std::string ConfigNode::choice(std::string_view key,
 
 std::vector<double> ConfigNode::numbers(std::string_view key, std::size_t size, double min,
                                         double max) const {
-  const YAML::Node value = required(key);
   const std::string expected = fmt::format("a list of {} numbers in [{}, {}]", size, min, max);
+  const YAML::Node value = required(key, expected);
   if (!value.IsSequence() || value.size() != size) fail(key, expected, value);
   std::vector<double> out;
   for (const YAML::Node& item : value) {
@@ -150,7 +150,7 @@ std::vector<double> ConfigNode::numbers(std::string_view key, std::size_t size, 
 }
 
 ConfigNode ConfigNode::child(std::string_view key) const {
-  const YAML::Node value = required(key);
+  const YAML::Node value = required(key, "a map");
   if (!value.IsMap()) fail(key, "a map", value);
   return ConfigNode(value, origin_, path_of(key), read_keys_);
 }

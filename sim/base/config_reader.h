@@ -49,7 +49,7 @@ class ConfigNode {
  private:
   ConfigNode(YAML::Node node, std::string origin, std::string path,
              std::shared_ptr<std::set<std::string>> read_keys);
-  YAML::Node required(std::string_view key) const;
+  YAML::Node required(std::string_view key, std::string_view expected) const;
   [[noreturn]] void fail(std::string_view key, std::string_view expected,
                          const YAML::Node& got) const;
   void collect_unknown(const YAML::Node& node, const std::string& path) const;

@@ -1,0 +1,128 @@
+// The arbiter's decision logic, exhaustively over modes, altitudes and the
+// state of each source, plus clamping, TVC and the latch.
+
+#include "components/arbiter/arbiter.h"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "sim/base/input_error.h"
+#include "tests/test_support.h"
+
+namespace hydestoc {
+namespace {
+
+enum class SourceState { kAbsent, kFinite, kNaN };
+
+Measurement at_feet_height(const VehicleConfig& v, double h) {
+  Measurement m;
+  m.y_m = h - v.leg_foot_m[1];
+  return m;
+}
+
+void put(GuidanceCommands& commands, const std::string& name, SourceState state, double fe) {
+  if (state == SourceState::kAbsent) return;
+  commands[name] = ActuatorCommand{
+      state == SourceState::kNaN ? std::numeric_limits<double>::quiet_NaN() : fe, 0.0, 0.0};
+}
+
+TEST(Arbiter, SelectsFallsBackOrFaultsForEveryModeAltitudeAndSourceState) {
+  const VehicleConfig v = testing::shipped_vehicle();
+  const std::array<SourceState, 3> states{SourceState::kAbsent, SourceState::kFinite,
+                                          SourceState::kNaN};
+  for (GuidanceMode mode : {GuidanceMode::kPid, GuidanceMode::kDdpg, GuidanceMode::kHydestoc}) {
+    for (double h : {2.0, 8.0, 12.0}) {
+      for (SourceState pid : states) {
+        for (SourceState ddpg : states) {
+          Arbiter arbiter(ArbiterSettings{mode, 8.0, true, false}, v);
+          GuidanceCommands commands;
+          put(commands, kPidSource, pid, 0.25);
+          put(commands, kDdpgSource, ddpg, 0.75);
+          const Selection s = arbiter.select(at_feet_height(v, h), commands);
+
+          const bool wants_ddpg = mode == GuidanceMode::kDdpg ||
+                                  (mode == GuidanceMode::kHydestoc && h > 8.0);
+          const SourceState wanted = wants_ddpg ? ddpg : pid;
+          const SourceState other = wants_ddpg ? pid : ddpg;
+          const std::string trace = fmt::format("mode {} h {} pid {} ddpg {}", mode_name(mode), h,
+                                                static_cast<int>(pid), static_cast<int>(ddpg));
+          if (wanted == SourceState::kFinite) {
+            EXPECT_EQ(s.source, wants_ddpg ? kDdpgSource : kPidSource) << trace;
+            EXPECT_FALSE(s.fell_back) << trace;
+            EXPECT_EQ(arbiter.fallbacks(), 0) << trace;
+          } else if (other == SourceState::kFinite) {
+            EXPECT_EQ(s.source, wants_ddpg ? kPidSource : kDdpgSource) << trace;
+            EXPECT_TRUE(s.fell_back) << trace;
+            EXPECT_EQ(arbiter.fallbacks(), 1) << trace;
+          } else {
+            EXPECT_FALSE(s.command.has_value()) << trace;
+            continue;
+          }
+          ASSERT_TRUE(s.command.has_value()) << trace;
+          EXPECT_EQ(s.command->fe, s.source == kPidSource ? 0.25 : 0.75) << trace;
+        }
+      }
+    }
+  }
+}
+
+TEST(Arbiter, ClampsEveryCommandAndHoldsTheNozzleWithTvcOff) {
+  const VehicleConfig v = testing::shipped_vehicle();
+  Arbiter arbiter(ArbiterSettings{GuidanceMode::kPid, 8.0, true, false}, v);
+  GuidanceCommands commands{{kPidSource, ActuatorCommand{3.0, -7.0, 2.0}}};
+  Selection s = arbiter.select(at_feet_height(v, 5.0), commands);
+  EXPECT_EQ(s.command->fe, 1.0);
+  EXPECT_EQ(s.command->fs, -1.0);
+  EXPECT_DOUBLE_EQ(s.command->psi_rad, v.nozzle_max_angle_rad);
+  commands[kPidSource] = ActuatorCommand{-1.0, 0.3, -2.0};
+  s = arbiter.select(at_feet_height(v, 5.0), commands);
+  EXPECT_EQ(s.command->fe, 0.0);
+  EXPECT_DOUBLE_EQ(s.command->psi_rad, -v.nozzle_max_angle_rad);
+  arbiter.apply(parse_change("tvc=off", "test"));
+  s = arbiter.select(at_feet_height(v, 5.0), commands);
+  EXPECT_EQ(s.command->psi_rad, 0.0);
+}
+
+TEST(Arbiter, HydestocRetestsEveryStepUnlessLatched) {
+  const VehicleConfig v = testing::shipped_vehicle();
+  const GuidanceCommands both{{kPidSource, ActuatorCommand{0.1, 0, 0}},
+                              {kDdpgSource, ActuatorCommand{0.2, 0, 0}}};
+  for (bool latch : {false, true}) {
+    Arbiter arbiter(ArbiterSettings{GuidanceMode::kHydestoc, 8.0, true, latch}, v);
+    EXPECT_EQ(arbiter.select(at_feet_height(v, 9.0), both).source, kDdpgSource);
+    EXPECT_EQ(arbiter.select(at_feet_height(v, 8.0), both).source, kPidSource);  // at h_switch: PID
+    EXPECT_EQ(arbiter.select(at_feet_height(v, 9.0), both).source,
+              latch ? kPidSource : kDdpgSource);
+    arbiter.reset();
+    EXPECT_EQ(arbiter.select(at_feet_height(v, 9.0), both).source, kDdpgSource);
+  }
+}
+
+TEST(Arbiter, AltitudeIsTheLowerFootFromTheMeasurement) {
+  const VehicleConfig v = testing::shipped_vehicle();
+  Arbiter arbiter(ArbiterSettings{}, v);
+  Measurement m = at_feet_height(v, 8.0);
+  EXPECT_NEAR(arbiter.altitude_m(m), 8.0, 1e-12);
+  m.theta_rad = 0.2;  // tilting lowers one foot
+  EXPECT_LT(arbiter.altitude_m(m), 8.0);
+}
+
+TEST(Arbiter, LiveChangesParseAndApplyAndBadOnesAreRefused) {
+  const VehicleConfig v = testing::shipped_vehicle();
+  Arbiter arbiter(ArbiterSettings{}, v);
+  arbiter.apply(parse_change("mode=hydestoc+h_switch=5+tvc=off", "test"));
+  EXPECT_EQ(arbiter.settings().mode, GuidanceMode::kHydestoc);
+  EXPECT_EQ(arbiter.settings().h_switch_m, 5.0);
+  EXPECT_FALSE(arbiter.settings().tvc);
+  arbiter.reset();
+  EXPECT_EQ(arbiter.settings().mode, GuidanceMode::kPid);
+  for (const char* bad : {"mode=lqr", "h_switch=-1", "h_switch=abc", "tvc=maybe", "gain=3", ""}) {
+    EXPECT_THROW(parse_change(bad, "test"), InputError) << bad;
+  }
+}
+
+}  // namespace
+}  // namespace hydestoc

@@ -1,0 +1,64 @@
+// The reference PID: the loops of vehicle.md's table, the integrator's
+// clamp, reset, and silence with a foot down.
+
+#include "components/pid/pid.h"
+
+#include <gtest/gtest.h>
+
+#include "components/rig/campaign.h"
+#include "sim/normalised_state.h"
+
+namespace hydestoc {
+namespace {
+
+PidGains shipped_gains() { return load_pid_gains(shipped_config_dir() / "pid_gains.yaml"); }
+
+TEST(Pid, ReproducesTheReferenceLoopsOnOneState) {
+  Pid pid(shipped_gains());
+  Measurement m;
+  m.x_m = 1.0;
+  m.y_m = 5.0;
+  m.vx_mps = 0.5;
+  m.vy_mps = -3.0;
+  m.theta_rad = 0.05;
+  m.omega_radps = -0.1;
+  const NormalisedState s = normalise(m);
+  const ActuatorCommand c = pid.command(m);
+  // The table of vehicle.md, by hand (first step: I = e).
+  const double e_main = -0.1 - s.dy + 0.1 * s.dx;
+  EXPECT_DOUBLE_EQ(c.fe, (10.0 * e_main + 10.0 * (-s.vy + 0.1 * s.vx)) * (50.0 * std::abs(s.dx) + 1.0));
+  EXPECT_DOUBLE_EQ(c.fs, -(5.0 * (-s.theta + 0.2 * s.dx) + 6.0 * (-s.omega + 0.2 * s.vx)));
+  const double e_nozzle = s.theta - 0.06 * s.dx;  // |dx| > 0.01 and dy < 0.5
+  EXPECT_DOUBLE_EQ(c.psi_rad,
+                   0.085 * e_nozzle + 0.001 * e_nozzle + 10.55 * (s.omega - 0.06 * s.vx));
+}
+
+TEST(Pid, IntegratorIsClampedAndResetClearsIt) {
+  PidGains gains = shipped_gains();
+  gains.nozzle = PidLoopGains{0.0, 1.0, 0.0, 0.0};  // psi = I alone
+  Pid pid(gains);
+  Measurement m;
+  m.y_m = 5.0;
+  m.theta_rad = 0.5;
+  for (int i = 0; i < 100; ++i) pid.command(m);
+  EXPECT_DOUBLE_EQ(pid.command(m).psi_rad, gains.integral_limit);
+  m.theta_rad = -0.5;  // unwinds at once from the clamp, not from 50
+  EXPECT_DOUBLE_EQ(pid.command(m).psi_rad, gains.integral_limit - 0.5);
+  pid.reset();
+  EXPECT_DOUBLE_EQ(pid.command(m).psi_rad, -0.5);
+}
+
+TEST(Pid, EveryCommandIsZeroWithAFootDown) {
+  Pid pid(shipped_gains());
+  Measurement m;
+  m.x_m = 2.0;
+  m.theta_rad = 0.2;
+  m.foot_contact = {false, true};
+  const ActuatorCommand c = pid.command(m);
+  EXPECT_EQ(c.fe, 0.0);
+  EXPECT_EQ(c.fs, 0.0);
+  EXPECT_EQ(c.psi_rad, 0.0);
+}
+
+}  // namespace
+}  // namespace hydestoc

@@ -1,0 +1,119 @@
+// The local rig and its campaigns: the reference PID lands, runs repeat to
+// the byte, any episode replays alone, a scheduled change takes effect, and
+// a refused campaign leaves no folder behind.
+
+#include "components/rig/campaign.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "sim/base/input_error.h"
+#include "tests/test_support.h"
+
+namespace hydestoc {
+namespace {
+
+std::string read(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+CampaignOptions small_campaign(const std::filesystem::path& out, std::uint64_t episodes) {
+  CampaignOptions o;
+  o.scenario = "reference";
+  o.episodes = episodes;
+  o.seed = 11;
+  o.out = out;
+  return o;
+}
+
+TEST(LocalRig, ReferencePidLandsAtLeast23Of25FixedReferenceEpisodes) {
+  CampaignOptions o;
+  o.out = "unused";
+  LocalRig rig(make_rig_setup(o));
+  int landed = 0;
+  for (std::uint64_t i = 0; i < 25; ++i) {
+    if (rig.run_episode(1, i).result.outcome == Outcome::kLanded) ++landed;
+  }
+  EXPECT_GE(landed, 23);
+}
+
+TEST(Campaign, TwoRunsOfTheSameCampaignWriteByteIdenticalEpisodes) {
+  const std::filesystem::path dir = testing::temp_dir("repeat");
+  run_local_campaign(small_campaign(dir / "a", 6));
+  run_local_campaign(small_campaign(dir / "b", 6));
+  const std::string a = read(dir / "a" / "episodes.csv");
+  EXPECT_EQ(lines(a).size(), 7u);
+  EXPECT_EQ(a, read(dir / "b" / "episodes.csv"));
+  EXPECT_EQ(read(dir / "a" / "summary.json"), read(dir / "b" / "summary.json"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Campaign, AnyEpisodeReplaysAloneToTheSameRowAndTrajectory) {
+  const std::filesystem::path dir = testing::temp_dir("replay");
+  CampaignOptions all = small_campaign(dir / "all", 5);
+  all.trajectories = {3};
+  run_local_campaign(all);
+  CampaignOptions one = small_campaign(dir / "one", 1);
+  one.first_episode = 3;
+  one.trajectories = {3};
+  run_local_campaign(one);
+  EXPECT_EQ(lines(read(dir / "all" / "episodes.csv"))[4],
+            lines(read(dir / "one" / "episodes.csv"))[1]);
+  const std::string trajectory = read(dir / "all" / "trajectories" / "episode_000003.csv");
+  EXPECT_GT(lines(trajectory).size(), 100u);
+  EXPECT_EQ(trajectory, read(dir / "one" / "trajectories" / "episode_000003.csv"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Campaign, ScheduledTvcChangeTakesEffectAtItsStep) {
+  const std::filesystem::path dir = testing::temp_dir("switch");
+  CampaignOptions o = small_campaign(dir / "switch", 1);
+  o.trajectories = {0};
+  o.switch_at = {"100:tvc=off"};
+  run_local_campaign(o);
+  const std::vector<std::string> rows =
+      lines(read(dir / "switch" / "trajectories" / "episode_000000.csv"));
+  auto psi = [&](std::size_t step) {
+    const std::string& row = rows[step + 1];
+    const auto end = row.rfind(',');
+    const auto start = row.rfind(',', end - 1);
+    return std::stod(row.substr(start + 1, end - start - 1));
+  };
+  double before = 0.0;
+  for (std::size_t k = 0; k < 100; ++k) before += std::abs(psi(k));
+  EXPECT_GT(before, 0.0);
+  for (std::size_t k = 100; k < 150; ++k) EXPECT_EQ(psi(k), 0.0) << "step " << k;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Campaign, RefusedInputLeavesNoFolderAndAnExistingOneIsKept) {
+  const std::filesystem::path dir = testing::temp_dir("refused");
+  CampaignOptions bad = small_campaign(dir / "run", 2);
+  bad.scenario = "nowhere";
+  EXPECT_THROW(run_local_campaign(bad), InputError);
+  bad.scenario = "reference";
+  bad.controller = "lqr";
+  EXPECT_THROW(run_local_campaign(bad), InputError);
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+
+  run_local_campaign(small_campaign(dir / "run", 2));
+  const std::string good = read(dir / "run" / "episodes.csv");
+  EXPECT_THROW(run_local_campaign(small_campaign(dir / "run", 3)), InputError);  // exists
+  EXPECT_EQ(read(dir / "run" / "episodes.csv"), good);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hydestoc
