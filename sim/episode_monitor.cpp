@@ -38,12 +38,14 @@ void EpisodeMonitor::finish(Outcome outcome, std::string reason, const StepRepor
 }
 
 void EpisodeMonitor::end_as_rig_fault(const StepReport& last, const std::string& reason) {
-  if (done_) return;
+  if (done_)
+    return;
   finish(Outcome::kRigFault, reason, last, last.state.t_s);
 }
 
 bool EpisodeMonitor::observe(const StepReport& r) {
-  if (done_) return true;
+  if (done_)
+    return true;
   const VehicleState& s = r.state;
   result_.max_tilt_rad = std::max(result_.max_tilt_rad, std::abs(s.theta_rad));
 
@@ -61,21 +63,23 @@ bool EpisodeMonitor::observe(const StepReport& r) {
     }
   }
   if (r.lowest_hull_m < 0.0) {
-    finish(Outcome::kCrashed,
-           r.lowest_hull_is_nozzle ? "nozzle contact with the ground" : "body contact with the ground",
-           r, s.t_s);
+    finish(
+        Outcome::kCrashed,
+        r.lowest_hull_is_nozzle ? "nozzle contact with the ground" : "body contact with the ground",
+        r, s.t_s);
     return true;
   }
   if (std::abs(s.theta_rad) > tilt_limit_rad_) {
     finish(Outcome::kCrashed,
            fmt::format("tilt {:.1f} deg past the {:.1f} deg limit",
-                       s.theta_rad * 180.0 / std::numbers::pi, tilt_limit_rad_ * 180.0 / std::numbers::pi),
+                       s.theta_rad * 180.0 / std::numbers::pi,
+                       tilt_limit_rad_ * 180.0 / std::numbers::pi),
            r, s.t_s);
     return true;
   }
   if (std::abs(s.x_m) > bound_x_m_ || s.y_m > bound_top_m_) {
-    finish(Outcome::kOutOfBounds, fmt::format("left the world at x {:.2f} m, y {:.2f} m", s.x_m, s.y_m),
-           r, s.t_s);
+    finish(Outcome::kOutOfBounds,
+           fmt::format("left the world at x {:.2f} m, y {:.2f} m", s.x_m, s.y_m), r, s.t_s);
     return true;
   }
 

@@ -26,11 +26,11 @@ struct Touchdown {
 
 /// What the dynamics knows of a finished step.
 struct StepReport {
-  VehicleState state;                    ///< after the step
-  double lowest_hull_m = 0.0;            ///< lowest body corner or nozzle exit above the surface
+  VehicleState state;          ///< after the step
+  double lowest_hull_m = 0.0;  ///< lowest body corner or nozzle exit above the surface
   bool lowest_hull_is_nozzle = false;
-  std::array<double, 2> foot_x_m{};      ///< left, right
-  std::optional<Touchdown> touchdown;    ///< set in the step of the first contact
+  std::array<double, 2> foot_x_m{};    ///< left, right
+  std::optional<Touchdown> touchdown;  ///< set in the step of the first contact
   double initial_propellant_kg = 0.0;
 };
 

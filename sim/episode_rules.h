@@ -28,9 +28,9 @@ struct EpisodeRules {
 
 enum class Outcome { kLanded, kLandedOffPad, kCrashed, kOutOfBounds, kTimeout, kRigFault };
 
-inline constexpr std::array<Outcome, 6> kAllOutcomes{
-    Outcome::kLanded,     Outcome::kLandedOffPad, Outcome::kCrashed,
-    Outcome::kOutOfBounds, Outcome::kTimeout,     Outcome::kRigFault};
+inline constexpr std::array<Outcome, 6> kAllOutcomes{Outcome::kLanded,  Outcome::kLandedOffPad,
+                                                     Outcome::kCrashed, Outcome::kOutOfBounds,
+                                                     Outcome::kTimeout, Outcome::kRigFault};
 
 /// The outcome's name everywhere: landed, landed_off_pad, crashed, ...
 std::string_view outcome_name(Outcome outcome);

@@ -14,9 +14,9 @@ struct NormalisedState {
 };
 
 inline NormalisedState normalise(const Measurement& m) {
-  return NormalisedState{m.x_m / 16.5,           (m.y_m - 0.01) / 16.5 - 0.03,
-                         0.275 * m.vx_mps,       0.2167 * m.vy_mps,
-                         m.theta_rad,            m.omega_radps / 3.0};
+  return NormalisedState{m.x_m / 16.5,     (m.y_m - 0.01) / 16.5 - 0.03,
+                         0.275 * m.vx_mps, 0.2167 * m.vy_mps,
+                         m.theta_rad,      m.omega_radps / 3.0};
 }
 
 }  // namespace hydestoc

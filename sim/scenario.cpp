@@ -26,7 +26,8 @@ Range range(const ConfigNode& node, std::string_view key, double limit, double s
 
 std::string list_names(const auto& map) {
   std::string out;
-  for (const auto& [name, value] : map) out += fmt::format("{}{}", out.empty() ? "" : ", ", name);
+  for (const auto& [name, value] : map)
+    out += fmt::format("{}{}", out.empty() ? "" : ", ", name);
   return out;
 }
 
@@ -52,8 +53,8 @@ WindComponentSpec parse_wind_component(const ConfigNode& node) {
 }
 
 SensorSpec parse_sensor(const ConfigNode& node, const std::string& name) {
-  static constexpr std::array<std::string_view, 6> kKeys{"x_m",     "y_m",       "vx_mps",
-                                                         "vy_mps",  "theta_deg", "omega_dps"};
+  static constexpr std::array<std::string_view, 6> kKeys{"x_m",    "y_m",       "vx_mps",
+                                                         "vy_mps", "theta_deg", "omega_dps"};
   SensorSpec s;
   s.name = name;
   const ConfigNode sigma = node.child("sigma");

@@ -55,8 +55,9 @@ VehicleConfig parse_vehicle_config(const ConfigNode& root) {
   c.body_com_height_m = body.number("com_height_m", 0.0, c.body_length_m);
   c.propellant_kg = root.number("propellant_kg", 0.0, c.body_mass_full_kg);
   if (c.propellant_kg >= c.body_mass_full_kg) {
-    throw InputError(fmt::format("{}: propellant_kg: expected less than body.mass_full_kg ({}), got {}",
-                                 root.origin(), c.body_mass_full_kg, c.propellant_kg));
+    throw InputError(
+        fmt::format("{}: propellant_kg: expected less than body.mass_full_kg ({}), got {}",
+                    root.origin(), c.body_mass_full_kg, c.propellant_kg));
   }
 
   const ConfigNode nozzle = root.child("nozzle");

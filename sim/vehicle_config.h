@@ -32,9 +32,9 @@ struct ContactConfig {
 
 /// Actuator noise of the reference profile (each drawn per step).
 struct ActuatorNoiseConfig {
-  std::array<double, 2> main_scale{};       ///< thrust multiplied by U(lo, hi)
+  std::array<double, 2> main_scale{};    ///< thrust multiplied by U(lo, hi)
   std::array<double, 2> main_lateral{};  ///< lateral force U(lo, hi) * thrust
-  std::array<double, 2> side_scale{};       ///< side force multiplied by U(lo, hi)
+  std::array<double, 2> side_scale{};    ///< side force multiplied by U(lo, hi)
 };
 
 /// Every physical figure of the vehicle and the scene (vehicle.md), SI units.
@@ -46,7 +46,7 @@ struct VehicleConfig {
 
   double body_width_m{};
   double body_length_m{};
-  double body_mass_full_kg{};          ///< includes the propellant
+  double body_mass_full_kg{};           ///< includes the propellant
   double body_inertia_com_full_kgm2{};  ///< about the body's own centre of mass
   double body_com_height_m{};
   double propellant_kg{};
@@ -54,8 +54,8 @@ struct VehicleConfig {
   double nozzle_mass_kg{};
   double nozzle_com_below_gimbal_m{};
   double nozzle_exit_below_gimbal_m{};
-  double nozzle_max_angle_rad{};  ///< 15 degrees
-  double nozzle_rate_limit_radps{};                ///< 0: the nozzle follows at once
+  double nozzle_max_angle_rad{};     ///< 15 degrees
+  double nozzle_rate_limit_radps{};  ///< 0: the nozzle follows at once
 
   double leg_mass_kg{};
   std::array<double, 2> leg_hinge_m{};  ///< right leg; the left mirrors it

@@ -53,7 +53,8 @@ class VehicleForces : public SimTK::Force::Custom::Implementation {
   }
 
   const StepInputs& step_inputs(const SimTK::State& state) const {
-    return SimTK::Value<StepInputs>::downcast(state.getDiscreteVariable(forces_index_, inputs_index_))
+    return SimTK::Value<StepInputs>::downcast(
+               state.getDiscreteVariable(forces_index_, inputs_index_))
         .get();
   }
   StepInputs& upd_step_inputs(SimTK::State& state) const {
@@ -99,11 +100,12 @@ class VehicleForces : public SimTK::Force::Custom::Implementation {
     for (const Vec2d& foot : geometry_.feet) {
       const Vec2d r = rotate(theta, foot);
       const double depth = -(q[2] + r[1]);
-      if (depth <= 0.0) continue;
+      if (depth <= 0.0)
+        continue;
       const Vec2d v = v_bottom + spin(omega, r);
       const ContactConfig& k = config_.contact;
-      const double normal = std::max(
-          0.0, k.stiffness_n_per_m1_5 * std::pow(depth, 1.5) * (1.0 - 1.5 * k.dissipation_s_per_m * v[1]));
+      const double normal = std::max(0.0, k.stiffness_n_per_m1_5 * std::pow(depth, 1.5) *
+                                              (1.0 - 1.5 * k.dissipation_s_per_m * v[1]));
       const double slip = std::clamp(v[0] / k.slip_speed_mps, -1.0, 1.0);
       apply({-k.friction * normal * slip, normal}, r);
     }
@@ -118,9 +120,9 @@ class VehicleForces : public SimTK::Force::Custom::Implementation {
     const Vec2d a_nominal = a_bottom + spin(alpha, r_nominal) - (omega * omega) * r_nominal;
     const Vec2d f_sim = nominal_.mass_kg * a_nominal;
     const double moment_sim = nominal_.inertia_kgm2 * alpha + cross(r_nominal, f_sim);
-    body_.applyBodyForce(state, SimTK::SpatialVec(SimTK::Vec3(0, 0, moment_sim),
-                                                  SimTK::Vec3(f_sim[0], f_sim[1], 0)),
-                         body_forces);
+    body_.applyBodyForce(
+        state, SimTK::SpatialVec(SimTK::Vec3(0, 0, moment_sim), SimTK::Vec3(f_sim[0], f_sim[1], 0)),
+        body_forces);
   }
 
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
@@ -177,10 +179,11 @@ std::unique_ptr<SimTK::Integrator> make_integrator(const IntegratorConfig& c, do
 
 struct VehicleModel::Impl {
   explicit Impl(const VehicleConfig& c)
-      : config(c), matter(system), forces(system), body(matter.Ground(), SimTK::Transform(),
-                                                        nominal_body(vehicle_mass_properties(
-                                                            c, c.propellant_kg)),
-                                                        SimTK::Transform()) {
+      : config(c),
+        matter(system),
+        forces(system),
+        body(matter.Ground(), SimTK::Transform(),
+             nominal_body(vehicle_mass_properties(c, c.propellant_kg)), SimTK::Transform()) {
     physics = new VehicleForces(c, body, forces.getMySubsystemIndex());
     SimTK::Force::Custom(forces, physics);  // the subsystem owns `physics`
     system.realizeTopology();
@@ -190,7 +193,8 @@ struct VehicleModel::Impl {
   /// Fixed-step methods: fine steps while a foot is near the surface.
   void choose_substep(double duration_s) {
     const IntegratorConfig& ic = config.integrator;
-    if (ic.method == IntegratorConfig::Method::kRungeKuttaMerson) return;
+    if (ic.method == IntegratorConfig::Method::kRungeKuttaMerson)
+      return;
     const SimTK::State& s = integrator->getState();
     const SimTK::Vec3 q = body.getQ(s), u = body.getU(s);
     const double reach = ic.near_ground_m + std::max(0.0, -u[2]) * duration_s;
@@ -209,7 +213,8 @@ struct VehicleModel::Impl {
   }
 
   void run_to(double t_end) {
-    while (integrator->getTime() < t_end) integrator->stepTo(t_end);
+    while (integrator->getTime() < t_end)
+      integrator->stepTo(t_end);
   }
 
   VehicleConfig config;
@@ -233,7 +238,8 @@ void VehicleModel::reset(const RigidPose& pose, double propellant_kg) {
   impl_->physics->upd_step_inputs(state) = StepInputs{VehicleInputs{}, 0.0, propellant_kg};
   // A fresh integrator: one that ran an earlier episode keeps history (its
   // step-size state) that changes the last bits of the next episode.
-  impl_->integrator = make_integrator(impl_->config.integrator, impl_->config.step_s, impl_->system);
+  impl_->integrator =
+      make_integrator(impl_->config.integrator, impl_->config.step_s, impl_->system);
   impl_->integrator->initialize(state);
 }
 
@@ -244,7 +250,8 @@ VehicleModel::Advance VehicleModel::advance_to(double t_end_s, const VehicleInpu
   Advance out;
   out.burn_s = duration;
   const bool runs_dry = inputs.flow_kgps > 0.0 && propellant < inputs.flow_kgps * duration;
-  if (runs_dry) out.burn_s = propellant / inputs.flow_kgps;
+  if (runs_dry)
+    out.burn_s = propellant / inputs.flow_kgps;
   VehicleInputs dry = inputs;
   dry.main_thrust_n = dry.main_lateral_n = dry.side_force_n = dry.flow_kgps = 0.0;
   impl_->choose_substep(duration);
@@ -258,7 +265,9 @@ VehicleModel::Advance VehicleModel::advance_to(double t_end_s, const VehicleInpu
   return out;
 }
 
-double VehicleModel::time_s() const { return impl_->integrator->getTime(); }
+double VehicleModel::time_s() const {
+  return impl_->integrator->getTime();
+}
 
 RigidPose VehicleModel::pose() const {
   const SimTK::State& s = impl_->integrator->getState();
@@ -288,7 +297,11 @@ std::array<double, 2> VehicleModel::velocity_of(const std::array<double, 2>& bod
   return Vec2d{p.vx_mps, p.vy_mps} + spin(p.omega_radps, rotate(p.theta_rad, body_point));
 }
 
-const VehicleGeometry& VehicleModel::geometry() const { return impl_->physics->geometry(); }
-const VehicleConfig& VehicleModel::config() const { return impl_->config; }
+const VehicleGeometry& VehicleModel::geometry() const {
+  return impl_->physics->geometry();
+}
+const VehicleConfig& VehicleModel::config() const {
+  return impl_->config;
+}
 
 }  // namespace hydestoc

@@ -69,7 +69,7 @@ class VehicleModel {
   /// Starts over at time 0 from `pose` with `propellant_kg` in the tank.
   void reset(const RigidPose& pose, double propellant_kg);
   struct Advance {
-    double burn_s = 0.0;                  ///< how long the engines could burn
+    double burn_s = 0.0;                   ///< how long the engines could burn
     RigidAcceleration start_acceleration;  ///< at the start, under `inputs`
   };
   /// Integrates to `t_end_s` with `inputs` held, cutting every engine at the

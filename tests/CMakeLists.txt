@@ -18,3 +18,6 @@ hydestoc_test(rig_tests
   rig/campaign_test.cpp)
 
 add_subdirectory(bench)
+
+add_test(NAME cli.bad_arguments_are_refused
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_arguments_test.sh ${PROJECT_BINARY_DIR})

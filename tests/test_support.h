@@ -34,7 +34,8 @@ inline Scenario calm_start(const RigidPose& pose) {
 inline EpisodeResult drop(const Scenario& scenario, const VehicleConfig& vehicle) {
   Dynamics dynamics(vehicle, shipped_scenarios().rules);
   dynamics.reset(scenario);
-  while (!dynamics.done()) dynamics.step(ActuatorCommand{}, WindForce{});
+  while (!dynamics.done())
+    dynamics.step(ActuatorCommand{}, WindForce{});
   return dynamics.result();
 }
 

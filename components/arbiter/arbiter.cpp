@@ -14,7 +14,8 @@ namespace {
 
 bool usable(const GuidanceCommands& commands, const std::string& source) {
   const auto it = commands.find(source);
-  if (it == commands.end()) return false;
+  if (it == commands.end())
+    return false;
   const ActuatorCommand& c = it->second;
   return std::isfinite(c.fe) && std::isfinite(c.fs) && std::isfinite(c.psi_rad);
 }
@@ -35,7 +36,8 @@ std::string_view mode_name(GuidanceMode mode) {
 
 GuidanceMode parse_mode(const std::string& name, const std::string& what) {
   for (GuidanceMode mode : {GuidanceMode::kPid, GuidanceMode::kDdpg, GuidanceMode::kHydestoc}) {
-    if (name == mode_name(mode)) return mode;
+    if (name == mode_name(mode))
+      return mode;
   }
   throw InputError(fmt::format("{}: expected pid, ddpg or hydestoc, got '{}'", what, name));
 }
@@ -55,8 +57,8 @@ ArbiterChange parse_change(const std::string& text, const std::string& what) {
       char* end = nullptr;
       const double h = std::strtod(value.c_str(), &end);
       if (value.empty() || *end != '\0' || !std::isfinite(h) || h < 0.0) {
-        throw InputError(fmt::format("{}: h_switch: expected a height >= 0 in metres, got '{}'",
-                                     what, value));
+        throw InputError(
+            fmt::format("{}: h_switch: expected a height >= 0 in metres, got '{}'", what, value));
       }
       change.h_switch_m = h;
     } else if (key == "tvc") {
@@ -70,7 +72,8 @@ ArbiterChange parse_change(const std::string& text, const std::string& what) {
     }
     any = true;
   }
-  if (!any) throw InputError(fmt::format("{}: expected a change, got '{}'", what, text));
+  if (!any)
+    throw InputError(fmt::format("{}: expected a change, got '{}'", what, text));
   return change;
 }
 
@@ -87,15 +90,19 @@ void Arbiter::reset() {
 }
 
 void Arbiter::apply(const ArbiterChange& change) {
-  if (change.mode) settings_.mode = *change.mode;
-  if (change.h_switch_m) settings_.h_switch_m = *change.h_switch_m;
-  if (change.tvc) settings_.tvc = *change.tvc;
+  if (change.mode)
+    settings_.mode = *change.mode;
+  if (change.h_switch_m)
+    settings_.h_switch_m = *change.h_switch_m;
+  if (change.tvc)
+    settings_.tvc = *change.tvc;
 }
 
 double Arbiter::altitude_m(const Measurement& m) const {
   double lowest = std::numeric_limits<double>::infinity();
   for (double side : {-1.0, 1.0}) {
-    lowest = std::min(lowest, m.y_m + planar::rotate(m.theta_rad, {side * foot_m_[0], foot_m_[1]})[1]);
+    lowest =
+        std::min(lowest, m.y_m + planar::rotate(m.theta_rad, {side * foot_m_[0], foot_m_[1]})[1]);
   }
   return lowest;
 }
@@ -118,7 +125,8 @@ Selection Arbiter::select(const Measurement& m, const GuidanceCommands& commands
       break;
     case GuidanceMode::kHydestoc: {
       const bool below = altitude_m(m) <= settings_.h_switch_m;
-      if (below && settings_.latch) latched_ = true;
+      if (below && settings_.latch)
+        latched_ = true;
       wanted = below || latched_ ? kPidSource : kDdpgSource;
       break;
     }

@@ -61,7 +61,8 @@ StepReport Dynamics::report(const std::optional<Touchdown>& touchdown) const {
     r.lowest_hull_m = exit_height;
     r.lowest_hull_is_nozzle = true;
   }
-  for (std::size_t i = 0; i < 2; ++i) r.foot_x_m[i] = model_.to_world(model_.geometry().feet[i])[0];
+  for (std::size_t i = 0; i < 2; ++i)
+    r.foot_x_m[i] = model_.to_world(model_.geometry().feet[i])[0];
   return r;
 }
 
@@ -76,7 +77,8 @@ std::optional<Touchdown> Dynamics::find_touchdown(const VehicleState& before,
   const double dt = state_.t_s - before.t_s;
   double first = dt;
   for (std::size_t i = 0; i < 2; ++i) {
-    if (!state_.foot_contact[i]) continue;
+    if (!state_.foot_contact[i])
+      continue;
     const Vec2 r = rotate(before.theta_rad, model_.geometry().feet[i]);
     const double y0 = before.foot_height_m[i];
     const double v0 = before.vy_mps + spin(before.omega_radps, r)[1];
@@ -88,7 +90,8 @@ std::optional<Touchdown> Dynamics::find_touchdown(const VehicleState& before,
       // Roots of (a0/2) t^2 + v0 t + y0 = 0; take the smallest in (0, dt].
       const double sq = std::sqrt(disc);
       for (double root : {(-v0 - sq) / a0, (-v0 + sq) / a0}) {
-        if (root > 0.0 && root <= dt * (1.0 + 1e-9) && root < t) t = root;
+        if (root > 0.0 && root <= dt * (1.0 + 1e-9) && root < t)
+          t = root;
       }
     }
     first = std::min(first, std::clamp(t, 0.0, dt));
@@ -96,7 +99,8 @@ std::optional<Touchdown> Dynamics::find_touchdown(const VehicleState& before,
   Touchdown td;
   td.vx_mps = before.vx_mps + a.ax_mps2 * first;
   td.vy_mps = before.vy_mps + a.ay_mps2 * first;
-  td.tilt_rad = before.theta_rad + before.omega_radps * first + 0.5 * a.alpha_radps2 * first * first;
+  td.tilt_rad =
+      before.theta_rad + before.omega_radps * first + 0.5 * a.alpha_radps2 * first * first;
   return td;
 }
 

@@ -39,7 +39,9 @@ PidGains load_pid_gains(const std::filesystem::path& file) {
   return parse_pid_gains(ConfigNode::load_file(file));
 }
 
-void Pid::reset() { sum_main_ = sum_side_ = sum_nozzle_ = 0.0; }
+void Pid::reset() {
+  sum_main_ = sum_side_ = sum_nozzle_ = 0.0;
+}
 
 double Pid::loop(const PidLoopGains& g, double e, double e_dot, double& sum) const {
   sum = std::clamp(sum + e, -gains_.integral_limit, gains_.integral_limit);
@@ -47,7 +49,8 @@ double Pid::loop(const PidLoopGains& g, double e, double e_dot, double& sum) con
 }
 
 ActuatorCommand Pid::command(const Measurement& m) {
-  if (m.foot_contact[0] || m.foot_contact[1]) return ActuatorCommand{};
+  if (m.foot_contact[0] || m.foot_contact[1])
+    return ActuatorCommand{};
   const NormalisedState s = normalise(m);
   const PidGains& g = gains_;
 

@@ -18,7 +18,9 @@ namespace hydestoc {
 
 namespace fs = std::filesystem;
 
-fs::path shipped_config_dir() { return fs::path(HYDESTOC_CONFIG_DIR); }
+fs::path shipped_config_dir() {
+  return fs::path(HYDESTOC_CONFIG_DIR);
+}
 
 void add_campaign_options(CLI::App& app, CampaignOptions& o) {
   app.add_option("--controller", o.controller, "guidance law: pid, ddpg or hydestoc")
@@ -52,7 +54,8 @@ void add_campaign_options(CLI::App& app, CampaignOptions& o) {
 RigSetup make_rig_setup(const CampaignOptions& o) {
   const fs::path config = shipped_config_dir();
   RigSetup setup;
-  setup.vehicle = load_vehicle_config(o.vehicle_file.empty() ? config / "vehicle.yaml" : o.vehicle_file);
+  setup.vehicle =
+      load_vehicle_config(o.vehicle_file.empty() ? config / "vehicle.yaml" : o.vehicle_file);
   setup.scenarios =
       load_scenario_file(o.scenarios_file.empty() ? config / "scenarios.yaml" : o.scenarios_file);
   setup.gains = load_pid_gains(o.gains_file.empty() ? config / "pid_gains.yaml" : o.gains_file);
@@ -64,7 +67,8 @@ RigSetup make_rig_setup(const CampaignOptions& o) {
   }
   setup.arbiter.mode = parse_mode(o.controller, "--controller");
   if (!(o.h_switch_m >= 0.0) || !std::isfinite(o.h_switch_m)) {
-    throw InputError(fmt::format("--h-switch: expected a height >= 0 in metres, got {}", o.h_switch_m));
+    throw InputError(
+        fmt::format("--h-switch: expected a height >= 0 in metres, got {}", o.h_switch_m));
   }
   setup.arbiter.h_switch_m = o.h_switch_m;
   if (o.tvc != "on" && o.tvc != "off") {
@@ -86,7 +90,8 @@ RigSetup make_rig_setup(const CampaignOptions& o) {
         "--controller/--switch-at: ddpg and hydestoc need the DDPG guidance source, which this "
         "build does not have yet; use pid");
   }
-  if (o.episodes == 0) throw InputError("--episodes: expected at least 1, got 0");
+  if (o.episodes == 0)
+    throw InputError("--episodes: expected at least 1, got 0");
   return setup;
 }
 
@@ -110,14 +115,16 @@ Summary run_local_campaign(const CampaignOptions& o) {
   std::vector<EpisodeRow> rows;
   Progress progress("episodes", o.episodes);
   std::size_t landed = 0;
-  if (!o.trajectories.empty()) fs::create_directories(out.path() / "trajectories");
+  if (!o.trajectories.empty())
+    fs::create_directories(out.path() / "trajectories");
   for (std::uint64_t i = 0; i < o.episodes; ++i) {
     const std::uint64_t index = o.first_episode + i;
-    const bool record = std::find(o.trajectories.begin(), o.trajectories.end(), index) !=
-                        o.trajectories.end();
+    const bool record =
+        std::find(o.trajectories.begin(), o.trajectories.end(), index) != o.trajectories.end();
     TrajectoryCsv trajectory;
     StepObserver observer;
-    if (record) observer = [&trajectory](const StepRecord& r) { trajectory.add(r); };
+    if (record)
+      observer = [&trajectory](const StepRecord& r) { trajectory.add(r); };
     const EpisodeRecord rec = rig.run_episode(o.seed, index, observer);
     if (record) {
       trajectory.add_final(rec.final_state);
@@ -129,7 +136,8 @@ Summary run_local_campaign(const CampaignOptions& o) {
                   outcome_name(rec.result.outcome), rec.result.reason, rec.result.miss_m,
                   rec.result.td_vy_mps);
     csv += episodes_csv_row(columns, row);
-    if (rec.result.outcome == Outcome::kLanded) ++landed;
+    if (rec.result.outcome == Outcome::kLanded)
+      ++landed;
     rows.push_back(std::move(row));
     progress.update(i + 1, fmt::format("{} landed", landed));
   }

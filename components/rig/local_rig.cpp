@@ -13,8 +13,8 @@ ScheduledChange parse_scheduled_change(const std::string& text, const std::strin
   char* end = nullptr;
   const long long parsed = std::strtoll(step.c_str(), &end, 10);
   if (colon == std::string::npos || step.empty() || *end != '\0' || parsed < 0) {
-    throw InputError(fmt::format("{}: expected STEP:CHANGE with STEP >= 0 (e.g. 120:mode=pid), got '{}'",
-                                 what, text));
+    throw InputError(fmt::format(
+        "{}: expected STEP:CHANGE with STEP >= 0 (e.g. 120:mode=pid), got '{}'", what, text));
   }
   out.step = parsed;
   out.change = parse_change(text.substr(colon + 1), what);
@@ -46,7 +46,8 @@ EpisodeRecord LocalRig::run_episode(std::uint64_t base_seed, std::uint64_t index
   const std::string open_loop_source = "open_loop";
   while (!dynamics_.done()) {
     for (const ScheduledChange& change : setup_.schedule) {
-      if (change.step == state.step) arbiter_.apply(change.change);
+      if (change.step == state.step)
+        arbiter_.apply(change.change);
     }
     const WindForce wind = wind_.force(state);
     const Measurement measurement = sensor_.measure(state);
@@ -63,7 +64,8 @@ EpisodeRecord LocalRig::run_episode(std::uint64_t base_seed, std::uint64_t index
       dynamics_.abort_as_rig_fault("no usable guidance command");
       break;
     }
-    if (observer) observer(StepRecord{state, measurement, wind, *selection.command, selection.source});
+    if (observer)
+      observer(StepRecord{state, measurement, wind, *selection.command, selection.source});
     state = dynamics_.step(*selection.command, wind);
   }
   record.result = dynamics_.result();

@@ -10,8 +10,9 @@
 #include "sim/base/tool_main.h"
 
 int main(int argc, char** argv) {
-  CLI::App app("Runs a Monte Carlo campaign of landings on the local rig and writes its run folder.",
-               "hydestoc-mc");
+  CLI::App app(
+      "Runs a Monte Carlo campaign of landings on the local rig and writes its run folder.",
+      "hydestoc-mc");
   hydestoc::CampaignOptions options;
   hydestoc::add_campaign_options(app, options);
   return hydestoc::run_tool(app, argc, argv, [&] {

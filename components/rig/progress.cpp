@@ -12,7 +12,8 @@ Progress::Progress(std::string label, std::uint64_t total)
 
 void Progress::update(std::uint64_t done, const std::string& detail) {
   const auto now = std::chrono::steady_clock::now();
-  if (done < total_ && now - last_ < std::chrono::seconds(1)) return;
+  if (done < total_ && now - last_ < std::chrono::seconds(1))
+    return;
   last_ = now;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double rate = elapsed > 0.0 ? static_cast<double>(done) / elapsed : 0.0;

@@ -15,7 +15,8 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 
 /// Linear-interpolated quantile of sorted values (q in [0, 1]).
 double quantile(const std::vector<double>& sorted, double q) {
-  if (sorted.empty()) return 0.0;
+  if (sorted.empty())
+    return 0.0;
   const double pos = q * static_cast<double>(sorted.size() - 1);
   const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
   const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
@@ -25,12 +26,15 @@ double quantile(const std::vector<double>& sorted, double q) {
 Stat stat_of(std::vector<double> values) {
   Stat s;
   s.n = values.size();
-  if (values.empty()) return s;
+  if (values.empty())
+    return s;
   double sum = 0.0;
-  for (double v : values) sum += v;
+  for (double v : values)
+    sum += v;
   s.mean = sum / static_cast<double>(s.n);
   double sq = 0.0;
-  for (double v : values) sq += (v - s.mean) * (v - s.mean);
+  for (double v : values)
+    sq += (v - s.mean) * (v - s.mean);
   s.std = s.n > 1 ? std::sqrt(sq / static_cast<double>(s.n - 1)) : 0.0;
   std::sort(values.begin(), values.end());
   s.median = quantile(values, 0.5);
@@ -96,15 +100,16 @@ Summary summarise(const std::vector<EpisodeRow>& rows) {
   for (const NamedStat& stat : named_stats()) {
     std::vector<double> values;
     for (const EpisodeRow& row : rows) {
-      if (row.result.outcome == Outcome::kLanded) values.push_back(stat.value(row.result));
+      if (row.result.outcome == Outcome::kLanded)
+        values.push_back(stat.value(row.result));
     }
     s.*stat.member = stat_of(std::move(values));
   }
   return s;
 }
 
-std::string summary_json(const CampaignColumns& c, const std::string& scenario,
-                         std::uint64_t seed, const Summary& s) {
+std::string summary_json(const CampaignColumns& c, const std::string& scenario, std::uint64_t seed,
+                         const Summary& s) {
   nlohmann::ordered_json j;
   j["controller"] = c.controller;
   j["scenario"] = scenario;
@@ -116,7 +121,8 @@ std::string summary_json(const CampaignColumns& c, const std::string& scenario,
   for (std::size_t i = 0; i < kAllOutcomes.size(); ++i) {
     j["outcomes"][std::string(outcome_name(kAllOutcomes[i]))] = s.outcome_counts[i];
   }
-  for (const NamedStat& stat : named_stats()) j["landed"][stat.name] = stat_json(s.*stat.member);
+  for (const NamedStat& stat : named_stats())
+    j["landed"][stat.name] = stat_json(s.*stat.member);
   j["mean_fitness"] = s.mean_fitness;
   j["fallbacks"] = s.fallbacks;
   return j.dump(2) + "\n";
@@ -130,13 +136,13 @@ std::string summary_table(const Summary& s) {
   out += fmt::format("\nmean fitness {:.3f} (of 5); guidance fallbacks {}\n", s.mean_fitness,
                      s.fallbacks);
   out += fmt::format("over {} landed episodes:\n", s.miss_m.n);
-  out += fmt::format("  {:<16} {:>10} {:>10} {:>10} {:>10}\n", "quantity", "mean", "std",
-                     "median", "p95");
+  out += fmt::format("  {:<16} {:>10} {:>10} {:>10} {:>10}\n", "quantity", "mean", "std", "median",
+                     "p95");
   for (const NamedStat& stat : named_stats()) {
     const Stat& v = s.*stat.member;
-    out += fmt::format("  {:<16} {:>10.4f} {:>10.4f} {:>10.4f} {:>10.4f}\n",
-                       fmt::format("{} [{}]", stat.name, stat.unit), v.mean, v.std, v.median,
-                       v.p95);
+    out +=
+        fmt::format("  {:<16} {:>10.4f} {:>10.4f} {:>10.4f} {:>10.4f}\n",
+                    fmt::format("{} [{}]", stat.name, stat.unit), v.mean, v.std, v.median, v.p95);
   }
   return out;
 }

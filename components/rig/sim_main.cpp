@@ -41,8 +41,8 @@ hydestoc::ActuatorCommand parse_open_loop(const std::string& text) {
     } else if (key == "psi") {
       c.psi_rad = v * kDeg;
     } else {
-      throw hydestoc::InputError(fmt::format(
-          "--open-loop: expected fe=F,fs=S,psi=P (psi in degrees), got '{}'", part));
+      throw hydestoc::InputError(
+          fmt::format("--open-loop: expected fe=F,fs=S,psi=P (psi in degrees), got '{}'", part));
     }
   }
   return c;
@@ -63,7 +63,8 @@ int main(int argc, char** argv) {
   app.add_option("--open-loop", open_loop, "constant commands: fe=F,fs=S,psi=P (degrees)")
       ->capture_default_str();
   app.add_option("--vehicle", options.vehicle_file, "vehicle file (default: the shipped one)");
-  app.add_option("--scenarios", options.scenarios_file, "scenarios file (default: the shipped one)");
+  app.add_option("--scenarios", options.scenarios_file,
+                 "scenarios file (default: the shipped one)");
   app.add_option("--out", options.out, "folder to write trajectory.csv into")->required();
   app.add_flag("--replace", options.replace, "replace the folder if it exists");
   return hydestoc::run_tool(app, argc, argv, [&] {
@@ -82,10 +83,11 @@ int main(int argc, char** argv) {
     const hydestoc::EpisodeResult& r = rec.result;
     fmt::print("open loop {} on {}: {} after {} steps ({:.3f} s): {}\n", open_loop,
                options.scenario, hydestoc::outcome_name(r.outcome), r.steps, s.t_s, r.reason);
-    fmt::print("final state: x {:.4f} m, y {:.4f} m, vx {:.4f} m/s, vy {:.4f} m/s, "
-               "tilt {:.3f} deg, rate {:.3f} deg/s, propellant {:.4f} kg\n",
-               s.x_m, s.y_m, s.vx_mps, s.vy_mps, s.theta_rad / kDeg, s.omega_radps / kDeg,
-               s.propellant_kg);
+    fmt::print(
+        "final state: x {:.4f} m, y {:.4f} m, vx {:.4f} m/s, vy {:.4f} m/s, "
+        "tilt {:.3f} deg, rate {:.3f} deg/s, propellant {:.4f} kg\n",
+        s.x_m, s.y_m, s.vx_mps, s.vy_mps, s.theta_rad / kDeg, s.omega_radps / kDeg,
+        s.propellant_kg);
     if (r.touched_down) {
       fmt::print("touchdown: vx {:.4f} m/s, vy {:.4f} m/s, tilt {:.3f} deg\n", r.td_vx_mps,
                  r.td_vy_mps, r.td_tilt_rad / kDeg);

@@ -25,10 +25,10 @@ TrajectoryCsv::TrajectoryCsv()
 
 void TrajectoryCsv::add(const StepRecord& r) {
   const Measurement& m = r.measurement;
-  text_ += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", state_columns(r.state), m.x_m,
-                       m.y_m, m.vx_mps, m.vy_mps, m.theta_rad * kDeg, m.omega_radps * kDeg,
-                       r.wind.fx_n, r.wind.fy_n, r.command.fe, r.command.fs,
-                       r.command.psi_rad * kDeg, r.source);
+  text_ +=
+      fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", state_columns(r.state), m.x_m, m.y_m,
+                  m.vx_mps, m.vy_mps, m.theta_rad * kDeg, m.omega_radps * kDeg, r.wind.fx_n,
+                  r.wind.fy_n, r.command.fe, r.command.fs, r.command.psi_rad * kDeg, r.source);
 }
 
 void TrajectoryCsv::add_final(const VehicleState& state) {

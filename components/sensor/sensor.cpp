@@ -8,8 +8,8 @@ void Sensor::reset(const SensorSpec& spec, std::uint64_t episode_seed) {
 }
 
 Measurement Sensor::measure(const VehicleState& truth) {
-  const std::array<double, 6> values{truth.x_m,  truth.y_m,       truth.vx_mps, truth.vy_mps,
-                                     truth.theta_rad, truth.omega_radps};
+  const std::array<double, 6> values{truth.x_m,    truth.y_m,       truth.vx_mps,
+                                     truth.vy_mps, truth.theta_rad, truth.omega_radps};
   std::array<double, 6> measured{};
   for (std::size_t i = 0; i < values.size(); ++i) {
     measured[i] = values[i] + spec_.bias[i] + spec_.sigma[i] * rng_.normal();

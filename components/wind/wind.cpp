@@ -29,15 +29,18 @@ WindForce Wind::force(const VehicleState& state) {
         total.fy_n += part.fy_n;
         break;
       case WindComponentSpec::Model::kEpsilonGreedy:
-        if (state.step > 0 && rng_.bernoulli(part.epsilon)) greedy_fx_n_[i] = draw_greedy(part);
+        if (state.step > 0 && rng_.bernoulli(part.epsilon))
+          greedy_fx_n_[i] = draw_greedy(part);
         total.fx_n += greedy_fx_n_[i];
         break;
       case WindComponentSpec::Model::kGusts:
-        if (!airborne) break;
+        if (!airborne)
+          break;
         if (rng_.bernoulli(part.probability)) {
           total.fx_n += rng_.uniform(-part.horizontal_n, part.horizontal_n);
         }
-        if (rng_.bernoulli(part.probability)) total.fy_n -= rng_.uniform(0.0, part.downward_n);
+        if (rng_.bernoulli(part.probability))
+          total.fy_n -= rng_.uniform(0.0, part.downward_n);
         break;
     }
   }

@@ -13,10 +13,14 @@ namespace hydestoc {
 namespace {
 
 std::string describe(const YAML::Node& node) {
-  if (!node.IsDefined()) return "nothing (the field is missing)";
-  if (node.IsNull()) return "an empty value";
-  if (node.IsMap()) return "a map";
-  if (node.IsSequence()) return fmt::format("a list of {}", node.size());
+  if (!node.IsDefined())
+    return "nothing (the field is missing)";
+  if (node.IsNull())
+    return "an empty value";
+  if (node.IsMap())
+    return "a map";
+  if (node.IsSequence())
+    return fmt::format("a list of {}", node.size());
   return fmt::format("'{}'", node.Scalar());
 }
 
@@ -31,7 +35,8 @@ ConfigNode::ConfigNode(YAML::Node node, std::string origin, std::string path,
 
 ConfigNode ConfigNode::load_file(const std::filesystem::path& file) {
   std::ifstream in(file);
-  if (!in) throw InputError(fmt::format("{}: cannot open the file", file.string()));
+  if (!in)
+    throw InputError(fmt::format("{}: cannot open the file", file.string()));
   std::stringstream text;
   text << in.rdbuf();
   return load_string(text.str(), file.string());
@@ -45,7 +50,8 @@ ConfigNode ConfigNode::load_string(const std::string& text, const std::string& o
     throw InputError(fmt::format("{}: malformed YAML at line {}, column {}: {}", origin,
                                  e.mark.line + 1, e.mark.column + 1, e.msg));
   }
-  if (!root.IsMap()) throw InputError(fmt::format("{}: expected a YAML map at the top", origin));
+  if (!root.IsMap())
+    throw InputError(fmt::format("{}: expected a YAML map at the top", origin));
   return ConfigNode(root, origin, "", std::make_shared<std::set<std::string>>());
 }
 
@@ -62,7 +68,8 @@ void ConfigNode::fail(std::string_view key, std::string_view expected,
 YAML::Node ConfigNode::required(std::string_view key, std::string_view expected) const {
   const YAML::Node& self = node_;
   YAML::Node value = self[std::string(key)];
-  if (!value.IsDefined()) fail(key, expected, value);
+  if (!value.IsDefined())
+    fail(key, expected, value);
   read_keys_->insert(path_of(key));
   return value;
 }
@@ -76,13 +83,15 @@ double ConfigNode::number(std::string_view key, double min, double max) const {
   const std::string range = fmt::format("a number in [{}, {}]", min, max);
   const YAML::Node value = required(key, range);
   double parsed = 0.0;
-  if (!value.IsScalar()) fail(key, range, value);
+  if (!value.IsScalar())
+    fail(key, range, value);
   try {
     parsed = value.as<double>();
   } catch (const YAML::Exception&) {
     fail(key, range, value);
   }
-  if (!std::isfinite(parsed) || parsed < min || parsed > max) fail(key, range, value);
+  if (!std::isfinite(parsed) || parsed < min || parsed > max)
+    fail(key, range, value);
   return parsed;
 }
 
@@ -90,20 +99,23 @@ long long ConfigNode::integer(std::string_view key, long long min, long long max
   const std::string range = fmt::format("an integer in [{}, {}]", min, max);
   const YAML::Node value = required(key, range);
   long long parsed = 0;
-  if (!value.IsScalar()) fail(key, range, value);
+  if (!value.IsScalar())
+    fail(key, range, value);
   try {
     parsed = value.as<long long>();
   } catch (const YAML::Exception&) {
     fail(key, range, value);
   }
-  if (parsed < min || parsed > max) fail(key, range, value);
+  if (parsed < min || parsed > max)
+    fail(key, range, value);
   return parsed;
 }
 
 bool ConfigNode::boolean(std::string_view key) const {
   const YAML::Node value = required(key, "true or false");
   bool parsed = false;
-  if (!value.IsScalar()) fail(key, "true or false", value);
+  if (!value.IsScalar())
+    fail(key, "true or false", value);
   try {
     parsed = value.as<bool>();
   } catch (const YAML::Exception&) {
@@ -114,19 +126,23 @@ bool ConfigNode::boolean(std::string_view key) const {
 
 std::string ConfigNode::text(std::string_view key) const {
   const YAML::Node value = required(key, "a non-empty text");
-  if (!value.IsScalar() || value.Scalar().empty()) fail(key, "a non-empty text", value);
+  if (!value.IsScalar() || value.Scalar().empty())
+    fail(key, "a non-empty text", value);
   return value.Scalar();
 }
 
 std::string ConfigNode::choice(std::string_view key,
                                std::initializer_list<std::string_view> allowed) const {
   std::string names;
-  for (std::string_view name : allowed) names += fmt::format("{}'{}'", names.empty() ? "" : ", ", name);
+  for (std::string_view name : allowed)
+    names += fmt::format("{}'{}'", names.empty() ? "" : ", ", name);
   const std::string expected = fmt::format("one of {}", names);
   const YAML::Node value = required(key, expected);
-  if (!value.IsScalar()) fail(key, expected, value);
+  if (!value.IsScalar())
+    fail(key, expected, value);
   const std::string got = value.Scalar();
-  if (std::find(allowed.begin(), allowed.end(), got) == allowed.end()) fail(key, expected, value);
+  if (std::find(allowed.begin(), allowed.end(), got) == allowed.end())
+    fail(key, expected, value);
   return got;
 }
 
@@ -134,7 +150,8 @@ std::vector<double> ConfigNode::numbers(std::string_view key, std::size_t size, 
                                         double max) const {
   const std::string expected = fmt::format("a list of {} numbers in [{}, {}]", size, min, max);
   const YAML::Node value = required(key, expected);
-  if (!value.IsSequence() || value.size() != size) fail(key, expected, value);
+  if (!value.IsSequence() || value.size() != size)
+    fail(key, expected, value);
   std::vector<double> out;
   for (const YAML::Node& item : value) {
     double parsed = 0.0;
@@ -143,7 +160,8 @@ std::vector<double> ConfigNode::numbers(std::string_view key, std::size_t size, 
     } catch (const YAML::Exception&) {
       fail(key, expected, item);
     }
-    if (!std::isfinite(parsed) || parsed < min || parsed > max) fail(key, expected, item);
+    if (!std::isfinite(parsed) || parsed < min || parsed > max)
+      fail(key, expected, item);
     out.push_back(parsed);
   }
   return out;
@@ -151,13 +169,15 @@ std::vector<double> ConfigNode::numbers(std::string_view key, std::size_t size, 
 
 ConfigNode ConfigNode::child(std::string_view key) const {
   const YAML::Node value = required(key, "a map");
-  if (!value.IsMap()) fail(key, "a map", value);
+  if (!value.IsMap())
+    fail(key, "a map", value);
   return ConfigNode(value, origin_, path_of(key), read_keys_);
 }
 
 std::vector<std::string> ConfigNode::keys() const {
   std::vector<std::string> out;
-  for (const auto& item : node_) out.push_back(item.first.as<std::string>());
+  for (const auto& item : node_)
+    out.push_back(item.first.as<std::string>());
   return out;
 }
 
@@ -166,13 +186,16 @@ void ConfigNode::collect_unknown(const YAML::Node& node, const std::string& path
     const std::string key = item.first.as<std::string>();
     const std::string full = path.empty() ? key : fmt::format("{}.{}", path, key);
     if (read_keys_->count(full) == 0) {
-      throw InputError(fmt::format("{}: {}: unknown field (misspelt, or not used here)", origin_,
-                                   full));
+      throw InputError(
+          fmt::format("{}: {}: unknown field (misspelt, or not used here)", origin_, full));
     }
-    if (item.second.IsMap()) collect_unknown(item.second, full);
+    if (item.second.IsMap())
+      collect_unknown(item.second, full);
   }
 }
 
-void ConfigNode::check_no_unknown_keys() const { collect_unknown(node_, path_); }
+void ConfigNode::check_no_unknown_keys() const {
+  collect_unknown(node_, path_);
+}
 
 }  // namespace hydestoc

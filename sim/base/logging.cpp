@@ -19,7 +19,8 @@ void init_logging(const std::string& process_name, const std::string& level,
   }
   std::vector<spdlog::sink_ptr> sinks;
   sinks.push_back(std::make_shared<spdlog::sinks::stderr_color_sink_mt>());
-  if (file) sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(file->string()));
+  if (file)
+    sinks.push_back(std::make_shared<spdlog::sinks::basic_file_sink_mt>(file->string()));
   auto logger = std::make_shared<spdlog::logger>(process_name, sinks.begin(), sinks.end());
   logger->set_level(parsed);
   logger->flush_on(spdlog::level::info);

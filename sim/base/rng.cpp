@@ -6,7 +6,9 @@
 namespace hydestoc {
 namespace {
 
-std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+std::uint64_t rotl(std::uint64_t x, int k) {
+  return (x << k) | (x >> (64 - k));
+}
 
 std::uint64_t fnv1a(std::string_view text) {
   std::uint64_t hash = 0xcbf29ce484222325ULL;
@@ -41,7 +43,8 @@ std::uint64_t stream_seed(std::uint64_t episode_seed, std::string_view name) {
 
 Rng::Rng(std::uint64_t seed) {
   std::uint64_t state = seed;
-  for (std::uint64_t& word : s_) word = splitmix64(state);
+  for (std::uint64_t& word : s_)
+    word = splitmix64(state);
 }
 
 std::uint64_t Rng::next() {
@@ -56,9 +59,13 @@ std::uint64_t Rng::next() {
   return result;
 }
 
-double Rng::uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+double Rng::uniform() {
+  return static_cast<double>(next() >> 11) * 0x1.0p-53;
+}
 
-double Rng::uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+double Rng::uniform(double lo, double hi) {
+  return lo + (hi - lo) * uniform();
+}
 
 double Rng::normal() {
   // 1 - u lies in (0, 1], so the logarithm is finite.
@@ -67,6 +74,8 @@ double Rng::normal() {
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
 }
 
-bool Rng::bernoulli(double p) { return uniform() < p; }
+bool Rng::bernoulli(double p) {
+  return uniform() < p;
+}
 
 }  // namespace hydestoc

@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 
 StagedDir::StagedDir(fs::path final_dir, bool replace)
     : final_(std::move(final_dir)), replace_(replace) {
-  if (final_.empty()) throw InputError("--out: expected a folder name, got an empty one");
+  if (final_.empty())
+    throw InputError("--out: expected a folder name, got an empty one");
   if (fs::exists(final_) && !replace_) {
     throw InputError(fmt::format(
         "{}: the output folder exists already; choose another or pass --replace", final_.string()));
@@ -41,7 +42,8 @@ StagedDir::StagedDir(StagedDir&& other) noexcept
 }
 
 StagedDir::~StagedDir() {
-  if (done_) return;
+  if (done_)
+    return;
   std::error_code ignored;
   fs::remove_all(staging_, ignored);
 }
@@ -50,9 +52,11 @@ void StagedDir::commit() {
   fs::path old = final_;
   old += fmt::format(".old-{}", ::getpid());
   const bool had_old = fs::exists(final_);
-  if (had_old) fs::rename(final_, old);
+  if (had_old)
+    fs::rename(final_, old);
   fs::rename(staging_, final_);
-  if (had_old) fs::remove_all(old);
+  if (had_old)
+    fs::remove_all(old);
   done_ = true;
 }
 
@@ -63,7 +67,8 @@ void write_file_atomically(const fs::path& file, const std::string& content) {
     std::ofstream out(temp, std::ios::binary | std::ios::trunc);
     out << content;
     out.flush();
-    if (!out) throw std::runtime_error(fmt::format("{}: write failed", temp.string()));
+    if (!out)
+      throw std::runtime_error(fmt::format("{}: write failed", temp.string()));
   }
   fs::rename(temp, file);
 }

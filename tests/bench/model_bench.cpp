@@ -12,7 +12,9 @@
 namespace hydestoc {
 namespace {
 
-VehicleConfig shipped_vehicle() { return load_vehicle_config(shipped_config_dir() / "vehicle.yaml"); }
+VehicleConfig shipped_vehicle() {
+  return load_vehicle_config(shipped_config_dir() / "vehicle.yaml");
+}
 
 VehicleInputs hover_inputs(const VehicleConfig& v, double propellant_kg) {
   VehicleInputs in;
@@ -48,7 +50,8 @@ void BM_ModelStepAtRest(benchmark::State& st) {
   pose.y_m = -v.leg_foot_m[1] - 0.008;
   model.reset(pose, v.propellant_kg);
   std::int64_t k = 0;
-  for (auto _ : st) model.advance_to(static_cast<double>(++k) * v.step_s, VehicleInputs{});
+  for (auto _ : st)
+    model.advance_to(static_cast<double>(++k) * v.step_s, VehicleInputs{});
   st.SetItemsProcessed(st.iterations());
 }
 BENCHMARK(BM_ModelStepAtRest);
@@ -60,7 +63,8 @@ void BM_LocalRigCampaign(benchmark::State& st) {
   LocalRig rig(make_rig_setup(options));
   std::uint64_t index = 0;
   std::int64_t steps = 0;
-  for (auto _ : st) steps += rig.run_episode(1, index++).result.steps;
+  for (auto _ : st)
+    steps += rig.run_episode(1, index++).result.steps;
   st.SetItemsProcessed(steps);
   st.counters["steps_per_episode"] =
       benchmark::Counter(static_cast<double>(steps) / static_cast<double>(st.iterations()));

@@ -24,7 +24,8 @@ Measurement at_feet_height(const VehicleConfig& v, double h) {
 }
 
 void put(GuidanceCommands& commands, const std::string& name, SourceState state, double fe) {
-  if (state == SourceState::kAbsent) return;
+  if (state == SourceState::kAbsent)
+    return;
   commands[name] = ActuatorCommand{
       state == SourceState::kNaN ? std::numeric_limits<double>::quiet_NaN() : fe, 0.0, 0.0};
 }
@@ -43,8 +44,8 @@ TEST(Arbiter, SelectsFallsBackOrFaultsForEveryModeAltitudeAndSourceState) {
           put(commands, kDdpgSource, ddpg, 0.75);
           const Selection s = arbiter.select(at_feet_height(v, h), commands);
 
-          const bool wants_ddpg = mode == GuidanceMode::kDdpg ||
-                                  (mode == GuidanceMode::kHydestoc && h > 8.0);
+          const bool wants_ddpg =
+              mode == GuidanceMode::kDdpg || (mode == GuidanceMode::kHydestoc && h > 8.0);
           const SourceState wanted = wants_ddpg ? ddpg : pid;
           const SourceState other = wants_ddpg ? pid : ddpg;
           const std::string trace = fmt::format("mode {} h {} pid {} ddpg {}", mode_name(mode), h,

@@ -11,7 +11,9 @@
 namespace hydestoc {
 namespace {
 
-PidGains shipped_gains() { return load_pid_gains(shipped_config_dir() / "pid_gains.yaml"); }
+PidGains shipped_gains() {
+  return load_pid_gains(shipped_config_dir() / "pid_gains.yaml");
+}
 
 TEST(Pid, ReproducesTheReferenceLoopsOnOneState) {
   Pid pid(shipped_gains());
@@ -26,7 +28,8 @@ TEST(Pid, ReproducesTheReferenceLoopsOnOneState) {
   const ActuatorCommand c = pid.command(m);
   // The table of vehicle.md, by hand (first step: I = e).
   const double e_main = -0.1 - s.dy + 0.1 * s.dx;
-  EXPECT_DOUBLE_EQ(c.fe, (10.0 * e_main + 10.0 * (-s.vy + 0.1 * s.vx)) * (50.0 * std::abs(s.dx) + 1.0));
+  EXPECT_DOUBLE_EQ(c.fe,
+                   (10.0 * e_main + 10.0 * (-s.vy + 0.1 * s.vx)) * (50.0 * std::abs(s.dx) + 1.0));
   EXPECT_DOUBLE_EQ(c.fs, -(5.0 * (-s.theta + 0.2 * s.dx) + 6.0 * (-s.omega + 0.2 * s.vx)));
   const double e_nozzle = s.theta - 0.06 * s.dx;  // |dx| > 0.01 and dy < 0.5
   EXPECT_DOUBLE_EQ(c.psi_rad,
@@ -40,7 +43,8 @@ TEST(Pid, IntegratorIsClampedAndResetClearsIt) {
   Measurement m;
   m.y_m = 5.0;
   m.theta_rad = 0.5;
-  for (int i = 0; i < 100; ++i) pid.command(m);
+  for (int i = 0; i < 100; ++i)
+    pid.command(m);
   EXPECT_DOUBLE_EQ(pid.command(m).psi_rad, gains.integral_limit);
   m.theta_rad = -0.5;  // unwinds at once from the clamp, not from 50
   EXPECT_DOUBLE_EQ(pid.command(m).psi_rad, gains.integral_limit - 0.5);

@@ -47,7 +47,8 @@ TEST(Wind, EpsilonGreedyHoldsFiftyNewtonsAndRedrawsAtRateEpsilon) {
     EXPECT_GE(std::abs(f.fx_n), 40.0);
     EXPECT_LE(std::abs(f.fx_n), 60.0);
     EXPECT_EQ(f.fy_n, 0.0);
-    if (k > 0 && f.fx_n != last) ++changes;
+    if (k > 0 && f.fx_n != last)
+      ++changes;
     last = f.fx_n;
   }
   EXPECT_NEAR(static_cast<double>(changes) / n, 0.05, 0.006);
@@ -68,7 +69,8 @@ TEST(Wind, GustsBlowOnlyWhileAirborne) {
   int gusts = 0;
   for (int k = 0; k < 20000; ++k) {
     const WindForce f = wind.force(s);
-    if (f.fx_n != 0.0) ++gusts;
+    if (f.fx_n != 0.0)
+      ++gusts;
     EXPECT_LE(f.fy_n, 0.0);
   }
   EXPECT_NEAR(gusts / 20000.0, 0.005, 0.0015);

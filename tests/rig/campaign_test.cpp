@@ -25,7 +25,8 @@ std::string read(const std::filesystem::path& file) {
 std::vector<std::string> lines(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
+  for (std::string line; std::getline(in, line);)
+    out.push_back(line);
   return out;
 }
 
@@ -44,7 +45,8 @@ TEST(LocalRig, ReferencePidLandsAtLeast23Of25FixedReferenceEpisodes) {
   LocalRig rig(make_rig_setup(o));
   int landed = 0;
   for (std::uint64_t i = 0; i < 25; ++i) {
-    if (rig.run_episode(1, i).result.outcome == Outcome::kLanded) ++landed;
+    if (rig.run_episode(1, i).result.outcome == Outcome::kLanded)
+      ++landed;
   }
   EXPECT_GE(landed, 23);
 }
@@ -92,9 +94,11 @@ TEST(Campaign, ScheduledTvcChangeTakesEffectAtItsStep) {
     return std::stod(row.substr(start + 1, end - start - 1));
   };
   double before = 0.0;
-  for (std::size_t k = 0; k < 100; ++k) before += std::abs(psi(k));
+  for (std::size_t k = 0; k < 100; ++k)
+    before += std::abs(psi(k));
   EXPECT_GT(before, 0.0);
-  for (std::size_t k = 100; k < 150; ++k) EXPECT_EQ(psi(k), 0.0) << "step " << k;
+  for (std::size_t k = 100; k < 150; ++k)
+    EXPECT_EQ(psi(k), 0.0) << "step " << k;
   std::filesystem::remove_all(dir);
 }
 

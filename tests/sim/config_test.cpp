@@ -75,8 +75,8 @@ TEST(Config, OutOfRangeFieldIsRefusedWithTheRange) {
 }
 
 TEST(Config, NanIsRefused) {
-  const std::string m =
-      vehicle_refusal(replaced(shipped_text("vehicle.yaml"), "gravity_mps2: 9.81", "gravity_mps2: .nan"));
+  const std::string m = vehicle_refusal(
+      replaced(shipped_text("vehicle.yaml"), "gravity_mps2: 9.81", "gravity_mps2: .nan"));
   EXPECT_NE(m.find("gravity_mps2: expected a number"), std::string::npos) << m;
 }
 
@@ -87,9 +87,9 @@ TEST(Config, UnknownFieldIsRefused) {
 }
 
 TEST(Config, WrongTypeIsRefused) {
-  const std::string m = vehicle_refusal(
-      replaced(shipped_text("vehicle.yaml"), "zero_commands_after_touchdown: true",
-               "zero_commands_after_touchdown: sometimes"));
+  const std::string m =
+      vehicle_refusal(replaced(shipped_text("vehicle.yaml"), "zero_commands_after_touchdown: true",
+                               "zero_commands_after_touchdown: sometimes"));
   EXPECT_NE(m.find("zero_commands_after_touchdown: expected true or false"), std::string::npos)
       << m;
 }

@@ -27,7 +27,8 @@ class VehiclePhysics : public ::testing::Test {
  protected:
   VehicleConfig v = shipped_vehicle();
   double full_mass = vehicle_mass_properties(v, v.propellant_kg).mass_kg;
-  double max_thrust = (v.main_throttle_offset + v.main_throttle_gain) * v.main_thrust_per_throttle_n;
+  double max_thrust =
+      (v.main_throttle_offset + v.main_throttle_gain) * v.main_thrust_per_throttle_n;
   double max_flow = (v.main_throttle_offset + v.main_throttle_gain) * v.main_flow_kgps_per_throttle;
 
   VehicleInputs full_throttle() const {
@@ -96,7 +97,8 @@ TEST_F(VehiclePhysics, LongVerticalBurnMatchesTheRocketEquation) {
   VehicleModel model(v);
   model.reset(at_height(1000.0), v.propellant_kg);
   const int steps = 480;  // 8 s, 4.3 kg of the 5.04 kg
-  for (int k = 1; k <= steps; ++k) model.advance_to(k * v.step_s, full_throttle());
+  for (int k = 1; k <= steps; ++k)
+    model.advance_to(k * v.step_s, full_throttle());
   const double t = steps * v.step_s;
   const double m1 = full_mass - max_flow * t;
   const double expected = max_thrust / max_flow * std::log(full_mass / m1) - v.gravity_mps2 * t;
@@ -151,7 +153,8 @@ TEST_F(VehiclePhysics, PropellantFallsAtTheDocumentedRateAndEveryEngineStopsAtZe
   EXPECT_NEAR(v.propellant_kg - model.propellant_kg(), flow * 1.0, 1e-9);
   // Burn the rest; past the empty instant nothing pushes.
   const int empty_step = static_cast<int>(std::ceil(v.propellant_kg / flow / v.step_s));
-  for (int k = 61; k <= empty_step + 30; ++k) model.advance_to(k * v.step_s, in);
+  for (int k = 61; k <= empty_step + 30; ++k)
+    model.advance_to(k * v.step_s, in);
   EXPECT_EQ(model.propellant_kg(), 0.0);
   // The side thruster spun the vehicle up; now its centre of mass falls
   // freely and nothing turns it.

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the Debian packages hydestoc needs, only those missing (a no-op
+# when all are there). Needs root (or sudo) only when something is missing.
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config
+  cyclonedds-dev cyclonedds-tools
+  libeigen3-dev libsimbody-dev libceres-dev libspdlog-dev libgtest-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libboost-math-dev libbenchmark-dev
+  gnuplot-nox
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "deps: installing ${missing[*]}" >&2
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2

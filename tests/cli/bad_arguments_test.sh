@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Bad command-line input to the executables: each refused with a message
+# naming the argument, exit status 2, and no run folder left behind.
+#   bad_arguments_test.sh BUILD_DIR
+set -uo pipefail
+bin="$1/components"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+failures=0
+
+expect_refused() {  # expect_refused "message fragment" command...
+  local fragment="$1"; shift
+  local out="$work/run"
+  rm -rf "$out"
+  "$@" --out "$out" > "$work/stdout" 2> "$work/stderr"
+  local status=$?
+  if [ $status -ne 2 ]; then
+    echo "FAIL: exit $status, expected 2: $*"; failures=$((failures + 1))
+  elif ! grep -qF -- "$fragment" "$work/stderr"; then
+    echo "FAIL: message lacks '$fragment': $*"; cat "$work/stderr"; failures=$((failures + 1))
+  elif ls "$work" | grep -q "^run"; then
+    echo "FAIL: left a run folder behind: $*"; failures=$((failures + 1))
+  else
+    echo "ok: $fragment"
+  fi
+}
+
+mc="$bin/hydestoc-mc"
+expect_refused "--controller: expected pid, ddpg or hydestoc, got 'lqr'" "$mc" --controller lqr --episodes 1
+expect_refused "--scenario: expected one of" "$mc" --scenario windy --episodes 1
+expect_refused "--wind: expected one of" "$mc" --wind gale --episodes 1
+expect_refused "--tvc: expected on or off" "$mc" --tvc maybe --episodes 1
+expect_refused "--episodes: expected at least 1" "$mc" --episodes 0
+expect_refused "--switch-at: expected STEP:CHANGE" "$mc" --switch-at soon --episodes 1
+expect_refused "/no/such/vehicle.yaml: cannot open the file" "$mc" --vehicle /no/such/vehicle.yaml --episodes 1
+expect_refused "--episodes" "$mc" --episodes many
+expect_refused "--open-loop: expected fe=F,fs=S,psi=P" "$bin/hydestoc-sim" --open-loop thrust=1
+
+printf 'gravity_mps2: [1\n' > "$work/broken.yaml"
+expect_refused "broken.yaml: malformed YAML" "$mc" --vehicle "$work/broken.yaml" --episodes 1
+
+exit $failures
