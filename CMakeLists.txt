@@ -41,6 +41,7 @@ target_compile_options(simbody_debian INTERFACE -UNDEBUG)
 enable_testing()
 include(GoogleTest)
 
+add_subdirectory(idl)
 add_subdirectory(sim)
 add_subdirectory(components)
 add_subdirectory(tests)

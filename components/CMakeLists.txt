@@ -19,3 +19,24 @@ add_executable(hydestoc-mc rig/mc_main.cpp)
 target_link_libraries(hydestoc-mc PRIVATE hydestoc_rig)
 add_executable(hydestoc-sim rig/sim_main.cpp)
 target_link_libraries(hydestoc-sim PRIVATE hydestoc_rig)
+
+# The DDS rig: the bus layer, one node per component, the clock and ctl.
+add_library(hydestoc_bus STATIC
+  bus/convert.cpp
+  bus/dds.cpp
+  bus/lockstep_member.cpp
+  bus/node_setup.cpp
+  bus/stop_signal.cpp)
+target_link_libraries(hydestoc_bus PUBLIC hydestoc_rig lander_types CycloneDDS::ddsc)
+target_compile_definitions(hydestoc_bus PRIVATE HYDESTOC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+
+foreach(node dynamics sensor wind pid arbiter ctl)
+  add_executable(hydestoc-${node} ${node}/main.cpp)
+  target_link_libraries(hydestoc-${node} PRIVATE hydestoc_bus)
+endforeach()
+add_executable(hydestoc-clock
+  clock/campaign_file.cpp
+  clock/change_schedule.cpp
+  clock/lockstep_clock.cpp
+  clock/main.cpp)
+target_link_libraries(hydestoc-clock PRIVATE hydestoc_bus)

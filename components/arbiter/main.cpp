@@ -1,0 +1,105 @@
+// hydestoc-arbiter: the HYDESTOC arbiter as a DDS node.
+//   Measurement(k) + GuidanceCommand(k) of every source the Tick lists
+//   -> ActuatorCommand(k). A live change carried by Tick(k) applies before
+//   step k's selection, exactly where the local rig's --switch-at applies it.
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "components/arbiter/arbiter.h"
+#include "components/bus/convert.h"
+#include "components/bus/lockstep_member.h"
+#include "components/bus/node_runtime.h"
+#include "components/bus/node_setup.h"
+#include "components/bus/step_cache.h"
+#include "sim/base/tool_main.h"
+
+using namespace hydestoc;       // NOLINT: a node's main
+using namespace hydestoc::bus;  // NOLINT
+
+namespace {
+
+/// (campaign, episode, step, member).
+using CommandKey = std::tuple<std::uint32_t, std::uint32_t, std::int64_t, std::string>;
+
+CommandKey command_key(const hydestoc_msg_GuidanceCommand& m) {
+  return {m.campaign, m.episode, m.step, m.member};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("The HYDESTOC arbiter: selects each step's actuator command.", "hydestoc-arbiter");
+  NodeOptions options;
+  add_node_options(app, options);
+  return run_tool(app, argc, argv, [&] {
+    const NodeConfig config = load_node_config(options);
+    NodeRuntime node(options.rig);
+    Reader<hydestoc_msg_Measurement> measurement_reader(node.participant());
+    Reader<hydestoc_msg_GuidanceCommand> command_reader(node.participant());
+    Writer<hydestoc_msg_ActuatorCommand> actuator_writer(node.participant());
+    node.waitset().attach(measurement_reader.condition());
+    node.waitset().attach(command_reader.condition());
+
+    Arbiter arbiter(ArbiterSettings{}, config.vehicle);
+    std::int64_t changed_at = -1;
+    StepCache<hydestoc_msg_Measurement> measurements;
+    StepCache<hydestoc_msg_GuidanceCommand, CommandKey> commands;
+    LockstepMember::Handlers h;
+    h.drain = [&] {
+      measurements.take_from(measurement_reader, node.rig(), step_key<hydestoc_msg_Measurement>,
+                             [](const auto& m) { return std::isfinite(m.y_m); });
+      // Non-finite commands are kept: the arbiter's own rule turns them
+      // into a counted fallback, as on the local rig.
+      commands.take_from(command_reader, node.rig(), command_key, [](const auto&) { return true; });
+    };
+    h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
+      measurements.drop_before({e.campaign, e.episode, 0});
+      commands.drop_before({e.campaign, e.episode, 0, ""});
+      arbiter = Arbiter(ArbiterSettings{static_cast<GuidanceMode>(std::min<int>(e.mode, 2)),
+                                        e.h_switch_m, e.tvc, e.latch},
+                        config.vehicle);
+      changed_at = -1;
+    };
+    h.step = [&](const hydestoc_msg_Tick& t) {
+      if (t.has_change && changed_at != t.step) {
+        arbiter.apply(from_msg(t.change));
+        changed_at = t.step;
+      }
+      const hydestoc_msg_Measurement* m = measurements.find(step_key(t));
+      if (!m)
+        return StepStatus::kWaiting;
+      GuidanceCommands in;
+      for (std::uint32_t i = 0; i < std::min<std::uint32_t>(t.source_count, 4); ++i) {
+        const hydestoc_msg_GuidanceCommand* c =
+            commands.find({t.campaign, t.episode, t.step, t.source_members[i]});
+        if (!c)
+          return StepStatus::kWaiting;
+        in[t.sources[i]] = command_of(*c);
+      }
+      const Selection s = arbiter.select(from_msg(*m), in);
+      hydestoc_msg_ActuatorCommand out{};
+      out.rig = t.rig;
+      out.campaign = t.campaign;
+      out.episode = t.episode;
+      out.step = t.step;
+      copy_text(out.source, s.source);
+      out.valid = s.command.has_value();
+      if (s.command) {
+        out.fe = s.command->fe;
+        out.fs = s.command->fs;
+        out.psi_rad = s.command->psi_rad;
+      }
+      out.fallbacks = arbiter.fallbacks();
+      if (s.fell_back)
+        spdlog::warn("step {}: fell back to {}", t.step, s.source);
+      actuator_writer.write(out);
+      return StepStatus::kDone;
+    };
+    LockstepMember member(node.participant(), node.waitset(), {"arbiter", "", true}, h);
+    return member.run(node.stop());
+  });
+}

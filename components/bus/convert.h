@@ -1,0 +1,33 @@
+#pragma once
+
+// Between the logic's types and the wire's. Exact: doubles travel as they
+// are, so both rigs compute on the same bits.
+
+#include <string>
+
+#include "components/arbiter/arbiter.h"
+#include "lander.h"
+#include "sim/episode_result.h"
+#include "sim/signals.h"
+
+namespace hydestoc::bus {
+
+/// Copies `text` into a bounded IDL string (truncating).
+template <std::size_t N>
+void copy_text(char (&field)[N], const std::string& text) {
+  const std::size_t n = std::min(text.size(), N - 1);
+  text.copy(field, n);
+  field[n] = '\0';
+}
+
+hydestoc_msg_VehicleState to_msg(const VehicleState& s);
+VehicleState from_msg(const hydestoc_msg_VehicleState& m);
+hydestoc_msg_Measurement to_msg(const Measurement& m);
+Measurement from_msg(const hydestoc_msg_Measurement& m);
+ActuatorCommand command_of(const hydestoc_msg_GuidanceCommand& m);
+hydestoc_msg_EpisodeResult to_msg(const EpisodeResult& r);
+EpisodeResult from_msg(const hydestoc_msg_EpisodeResult& m);
+hydestoc_msg_ArbiterChange to_msg(const ArbiterChange& c);
+ArbiterChange from_msg(const hydestoc_msg_ArbiterChange& m);
+
+}  // namespace hydestoc::bus

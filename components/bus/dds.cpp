@@ -1,0 +1,87 @@
+#include "components/bus/dds.h"
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <stdexcept>
+
+#ifndef HYDESTOC_CONFIG_DIR
+#error "HYDESTOC_CONFIG_DIR must name the shipped config folder"
+#endif
+
+namespace hydestoc::bus {
+
+dds_return_t check(dds_return_t code, const char* what) {
+  if (code < 0)
+    throw std::runtime_error(fmt::format("{}: {}", what, dds_strretcode(code)));
+  return code;
+}
+
+Entity::~Entity() {
+  if (handle_ > 0)
+    dds_delete(handle_);
+}
+
+Entity& Entity::operator=(Entity&& other) noexcept {
+  if (this != &other) {
+    if (handle_ > 0)
+      dds_delete(handle_);
+    handle_ = std::exchange(other.handle_, 0);
+  }
+  return *this;
+}
+
+void ensure_loopback_config() {
+  const std::string file =
+      std::string("file://") + HYDESTOC_CONFIG_DIR + "/cyclonedds-loopback.xml";
+  setenv("CYCLONEDDS_URI", file.c_str(), /*overwrite=*/0);
+}
+
+Participant::Participant(std::uint32_t rig) : rig_(rig) {
+  if (rig > 230)
+    throw std::invalid_argument(fmt::format("rig id {} is not in 0..230", rig));
+  ensure_loopback_config();
+  entity_ = Entity(check(dds_create_participant(static_cast<dds_domainid_t>(rig), nullptr, nullptr),
+                         "dds_create_participant"));
+}
+
+namespace detail {
+
+dds_entity_t make_topic(const Participant& p, const dds_topic_descriptor_t* descriptor,
+                        const char* name) {
+  return check(dds_create_topic(p.get(), descriptor, name, nullptr, nullptr), "dds_create_topic");
+}
+
+dds_qos_t* make_qos(const TopicQos& q) {
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+  dds_qset_durability(qos,
+                      q.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, q.depth);
+  return qos;
+}
+
+}  // namespace detail
+
+WaitSet::WaitSet(const Participant& participant)
+    : waitset_(check(dds_create_waitset(participant.get()), "dds_create_waitset")),
+      guard_(check(dds_create_guardcondition(participant.get()), "dds_create_guardcondition")) {
+  attach(guard_.get());
+}
+
+void WaitSet::attach(dds_entity_t condition) {
+  check(dds_waitset_attach(waitset_.get(), condition, condition), "dds_waitset_attach");
+}
+
+bool WaitSet::wait(std::chrono::nanoseconds timeout) {
+  dds_attach_t triggered[8];
+  const dds_return_t n =
+      check(dds_waitset_wait(waitset_.get(), triggered, 8, timeout.count()), "dds_waitset_wait");
+  return n > 0;
+}
+
+void WaitSet::stop() {
+  dds_set_guardcondition(guard_.get(), true);
+}
+
+}  // namespace hydestoc::bus

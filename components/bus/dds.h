@@ -1,0 +1,177 @@
+#pragma once
+
+// The thin C++ layer over Cyclone DDS's C API: move-only owners of the
+// entities (deleted in the destructor, never throwing), typed readers and
+// writers, a waitset, and one return-code check that names the call.
+//
+// QoS, per topic (topic_traits.h says which): every topic is RELIABLE, so a
+// step's sample is never lost; TRANSIENT_LOCAL with KEEP_LAST history where
+// a member that joins late needs the last samples (membership, the roster,
+// the episode start and the stepped data a swapped-in guidance process
+// reads at its first step); history depth 16 per instance, more than the
+// one step in flight the lockstep protocol allows.
+
+#include <dds/dds.h>
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hydestoc::bus {
+
+/// Throws std::runtime_error "<what>: <Cyclone's message>" for a negative
+/// return code; returns it otherwise.
+dds_return_t check(dds_return_t code, const char* what);
+
+/// Owns one DDS entity. Move-only.
+class Entity {
+ public:
+  Entity() = default;
+  explicit Entity(dds_entity_t handle) : handle_(handle) {}
+  ~Entity();
+  Entity(Entity&& other) noexcept : handle_(std::exchange(other.handle_, 0)) {}
+  Entity& operator=(Entity&& other) noexcept;
+  Entity(const Entity&) = delete;
+  Entity& operator=(const Entity&) = delete;
+  dds_entity_t get() const { return handle_; }
+
+ private:
+  dds_entity_t handle_ = 0;
+};
+
+/// Makes sure this process uses a loopback-only configuration: if
+/// CYCLONEDDS_URI is unset, it is set to the shipped one.
+void ensure_loopback_config();
+
+/// A participant on the rig's own domain (domain id = rig id), so that
+/// rigs on one host never see each other.
+class Participant {
+ public:
+  explicit Participant(std::uint32_t rig);
+  dds_entity_t get() const { return entity_.get(); }
+  std::uint32_t rig() const { return rig_; }
+
+ private:
+  std::uint32_t rig_;
+  Entity entity_;
+};
+
+/// How a topic is delivered.
+struct TopicQos {
+  bool transient_local = false;
+  int depth = 16;
+};
+
+/// Per message type: its descriptor, topic name and QoS (topic_traits.h).
+template <typename T>
+struct TopicTraits;
+
+template <typename T>
+class Writer {
+ public:
+  explicit Writer(const Participant& participant);
+  void write(const T& sample) const { check(dds_write(writer_.get(), &sample), "dds_write"); }
+  /// Blocks (bounded) until every matched reader has acknowledged.
+  void wait_for_acks(std::chrono::milliseconds timeout) const {
+    dds_wait_for_acks(writer_.get(), DDS_MSECS(timeout.count()));
+  }
+  dds_entity_t get() const { return writer_.get(); }
+
+ private:
+  Entity topic_;
+  Entity writer_;
+};
+
+/// A sample taken from a reader, with what DDS said of it.
+template <typename T>
+struct Taken {
+  T sample;
+  bool valid = false;        ///< false: only an instance-state change
+  bool writer_gone = false;  ///< the instance has no live writer any more
+};
+
+template <typename T>
+class Reader {
+ public:
+  explicit Reader(const Participant& participant);
+  /// Takes everything available now.
+  std::vector<Taken<T>> take_all();
+  dds_entity_t get() const { return reader_.get(); }
+  dds_entity_t condition() const { return condition_.get(); }
+
+ private:
+  Entity topic_;
+  Entity reader_;
+  Entity condition_;
+};
+
+/// Waits on the read conditions of readers, and on a guard condition that
+/// stop() triggers (safe to call from a signal handler through the flag in
+/// node_signals.h).
+class WaitSet {
+ public:
+  explicit WaitSet(const Participant& participant);
+  void attach(dds_entity_t condition);
+  /// Blocks until something is attached has data, stop() is called, or
+  /// `timeout` passes. Returns false on timeout.
+  bool wait(std::chrono::nanoseconds timeout);
+  void stop();
+  dds_entity_t guard() const { return guard_.get(); }
+
+ private:
+  Entity waitset_;
+  Entity guard_;
+};
+
+// --- implementation of the templates ---
+
+namespace detail {
+dds_entity_t make_topic(const Participant& p, const dds_topic_descriptor_t* descriptor,
+                        const char* name);
+dds_qos_t* make_qos(const TopicQos& q);
+}  // namespace detail
+
+template <typename T>
+Writer<T>::Writer(const Participant& participant)
+    : topic_(detail::make_topic(participant, TopicTraits<T>::descriptor(), TopicTraits<T>::kName)) {
+  dds_qos_t* qos = detail::make_qos(TopicTraits<T>::qos());
+  const dds_entity_t writer = dds_create_writer(participant.get(), topic_.get(), qos, nullptr);
+  dds_delete_qos(qos);
+  writer_ = Entity(check(writer, "dds_create_writer"));
+}
+
+template <typename T>
+Reader<T>::Reader(const Participant& participant)
+    : topic_(detail::make_topic(participant, TopicTraits<T>::descriptor(), TopicTraits<T>::kName)) {
+  dds_qos_t* qos = detail::make_qos(TopicTraits<T>::qos());
+  const dds_entity_t reader = dds_create_reader(participant.get(), topic_.get(), qos, nullptr);
+  dds_delete_qos(qos);
+  reader_ = Entity(check(reader, "dds_create_reader"));
+  condition_ = Entity(
+      check(dds_create_readcondition(reader_.get(), DDS_ANY_STATE), "dds_create_readcondition"));
+}
+
+template <typename T>
+std::vector<Taken<T>> Reader<T>::take_all() {
+  constexpr std::size_t kBatch = 32;
+  std::vector<Taken<T>> out;
+  T buffer[kBatch];
+  void* samples[kBatch];
+  dds_sample_info_t infos[kBatch];
+  for (std::size_t i = 0; i < kBatch; ++i)
+    samples[i] = &buffer[i];
+  for (;;) {
+    const dds_return_t n =
+        check(dds_take(reader_.get(), samples, infos, kBatch, kBatch), "dds_take");
+    for (dds_return_t i = 0; i < n; ++i) {
+      out.push_back(
+          Taken<T>{buffer[i], infos[i].valid_data, infos[i].instance_state != DDS_IST_ALIVE});
+    }
+    if (n < static_cast<dds_return_t>(kBatch))
+      return out;
+  }
+}
+
+}  // namespace hydestoc::bus

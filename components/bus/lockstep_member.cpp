@@ -1,0 +1,116 @@
+#include "components/bus/lockstep_member.h"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <cstring>
+
+#include "components/bus/convert.h"
+
+namespace hydestoc::bus {
+
+LockstepMember::LockstepMember(const Participant& participant, WaitSet& waitset,
+                               MemberIdentity identity, Handlers handlers)
+    : participant_(participant),
+      waitset_(waitset),
+      identity_(std::move(identity)),
+      handlers_(std::move(handlers)),
+      name_(fmt::format("{}-{}", identity_.source.empty() ? identity_.role : identity_.source,
+                        ::getpid())),
+      hello_(participant),
+      done_(participant),
+      starts_(participant),
+      ticks_(participant),
+      rosters_(participant) {
+  waitset_.attach(starts_.condition());
+  waitset_.attach(ticks_.condition());
+  waitset_.attach(rosters_.condition());
+}
+
+void LockstepMember::say_hello(bool leaving) {
+  hydestoc_msg_Hello hello{};
+  hello.rig = participant_.rig();
+  copy_text(hello.member, name_);
+  copy_text(hello.role, identity_.role);
+  copy_text(hello.source, identity_.source);
+  hello.required = identity_.required;
+  hello.leaving = leaving;
+  hello_.write(hello);
+}
+
+void LockstepMember::report_done(std::int64_t step, std::uint32_t attempt, bool episode_over) {
+  hydestoc_msg_StepDone done{};
+  done.rig = participant_.rig();
+  done.campaign = episode_->campaign;
+  done.episode = episode_->episode;
+  done.step = step;
+  done.attempt = attempt;
+  copy_text(done.member, name_);
+  done.episode_over = episode_over;
+  done_.write(done);
+}
+
+void LockstepMember::on_wake() {
+  handlers_.drain();
+  for (const auto& r : rosters_.take_all()) {
+    if (!r.valid || r.sample.rig != participant_.rig())
+      continue;
+    bool on = false;
+    for (std::uint32_t i = 0; i < std::min<std::uint32_t>(r.sample.count, 16); ++i) {
+      on = on || name_ == r.sample.members[i];
+    }
+    if (on)
+      listed_ = true;
+    if (listed_ && !on)
+      retired_ = true;
+  }
+  for (const auto& s : starts_.take_all()) {
+    if (!s.valid || s.sample.rig != participant_.rig())
+      continue;
+    episode_ = s.sample;
+    last_done_ = -1;
+    last_over_ = false;
+    pending_.reset();
+    handlers_.reset(s.sample);
+    report_done(-1, 0, false);
+  }
+  for (const auto& t : ticks_.take_all()) {
+    if (!t.valid || t.sample.rig != participant_.rig() || !episode_ ||
+        t.sample.campaign != episode_->campaign || t.sample.episode != episode_->episode) {
+      continue;
+    }
+    if (t.sample.step <= last_done_) {
+      report_done(t.sample.step, t.sample.attempt, last_over_ && t.sample.step == last_done_);
+    } else if (t.sample.step == last_done_ + 1) {
+      pending_ = t.sample;
+    }
+  }
+  if (pending_) {
+    const StepStatus status = handlers_.step(*pending_);
+    if (status != StepStatus::kWaiting) {
+      last_done_ = pending_->step;
+      last_over_ = status == StepStatus::kEpisodeOver;
+      report_done(pending_->step, pending_->attempt, last_over_);
+      pending_.reset();
+    }
+  }
+}
+
+int LockstepMember::run(const StopSignal& stop) {
+  say_hello(false);
+  spdlog::info("{}: joined rig {} as {}{}", name_, participant_.rig(), identity_.role,
+               identity_.required ? " (required)" : " (optional)");
+  while (!stop.requested() && !retired_) {
+    waitset_.wait(std::chrono::seconds(1));  // bounded, so that a stop is never missed
+    on_wake();
+  }
+  if (retired_)
+    spdlog::info("{}: replaced on the roster; retiring", name_);
+  say_hello(true);
+  hello_.wait_for_acks(std::chrono::milliseconds(500));
+  done_.wait_for_acks(std::chrono::milliseconds(500));
+  spdlog::info("{}: left", name_);
+  return 0;
+}
+
+}  // namespace hydestoc::bus

@@ -1,0 +1,76 @@
+#pragma once
+
+// The part of the lockstep protocol every member shares, in one place so
+// that no node forgets a piece of it (DESIGN.md "Lockstep"):
+//   announce (Hello) -> for each EpisodeStart: reset, report StepDone(-1)
+//   -> for each Tick(k): once the node's inputs for step k are there, run the
+//   step, publish its outputs, report StepDone(k) -> goodbye on stop.
+// A Tick for a step already done (a re-run of the barrier after the roster
+// changed) only repeats StepDone: no step is computed twice, so random
+// streams stay where the local rig has them. A member the roster no longer
+// lists (it was replaced) retires. Waits use the waitset, never sleeps.
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "components/bus/dds.h"
+#include "components/bus/stop_signal.h"
+#include "components/bus/topic_traits.h"
+
+namespace hydestoc::bus {
+
+struct MemberIdentity {
+  std::string role;    ///< dynamics, sensor, wind, guidance, arbiter
+  std::string source;  ///< guidance: the source it serves
+  bool required = true;
+};
+
+/// What a node's step function says.
+enum class StepStatus { kWaiting, kDone, kEpisodeOver };
+
+class LockstepMember {
+ public:
+  struct Handlers {
+    /// Takes the node's own input readers (called on every wake-up).
+    std::function<void()> drain;
+    /// A new episode: reset the logic, publish any initial output.
+    std::function<void(const hydestoc_msg_EpisodeStart&)> reset;
+    /// Step k if its inputs are there; kWaiting otherwise.
+    std::function<StepStatus(const hydestoc_msg_Tick&)> step;
+  };
+
+  /// `waitset` must have the node's input readers attached.
+  LockstepMember(const Participant& participant, WaitSet& waitset, MemberIdentity identity,
+                 Handlers handlers);
+  /// Runs until a stop signal, or retirement. Returns the exit status.
+  int run(const StopSignal& stop);
+  const std::string& name() const { return name_; }
+
+ private:
+  void report_done(std::int64_t step, std::uint32_t attempt, bool episode_over);
+  void say_hello(bool leaving);
+  void on_wake();
+
+  const Participant& participant_;
+  WaitSet& waitset_;
+  MemberIdentity identity_;
+  Handlers handlers_;
+  std::string name_;
+  Writer<hydestoc_msg_Hello> hello_;
+  Writer<hydestoc_msg_StepDone> done_;
+  Reader<hydestoc_msg_EpisodeStart> starts_;
+  Reader<hydestoc_msg_Tick> ticks_;
+  Reader<hydestoc_msg_Roster> rosters_;
+
+  std::optional<hydestoc_msg_EpisodeStart> episode_;  ///< the current one
+  std::int64_t last_done_ = -1;
+  bool last_over_ = false;
+  std::optional<hydestoc_msg_Tick> pending_;
+  bool listed_ = false;  ///< has appeared on a roster
+  bool retired_ = false;
+};
+
+}  // namespace hydestoc::bus

@@ -1,0 +1,35 @@
+#pragma once
+
+// What every DDS node takes on its command line (--rig, the configuration
+// files) and the files loaded from it.
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <filesystem>
+
+#include "components/pid/pid.h"
+#include "sim/scenario.h"
+#include "sim/vehicle_config.h"
+
+namespace hydestoc::bus {
+
+struct NodeOptions {
+  std::uint32_t rig = 0;
+  std::filesystem::path vehicle_file;
+  std::filesystem::path scenarios_file;
+  std::filesystem::path gains_file;
+};
+
+/// Adds --rig, --vehicle, --scenarios (and --gains when `with_gains`).
+void add_node_options(CLI::App& app, NodeOptions& options, bool with_gains = false);
+
+struct NodeConfig {
+  VehicleConfig vehicle;
+  ScenarioFile scenarios;
+  PidGains gains;
+};
+
+/// Loads (and validates) the files, the shipped ones where none is given.
+NodeConfig load_node_config(const NodeOptions& options);
+
+}  // namespace hydestoc::bus

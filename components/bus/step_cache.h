@@ -1,0 +1,58 @@
+#pragma once
+
+// Samples of one stepped topic, kept by (episode, step) so that a node takes
+// the sample of the step it is working on, never "the latest". Samples of
+// another rig are refused and counted; so are samples the caller's
+// validation rejects.
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <tuple>
+#include <utility>
+
+#include "components/bus/dds.h"
+
+namespace hydestoc::bus {
+
+/// (campaign, episode, step).
+using StepKey = std::tuple<std::uint32_t, std::uint32_t, std::int64_t>;
+
+/// The key of any stepped message.
+template <typename T>
+StepKey step_key(const T& m) {
+  return {m.campaign, m.episode, m.step};
+}
+
+template <typename T, typename Key = StepKey>
+class StepCache {
+ public:
+  /// Takes everything `reader` has; `key_of` gives a sample's key and
+  /// `accept` validates it (a refused sample is counted, never stored).
+  template <typename KeyOf, typename Accept>
+  void take_from(Reader<T>& reader, std::uint32_t rig, KeyOf key_of, Accept accept) {
+    for (const Taken<T>& t : reader.take_all()) {
+      if (!t.valid)
+        continue;
+      if (t.sample.rig != rig || !accept(t.sample)) {
+        ++refused_;
+        continue;
+      }
+      samples_[key_of(t.sample)] = t.sample;
+    }
+  }
+  const T* find(const Key& key) const {
+    const auto it = samples_.find(key);
+    return it == samples_.end() ? nullptr : &it->second;
+  }
+  /// Drops every sample whose key sorts before `key`.
+  void drop_before(const Key& key) { samples_.erase(samples_.begin(), samples_.lower_bound(key)); }
+  void clear() { samples_.clear(); }
+  std::int64_t refused() const { return refused_; }
+
+ private:
+  std::map<Key, T> samples_;
+  std::int64_t refused_ = 0;
+};
+
+}  // namespace hydestoc::bus

@@ -1,0 +1,38 @@
+#pragma once
+
+// Each message type's topic name and QoS (see dds.h for the reasons).
+
+#include "components/bus/dds.h"
+#include "lander.h"
+
+namespace hydestoc::bus {
+
+#define HYDESTOC_TOPIC(Type, name, transient)                                                 \
+  template <>                                                                                 \
+  struct TopicTraits<hydestoc_msg_##Type> {                                                   \
+    static constexpr const char* kName = name;                                                \
+    static const dds_topic_descriptor_t* descriptor() { return &hydestoc_msg_##Type##_desc; } \
+    static TopicQos qos() { return TopicQos{transient, 16}; }                                 \
+  }
+
+// Membership and configuration: a late joiner needs the last of each.
+HYDESTOC_TOPIC(Hello, "hydestoc_hello", true);
+HYDESTOC_TOPIC(Roster, "hydestoc_roster", true);
+HYDESTOC_TOPIC(EpisodeStart, "hydestoc_episode_start", true);
+// The step barrier and the stepped data. Transient-local so that a guidance
+// process swapped in at a step boundary finds that step's measurement.
+HYDESTOC_TOPIC(Tick, "hydestoc_tick", true);
+HYDESTOC_TOPIC(VehicleState, "hydestoc_vehicle_state", true);
+HYDESTOC_TOPIC(Measurement, "hydestoc_measurement", true);
+HYDESTOC_TOPIC(WindForce, "hydestoc_wind_force", true);
+HYDESTOC_TOPIC(GuidanceCommand, "hydestoc_guidance_command", true);
+HYDESTOC_TOPIC(ActuatorCommand, "hydestoc_actuator_command", true);
+HYDESTOC_TOPIC(StepDone, "hydestoc_step_done", false);
+HYDESTOC_TOPIC(EpisodeResult, "hydestoc_episode_result", false);
+// Operator requests and answers: only those present at the time matter.
+HYDESTOC_TOPIC(Control, "hydestoc_control", false);
+HYDESTOC_TOPIC(ControlAck, "hydestoc_control_ack", false);
+
+#undef HYDESTOC_TOPIC
+
+}  // namespace hydestoc::bus

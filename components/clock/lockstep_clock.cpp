@@ -1,0 +1,444 @@
+#include "components/clock/lockstep_clock.h"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <algorithm>
+
+#include "components/bus/convert.h"
+#include "components/rig/progress.h"
+#include "sim/base/rng.h"
+#include "sim/base/staged_dir.h"
+#include "sim/fitness.h"
+
+namespace hydestoc {
+
+using bus::copy_text;
+
+namespace {
+
+constexpr const char* kDynamics = "dynamics";
+constexpr const char* kSensor = "sensor";
+constexpr const char* kArbiter = "arbiter";
+constexpr const char* kWind = "wind";
+constexpr const char* kGuidance = "guidance";
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names)
+    out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+}  // namespace
+
+LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, ClockTiming timing)
+    : node_(node),
+      options_(std::move(options)),
+      setup_(make_rig_setup(options_)),
+      timing_(timing),
+      roster_writer_(node.participant()),
+      start_writer_(node.participant()),
+      tick_writer_(node.participant()),
+      ack_writer_(node.participant()),
+      hello_reader_(node.participant()),
+      done_reader_(node.participant()),
+      result_reader_(node.participant()),
+      control_reader_(node.participant()) {
+  const WindSpec& wind = setup_.wind ? setup_.scenarios.wind(*setup_.wind)
+                                     : setup_.scenarios.set(setup_.scenario_set).wind;
+  wind_name_ = wind.name;
+  wind_needed_ = !wind.components.empty();
+  for (const ScheduledChange& c : setup_.schedule)
+    schedule_.add_every_episode(c.step, c.change);
+  // Tells this clock's samples from an earlier run's; it never enters a result.
+  campaign_ = static_cast<std::uint32_t>(
+      mix_seed(static_cast<std::uint64_t>(::getpid()),
+               static_cast<std::uint64_t>(Clock::now().time_since_epoch().count())));
+  for (dds_entity_t c : {hello_reader_.condition(), done_reader_.condition(),
+                         result_reader_.condition(), control_reader_.condition()}) {
+    node_.waitset().attach(c);
+  }
+}
+
+void LockstepClock::drain() {
+  for (const auto& h : hello_reader_.take_all()) {
+    if (!h.valid || h.sample.rig != node_.rig())
+      continue;
+    if (h.sample.leaving) {
+      known_.erase(h.sample.member);
+    } else {
+      known_[h.sample.member] = Member{h.sample.role, h.sample.source, h.sample.required};
+    }
+  }
+  for (const auto& d : done_reader_.take_all()) {
+    if (!d.valid || d.sample.rig != node_.rig() || d.sample.campaign != campaign_)
+      continue;
+    done_[d.sample.member] =
+        Done{d.sample.campaign, d.sample.episode, d.sample.step, d.sample.episode_over};
+  }
+  for (const auto& r : result_reader_.take_all()) {
+    if (r.valid && r.sample.rig == node_.rig() && r.sample.campaign == campaign_ &&
+        r.sample.episode == episode_) {
+      result_ = r.sample;
+    }
+  }
+  handle_controls();
+}
+
+bool LockstepClock::wait_until(const std::function<bool()>& ready, Clock::time_point deadline) {
+  drain();
+  while (!ready()) {
+    if (node_.stop().requested())
+      return false;
+    const auto now = Clock::now();
+    if (now >= deadline)
+      return false;
+    node_.waitset().wait(deadline - now);
+    drain();
+  }
+  return true;
+}
+
+std::vector<std::string> LockstepClock::roster() const {
+  std::vector<std::string> out;
+  for (const auto& [role, member] : roles_)
+    out.push_back(member);
+  for (const auto& [source, member] : sources_)
+    out.push_back(member);
+  return out;
+}
+
+void LockstepClock::publish_roster() {
+  hydestoc_msg_Roster r{};
+  r.rig = node_.rig();
+  r.version = ++roster_version_;
+  const std::vector<std::string> members = roster();
+  r.count = static_cast<std::uint32_t>(std::min<std::size_t>(members.size(), 16));
+  for (std::uint32_t i = 0; i < r.count; ++i)
+    copy_text(r.members[i], members[i]);
+  roster_writer_.write(r);
+  spdlog::info("roster v{}: {}", r.version, joined(members));
+}
+
+bool LockstepClock::episode_over() const {
+  const auto dynamics = roles_.find(kDynamics);
+  if (dynamics == roles_.end())
+    return false;
+  const auto done = done_.find(dynamics->second);
+  return done != done_.end() && done->second.episode == episode_ && done->second.episode_over;
+}
+
+std::vector<std::string> LockstepClock::missing_roles(bool at_startup) const {
+  std::vector<std::string> missing;
+  for (const char* role : {kDynamics, kSensor, kArbiter}) {
+    if (!roles_.count(role))
+      missing.push_back(role);
+  }
+  // Wind is optional: needed to start, but a lost wind member is not waited for.
+  if (at_startup && wind_needed_ && !roles_.count(kWind))
+    missing.push_back(kWind);
+  if (!sources_.count(kPidSource))
+    missing.push_back("guidance source 'pid'");
+  return missing;
+}
+
+void LockstepClock::admit(bool episode_boundary) {
+  bool changed = false;
+  for (const auto& [name, m] : known_) {
+    const std::vector<std::string> on = roster();
+    if (std::find(on.begin(), on.end(), name) != on.end())
+      continue;
+    if (m.role == kGuidance) {
+      // Mid-episode, only a member that has reset for this episode can step.
+      const auto d = done_.find(name);
+      const bool ready = episode_boundary || (d != done_.end() && d->second.episode == episode_ &&
+                                              d->second.step >= -1);
+      if (!ready)
+        continue;
+      const auto old = sources_.find(m.source);
+      if (old != sources_.end()) {
+        spdlog::info("guidance source '{}' handed over from {} to {}", m.source, old->second, name);
+      } else {
+        spdlog::info("guidance source '{}' served by {}", m.source, name);
+      }
+      sources_[m.source] = name;
+      changed = true;
+    } else if (!roles_.count(m.role) && (episode_boundary || m.role == kWind)) {
+      if (m.role == kWind && !wind_needed_)
+        continue;
+      roles_[m.role] = name;
+      changed = true;
+    }
+  }
+  if (changed)
+    publish_roster();
+}
+
+bool LockstepClock::done_by(const std::string& member, std::int64_t step) const {
+  const auto d = done_.find(member);
+  return d != done_.end() && d->second.episode == episode_ && d->second.step == step;
+}
+
+std::vector<std::string> LockstepClock::not_done(std::int64_t step) const {
+  std::vector<std::string> out;
+  for (const std::string& m : roster()) {
+    if (!done_by(m, step))
+      out.push_back(m);
+  }
+  return out;
+}
+
+void LockstepClock::handle_controls() {
+  for (const auto& c : control_reader_.take_all()) {
+    if (!c.valid || c.sample.rig != node_.rig())
+      continue;
+    const hydestoc_msg_Control& req = c.sample;
+    const ArbiterChange change = bus::from_msg(req.change);
+    hydestoc_msg_ControlAck ack{};
+    ack.rig = node_.rig();
+    ack.request = req.request;
+    std::string message;
+    const bool any = change.mode || change.h_switch_m || change.tvc;
+    if (!any) {
+      message = "refused: the request changes nothing";
+    } else if (change.mode && *change.mode != GuidanceMode::kPid) {
+      message = "refused: this rig has no DDPG guidance source for mode ddpg or hydestoc";
+    } else if (change.h_switch_m && !(*change.h_switch_m >= 0.0)) {
+      message = "refused: h_switch must be >= 0 m";
+    } else if (req.every_episode && req.at_step >= 0) {
+      schedule_.add_every_episode(req.at_step, change);
+      ack.accepted = true;
+      message = fmt::format("scheduled at step {} of every episode", req.at_step);
+    } else if (req.from_episode >= 0) {
+      schedule_.add_from(static_cast<std::uint32_t>(req.from_episode), 0, change);
+      ack.accepted = true;
+      message = fmt::format("scheduled from episode {} on", req.from_episode);
+    } else {
+      const std::int64_t at = std::max<std::int64_t>(req.at_step, next_step_);
+      schedule_.add_from(episode_, at, change);
+      ack.accepted = true;
+      message = fmt::format("applies at episode {} step {}, and from then on", episode_, at);
+    }
+    copy_text(ack.message, message);
+    ack_writer_.write(ack);
+    spdlog::info("operator request {}: {}", req.request, message);
+  }
+}
+
+void LockstepClock::publish_tick(std::int64_t step, std::uint32_t attempt) {
+  hydestoc_msg_Tick t{};
+  t.rig = node_.rig();
+  t.campaign = campaign_;
+  t.episode = episode_;
+  t.step = step;
+  t.attempt = attempt;
+  for (const auto& [source, member] : sources_) {
+    if (t.source_count == 4)
+      break;
+    copy_text(t.sources[t.source_count], source);
+    copy_text(t.source_members[t.source_count], member);
+    ++t.source_count;
+  }
+  t.wind_active = roles_.count(kWind) > 0;
+  if (const std::optional<ArbiterChange> change = schedule_.at(episode_, step)) {
+    t.has_change = true;
+    t.change = bus::to_msg(*change);
+  }
+  tick_writer_.write(t);
+}
+
+EpisodeRow LockstepClock::rig_fault_row(std::uint64_t index, std::int64_t step,
+                                        const std::string& why) const {
+  EpisodeRow row{index, episode_seed(options_.seed, index), options_.scenario, {}, 0};
+  row.result.outcome = Outcome::kRigFault;
+  row.result.reason = why;
+  row.result.steps = step;
+  row.result.time_s = static_cast<double>(step) * setup_.vehicle.step_s;
+  row.result.fitness = potential_fitness(row.result, setup_.scenarios.rules.fitness);
+  return row;
+}
+
+// Drops the members that missed step `step`. Returns false (with `fault`)
+// when a required one, or the last guidance source, is among them.
+bool LockstepClock::drop_lost(std::int64_t step, std::string& fault) {
+  const std::vector<std::string> lost = not_done(step);
+  spdlog::warn("step {} of episode {}: no StepDone from {} within {} ms", step, episode_,
+               joined(lost), timing_.step_deadline.count());
+  std::vector<std::string> required;
+  for (const std::string& name : lost) {
+    known_.erase(name);
+    for (auto it = roles_.begin(); it != roles_.end();) {
+      if (it->second != name) {
+        ++it;
+        continue;
+      }
+      if (it->first == kWind) {
+        spdlog::warn("dropped optional member {} (wind): the episode goes on without wind", name);
+      } else {
+        required.push_back(fmt::format("{} ({})", it->first, name));
+      }
+      it = roles_.erase(it);
+    }
+    for (auto it = sources_.begin(); it != sources_.end();) {
+      if (it->second != name) {
+        ++it;
+        continue;
+      }
+      spdlog::warn("dropped guidance source '{}' ({}): the arbiter falls back", it->first, name);
+      it = sources_.erase(it);
+    }
+  }
+  publish_roster();
+  if (sources_.empty())
+    required.push_back("the last guidance source");
+  if (required.empty())
+    return true;
+  fault = fmt::format("lost {}", joined(required));
+  return false;
+}
+
+bool LockstepClock::await_replacement(const std::string& role) {
+  spdlog::info("waiting {} ms for a new {} to join", timing_.rejoin_timeout.count(), role);
+  return wait_until(
+      [&] {
+        for (const auto& [name, m] : known_) {
+          if (m.role == role)
+            return true;
+        }
+        return false;
+      },
+      Clock::now() + timing_.rejoin_timeout);
+}
+
+std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
+  episode_ = static_cast<std::uint32_t>(index);
+  result_.reset();
+  next_step_ = 0;
+  admit(/*episode_boundary=*/true);
+  if (!missing_roles().empty())
+    return std::nullopt;
+
+  hydestoc_msg_EpisodeStart start{};
+  start.rig = node_.rig();
+  start.campaign = campaign_;
+  start.episode = episode_;
+  start.base_seed = options_.seed;
+  copy_text(start.scenario, options_.scenario);
+  copy_text(start.wind, wind_name_);
+  start.mode = static_cast<std::uint8_t>(setup_.arbiter.mode);
+  start.h_switch_m = setup_.arbiter.h_switch_m;
+  start.tvc = setup_.arbiter.tvc;
+  start.latch = setup_.arbiter.latch;
+  start_writer_.write(start);
+
+  const Clock::time_point paced_from = Clock::now();
+  for (std::int64_t step = -1;; ++step) {
+    std::uint32_t attempt = 0;
+    if (step >= 0) {
+      admit(false);
+      if (timing_.realtime_factor > 0.0) {
+        const auto due =
+            paced_from +
+            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                static_cast<double>(step) * setup_.vehicle.step_s / timing_.realtime_factor));
+        wait_until([] { return false; }, due);
+      }
+      next_step_ = step + 1;
+      publish_tick(step, attempt);
+    }
+    for (;;) {
+      const bool all_done = wait_until(
+          [&] {
+            if (!not_done(step).empty())
+              return false;
+            return !episode_over() || result_.has_value();
+          },
+          Clock::now() + timing_.step_deadline);
+      if (all_done)
+        break;
+      if (node_.stop().requested())
+        return std::nullopt;
+      std::string fault;
+      if (!drop_lost(step, fault)) {
+        spdlog::error("episode {}: rig fault at step {}: {}", index, step, fault);
+        return rig_fault_row(index, std::max<std::int64_t>(step, 0), fault);
+      }
+      if (step >= 0)
+        publish_tick(step, ++attempt);
+    }
+    if (step >= 0 && episode_over())
+      break;
+  }
+  EpisodeRow row{index, episode_seed(options_.seed, index), options_.scenario,
+                 bus::from_msg(*result_), result_->fallbacks};
+  return row;
+}
+
+int LockstepClock::run() {
+  // Wait for the members the campaign needs.
+  spdlog::info("rig {}: waiting up to {} ms for the members", node_.rig(),
+               timing_.startup_timeout.count());
+  const bool complete = wait_until(
+      [&] {
+        admit(true);
+        return missing_roles(true).empty();
+      },
+      Clock::now() + timing_.startup_timeout);
+  if (!complete) {
+    if (node_.stop().requested())
+      return 1;
+    spdlog::error("rig {}: missing after {} ms: {}", node_.rig(), timing_.startup_timeout.count(),
+                  joined(missing_roles(true)));
+    return 1;
+  }
+
+  StagedDir out(options_.out, options_.replace);
+  const CampaignColumns columns = campaign_columns(options_, wind_name_);
+  std::string csv = episodes_csv_header();
+  std::vector<EpisodeRow> rows;
+  Progress progress("episodes", options_.episodes);
+  std::size_t landed = 0;
+  int status = 0;
+  for (std::uint64_t i = 0; i < options_.episodes; ++i) {
+    const std::uint64_t index = options_.first_episode + i;
+    std::optional<EpisodeRow> row = run_episode(index);
+    if (!row) {
+      if (node_.stop().requested()) {
+        spdlog::error("stopped by a signal after {} episodes; nothing written", rows.size());
+        return 1;
+      }
+      spdlog::error("cannot go on: missing {}", joined(missing_roles()));
+      status = 1;
+      break;
+    }
+    csv += episodes_csv_row(columns, *row);
+    if (row->result.outcome == Outcome::kLanded)
+      ++landed;
+    const bool fault = row->result.outcome == Outcome::kRigFault;
+    rows.push_back(std::move(*row));
+    progress.update(i + 1, fmt::format("{} landed", landed));
+    if (fault) {
+      const std::vector<std::string> missing = missing_roles();
+      if (!missing.empty() &&
+          !await_replacement(missing.front().rfind("guidance", 0) == 0 ? kGuidance
+                                                                       : missing.front())) {
+        spdlog::error("campaign stopped after {} episodes: no replacement for {}", rows.size(),
+                      joined(missing));
+        status = 1;
+        break;
+      }
+    }
+  }
+  const Summary summary = summarise(rows);
+  write_file_atomically(out.path() / "episodes.csv", csv);
+  write_file_atomically(out.path() / "summary.json",
+                        summary_json(columns, options_.scenario, options_.seed, summary));
+  write_file_atomically(out.path() / "summary.txt", summary_table(summary));
+  out.commit();
+  fmt::print("{} on {} over DDS, rig {} ({} episodes from seed {}):\n{}", options_.controller,
+             options_.scenario, node_.rig(), rows.size(), options_.seed, summary_table(summary));
+  return status;
+}
+
+}  // namespace hydestoc

@@ -1,0 +1,58 @@
+// hydestoc-clock: the lockstep clock and campaign runner of the DDS rig.
+//   hydestoc-clock --rig 3 --controller pid --scenario reference --episodes 20 --seed 3 --out DIR
+//   hydestoc-clock --rig 3 --campaign FILE --out DIR
+// Same campaign flags and the same files as the local rig's hydestoc-mc.
+
+#include <spdlog/spdlog.h>
+
+#include "components/bus/node_runtime.h"
+#include "components/clock/campaign_file.h"
+#include "components/clock/lockstep_clock.h"
+#include "sim/base/input_error.h"
+#include "sim/base/tool_main.h"
+
+int main(int argc, char** argv) {
+  CLI::App app("The lockstep clock: runs a Monte Carlo campaign over the DDS component set.",
+               "hydestoc-clock");
+  hydestoc::CampaignOptions options;
+  hydestoc::add_campaign_options(app, options);
+  std::uint32_t rig = 0;
+  std::string campaign_file;
+  double startup_s = 20.0, deadline_s = 5.0, rejoin_s = 3.0, realtime = 0.0;
+  app.add_option("--rig", rig, "rig id (its own DDS domain), 0..230")
+      ->check(CLI::Range(0, 230))
+      ->capture_default_str();
+  app.add_option("--campaign", campaign_file,
+                 "campaign YAML (controller, scenario, episodes, seed, ...); flags given too win");
+  app.add_option("--startup-timeout", startup_s, "seconds to wait for the members at the start")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--step-deadline", deadline_s,
+                 "seconds a member may take for one step before it is taken for lost")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--rejoin-timeout", rejoin_s,
+                 "seconds to wait for a lost required member's replacement")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  app.add_option("--realtime", realtime, "pace at this multiple of real time (0: flat out)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  return hydestoc::run_tool(app, argc, argv, [&] {
+    if (!options.trajectories.empty()) {
+      throw hydestoc::InputError(
+          "--trajectories: per-step trajectories are written by the local rig (hydestoc-mc); "
+          "replay the episode there, bit for bit");
+    }
+    if (!campaign_file.empty())
+      hydestoc::apply_campaign_file(campaign_file, app, options);
+    hydestoc::bus::NodeRuntime node(rig);
+    auto ms = [](double s) {
+      return std::chrono::milliseconds(static_cast<long long>(s * 1000.0));
+    };
+    hydestoc::LockstepClock clock(
+        node, options,
+        hydestoc::ClockTiming{ms(startup_s), ms(deadline_s), ms(rejoin_s), realtime});
+    return clock.run();
+  });
+}
