@@ -40,3 +40,5 @@ add_executable(hydestoc-clock
   clock/lockstep_clock.cpp
   clock/main.cpp)
 target_link_libraries(hydestoc-clock PRIVATE hydestoc_bus)
+add_executable(hydestoc-compare rig/compare_main.cpp)
+target_link_libraries(hydestoc-compare PRIVATE hydestoc_tool nlohmann_json::nlohmann_json)

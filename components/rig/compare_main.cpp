@@ -1,0 +1,43 @@
+// hydestoc-compare: one table of several campaigns' summaries, side by side.
+//   hydestoc-compare RUN_DIR...   (each holding a summary.json)
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "sim/base/input_error.h"
+#include "sim/base/tool_main.h"
+
+int main(int argc, char** argv) {
+  CLI::App app("Prints the summaries of campaign run folders side by side.", "hydestoc-compare");
+  std::vector<std::string> dirs;
+  app.add_option("run_dirs", dirs, "run folders with a summary.json")->required();
+  return hydestoc::run_tool(app, argc, argv, [&] {
+    fmt::print("{:<28} {:>8} {:>8} {:>7} {:>9} {:>9} {:>9} {:>8} {:>8}\n", "run", "episodes",
+               "landed", "failed", "miss_m", "td_speed", "fuel_kg", "time_s", "fitness");
+    for (const std::string& dir : dirs) {
+      const std::string file = dir + "/summary.json";
+      std::ifstream in(file);
+      if (!in) throw hydestoc::InputError(fmt::format("{}: cannot open the file", file));
+      nlohmann::json s;
+      try {
+        s = nlohmann::json::parse(in);
+        const auto& o = s.at("outcomes");
+        const auto& l = s.at("landed");
+        const int episodes = s.at("episodes").get<int>();
+        const int landed = o.at("landed").get<int>();
+        fmt::print("{:<28} {:>8} {:>8} {:>7} {:>9.3f} {:>9.3f} {:>9.3f} {:>8.2f} {:>8.3f}\n",
+                   fmt::format("{} ({})", s.at("controller").get<std::string>(),
+                               s.at("scenario").get<std::string>()),
+                   episodes, landed, episodes - landed, l.at("miss_m").at("mean").get<double>(),
+                   l.at("td_speed_mps").at("mean").get<double>(),
+                   l.at("fuel_kg").at("mean").get<double>(), l.at("time_s").at("mean").get<double>(),
+                   s.at("mean_fitness").get<double>());
+      } catch (const nlohmann::json::exception& e) {
+        throw hydestoc::InputError(fmt::format("{}: not a campaign summary: {}", file, e.what()));
+      }
+    }
+    return 0;
+  });
+}

@@ -1,0 +1,31 @@
+# Sourced by the launch scripts: paths, the loopback-only DDS configuration
+# and the helpers they share.
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+bin="$root/build/components"
+# No DDS packet may leave 127.0.0.1 (config/cyclonedds-loopback.xml).
+export CYCLONEDDS_URI="file://$root/config/cyclonedds-loopback.xml"
+
+die() { echo "$(basename "$0"): $*" >&2; exit 2; }
+
+# set_members SET: the members of SET in launch/sets.conf.
+set_members() {
+  local line
+  line=$(grep -E "^$1[[:space:]]" "$root/launch/sets.conf" | head -n 1) ||
+    die "unknown set '$1'; sets: $(grep -vE '^(#|$)' "$root/launch/sets.conf" | awk '{print $1}' | xargs)"
+  echo "$line" | awk '{for (i = 2; i <= NF; i++) print $i}'
+}
+
+# stop_pids FILE: SIGTERM each process listed, SIGKILL what is left after 5 s.
+stop_pids() {
+  local file="$1" pid
+  [ -f "$file" ] || return 0
+  while read -r pid _; do kill -TERM "$pid" 2>/dev/null || true; done < "$file"
+  for _ in $(seq 50); do
+    local alive=0
+    while read -r pid _; do kill -0 "$pid" 2>/dev/null && alive=1; done < "$file"
+    [ $alive -eq 0 ] && break
+    sleep 0.1
+  done
+  while read -r pid _; do kill -KILL "$pid" 2>/dev/null || true; done < "$file"
+  rm -f "$file"
+}

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Brings a component set up, runs a lockstep Monte Carlo campaign over DDS,
+# brings the set down and prints the table. Clock flags as hydestoc-clock
+# (the local rig's hydestoc-mc flags); --out is required.
+#   launch/montecarlo.sh SET [--rig N] --controller pid --scenario reference --episodes 20 --seed 3 --out DIR
+# Without --rig a free rig id is chosen, so campaigns side by side never meet.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+[ $# -ge 1 ] || die "usage: launch/montecarlo.sh SET [--rig N] CLOCK_FLAGS... --out DIR"
+set_name="$1"; shift
+set_members "$set_name" > /dev/null
+rig=""; flags=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --rig) rig="$2"; shift 2 ;;
+    *) flags+=("$1"); shift ;;
+  esac
+done
+if [ -z "$rig" ]; then  # the first id with no live set of this host on it
+  for id in $(seq $((10 + $$ % 150)) 230) $(seq 10 230); do
+    [ -f "$root/runs/rig-$id/pids" ] && continue
+    mkdir -p "$root/runs" && mkdir "$root/runs/rig-$id.lock" 2>/dev/null || continue
+    rig=$id; break
+  done
+  [ -n "$rig" ] || die "no free rig id"
+  trap 'rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
+fi
+dir=$(mktemp -d "${TMPDIR:-/tmp}/hydestoc-rig$rig-XXXXXX")
+"$root/launch/up.sh" "$set_name" --rig "$rig" --run-dir "$dir" > /dev/null
+trap '"$root/launch/down.sh" --run-dir "$dir"; rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
+status=0
+"$bin/hydestoc-clock" --rig "$rig" --log-file "$dir/logs/clock.log" "${flags[@]}" || status=$?
+if [ $status -ne 0 ]; then
+  echo "montecarlo: the clock exited $status; member logs in $dir/logs" >&2
+  for f in "$dir"/logs/*.stderr; do [ -s "$f" ] && { echo "== $f" >&2; tail -5 "$f" >&2; }; done
+fi
+exit $status

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Changes guidance live on a running rig.
+#   launch/swap.sh --rig N --change mode=pid+tvc=off [--at-step K | --from-episode E]
+#       the arbiter's mode, h_switch or TVC: at the next step boundary (and
+#       from then on), at step K of every episode, or from episode E on;
+#   launch/swap.sh --rig N --replace SOURCE [--run-dir DIR] [-- member flags]
+#       starts a new guidance process for SOURCE (hydestoc-SOURCE); the clock
+#       hands the source over at a step boundary and the old one retires.
+# Prints what the clock answered; exit 0 when it took effect.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+rig=0; dir=""; replace=""; ctl=(); extra=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --rig) rig="$2"; shift 2 ;;
+    --run-dir) dir="$2"; shift 2 ;;
+    --replace) replace="$2"; shift 2 ;;
+    --change|--at-step|--from-episode|--timeout) ctl+=("$1" "$2"); shift 2 ;;
+    --) shift; extra=("$@"); break ;;
+    *) die "unknown argument '$1'" ;;
+  esac
+done
+if [ -z "$replace" ]; then
+  [ ${#ctl[@]} -gt 0 ] || die "expected --change or --replace"
+  exec "$bin/hydestoc-ctl" --rig "$rig" "${ctl[@]}"
+fi
+dir="${dir:-$root/runs/rig-$rig}"
+[ -x "$bin/hydestoc-$replace" ] || die "--replace: no guidance component hydestoc-$replace"
+mkdir -p "$dir/logs"
+"$bin/hydestoc-$replace" --rig "$rig" --log-file "$dir/logs/$replace-new.log" "${extra[@]}" \
+  > /dev/null 2>> "$dir/logs/$replace-new.stderr" &
+new=$!
+echo "$new $replace" >> "$dir/pids"
+"$bin/hydestoc-ctl" --rig "$rig" --roster --wait-member "$replace-$new" --timeout 20

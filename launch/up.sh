@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Starts a component set in the background.
+#   launch/up.sh SET [--rig N] [--run-dir DIR] [-- extra flags for every member]
+# Logs go to DIR/logs/<member>.log, the processes to DIR/pids (one
+# "pid member" per line). Default DIR: runs/rig-N. Prints DIR.
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+[ $# -ge 1 ] || die "usage: launch/up.sh SET [--rig N] [--run-dir DIR] [-- member flags]"
+set_name="$1"; shift
+rig=0; dir=""; extra=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --rig) rig="$2"; shift 2 ;;
+    --run-dir) dir="$2"; shift 2 ;;
+    --) shift; extra=("$@"); break ;;
+    *) die "unknown argument '$1'" ;;
+  esac
+done
+[[ "$rig" =~ ^[0-9]+$ ]] && [ "$rig" -le 230 ] || die "--rig: expected 0..230, got '$rig'"
+dir="${dir:-$root/runs/rig-$rig}"
+members=$(set_members "$set_name")
+mkdir -p "$dir/logs"
+[ -f "$dir/pids" ] && die "$dir/pids exists: the set seems up already (launch/down.sh --run-dir $dir)"
+for m in $members; do
+  [ -x "$bin/hydestoc-$m" ] || die "no $bin/hydestoc-$m: build first (launch/build.sh)"
+  "$bin/hydestoc-$m" --rig "$rig" --log-file "$dir/logs/$m.log" --log-level info "${extra[@]}" \
+    > /dev/null 2>> "$dir/logs/$m.stderr" &
+  echo "$! $m" >> "$dir/pids"
+done
+echo "$dir"
