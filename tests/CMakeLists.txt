@@ -21,3 +21,9 @@ add_subdirectory(bench)
 
 add_test(NAME cli.bad_arguments_are_refused
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_arguments_test.sh ${PROJECT_BINARY_DIR})
+
+# Integration tests over real DDS processes (loopback only).
+foreach(t matches_local_rig operator_change faults two_rigs guidance_swap)
+  add_test(NAME dds.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}_test.sh)
+  set_tests_properties(dds.${t} PROPERTIES TIMEOUT 120)
+endforeach()

@@ -81,7 +81,9 @@ void LockstepMember::on_wake() {
     }
     if (t.sample.step <= last_done_) {
       report_done(t.sample.step, t.sample.attempt, last_over_ && t.sample.step == last_done_);
-    } else if (t.sample.step == last_done_ + 1) {
+    } else {
+      // The next step; or, for a member that joined mid-episode (a swap),
+      // the step it was admitted at.
       pending_ = t.sample;
     }
   }

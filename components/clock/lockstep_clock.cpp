@@ -259,26 +259,23 @@ EpisodeRow LockstepClock::rig_fault_row(std::uint64_t index, std::int64_t step,
   return row;
 }
 
-// Drops the members that missed step `step`. Returns false (with `fault`)
-// when a required one, or the last guidance source, is among them.
+// Handles the members that missed step `step`. Optional ones (wind, guidance
+// sources) are dropped first and the barrier re-run, since a required member
+// may only be waiting for their output; a required member that still misses
+// the re-run, or the loss of the last guidance source, is a rig fault:
+// returns false with `fault` naming it.
 bool LockstepClock::drop_lost(std::int64_t step, std::string& fault) {
   const std::vector<std::string> lost = not_done(step);
   spdlog::warn("step {} of episode {}: no StepDone from {} within {} ms", step, episode_,
                joined(lost), timing_.step_deadline.count());
-  std::vector<std::string> required;
+  bool dropped = false;
   for (const std::string& name : lost) {
-    known_.erase(name);
-    for (auto it = roles_.begin(); it != roles_.end();) {
-      if (it->second != name) {
-        ++it;
-        continue;
-      }
-      if (it->first == kWind) {
-        spdlog::warn("dropped optional member {} (wind): the episode goes on without wind", name);
-      } else {
-        required.push_back(fmt::format("{} ({})", it->first, name));
-      }
-      it = roles_.erase(it);
+    const auto wind = roles_.find(kWind);
+    if (wind != roles_.end() && wind->second == name) {
+      spdlog::warn("dropped optional member {} (wind): the episode goes on without wind", name);
+      roles_.erase(wind);
+      known_.erase(name);
+      dropped = true;
     }
     for (auto it = sources_.begin(); it != sources_.end();) {
       if (it->second != name) {
@@ -287,13 +284,31 @@ bool LockstepClock::drop_lost(std::int64_t step, std::string& fault) {
       }
       spdlog::warn("dropped guidance source '{}' ({}): the arbiter falls back", it->first, name);
       it = sources_.erase(it);
+      known_.erase(name);
+      dropped = true;
+    }
+  }
+  if (dropped)
+    publish_roster();
+  if (sources_.empty()) {
+    fault = "lost the last guidance source";
+    return false;
+  }
+  if (dropped)
+    return true;
+  std::vector<std::string> required;
+  for (const std::string& name : lost) {
+    for (auto it = roles_.begin(); it != roles_.end();) {
+      if (it->second == name) {
+        required.push_back(fmt::format("{} ({})", it->first, name));
+        known_.erase(name);
+        it = roles_.erase(it);
+      } else {
+        ++it;
+      }
     }
   }
   publish_roster();
-  if (sources_.empty())
-    required.push_back("the last guidance source");
-  if (required.empty())
-    return true;
   fault = fmt::format("lost {}", joined(required));
   return false;
 }

@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
     for (const std::string& dir : dirs) {
       const std::string file = dir + "/summary.json";
       std::ifstream in(file);
-      if (!in) throw hydestoc::InputError(fmt::format("{}: cannot open the file", file));
+      if (!in)
+        throw hydestoc::InputError(fmt::format("{}: cannot open the file", file));
       nlohmann::json s;
       try {
         s = nlohmann::json::parse(in);
@@ -32,8 +33,8 @@ int main(int argc, char** argv) {
                                s.at("scenario").get<std::string>()),
                    episodes, landed, episodes - landed, l.at("miss_m").at("mean").get<double>(),
                    l.at("td_speed_mps").at("mean").get<double>(),
-                   l.at("fuel_kg").at("mean").get<double>(), l.at("time_s").at("mean").get<double>(),
-                   s.at("mean_fitness").get<double>());
+                   l.at("fuel_kg").at("mean").get<double>(),
+                   l.at("time_s").at("mean").get<double>(), s.at("mean_fitness").get<double>());
       } catch (const nlohmann::json::exception& e) {
         throw hydestoc::InputError(fmt::format("{}: not a campaign summary: {}", file, e.what()));
       }

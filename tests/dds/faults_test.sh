@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Faults over real processes: a killed optional member is dropped and the
+# campaign completes; a killed required member is a rig fault and the clock
+# exits non-zero naming it, within seconds; a member missing at the start is
+# named at the start-up deadline.
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+
+# 1. kill -9 the wind (the optional member until DDPG exists) mid-episode.
+rig=202
+up $rig "$work/a" dynamics sensor wind pid arbiter
+"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 2 --seed 4 \
+  --realtime 3 --step-deadline 2 --out "$work/a/run" --log-file "$work/a/clock.log" \
+  > /dev/null 2>&1 &
+clock=$!
+sleep 2
+kill -9 "$(pid_of "$work/a" wind)"
+wait $clock || fail "the campaign did not complete after losing wind (exit $?)"
+grep -q "dropped optional member wind" "$work/a/clock.log" || fail "no drop logged"
+[ "$(awk -F, 'NR > 1 && $8 != "rig_fault"' "$work/a/run/episodes.csv" | wc -l)" -eq 2 ] ||
+  fail "expected 2 flown episodes: $(cat "$work/a/run/episodes.csv")"
+grep -q rig_fault "$work/a/run/episodes.csv" && fail "losing wind made a rig fault"
+
+# 2. kill -9 dynamics: a rig fault, a non-zero exit naming dynamics, quickly.
+rig=203
+up $rig "$work/b" dynamics sensor wind pid arbiter
+"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 3 --seed 4 \
+  --realtime 3 --step-deadline 2 --rejoin-timeout 1 --out "$work/b/run" \
+  --log-file "$work/b/clock.log" > /dev/null 2>&1 &
+clock=$!
+sleep 2
+kill -9 "$(pid_of "$work/b" dynamics)"
+killed_at=$(date +%s)
+wait $clock && fail "the clock exited 0 after losing dynamics"
+took=$(( $(date +%s) - killed_at ))
+[ $took -le 8 ] || fail "the clock took $took s to give up"
+grep -q "rig fault.*lost dynamics" "$work/b/clock.log" || fail "dynamics not named"
+grep -q ",rig_fault," "$work/b/run/episodes.csv" || fail "no rig_fault row"
+
+# 3. a member missing at the start.
+rig=204
+up $rig "$work/c" dynamics pid arbiter wind
+start=$(date +%s)
+"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 1 \
+  --startup-timeout 2 --out "$work/c/run" > /dev/null 2> "$work/c/clock.err" &&
+  fail "the clock started without a sensor"
+grep -q "missing after 2000 ms: sensor" "$work/c/clock.err" || fail "$(cat "$work/c/clock.err")"
+[ -e "$work/c/run" ] && fail "a run folder was written"
+[ $(( $(date +%s) - start )) -le 6 ] || fail "the start-up deadline was not kept"
+echo "ok: optional member dropped, dynamics named as a rig fault, missing member named"

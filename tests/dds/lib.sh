@@ -1,0 +1,30 @@
+# Shared by the DDS integration tests: real processes over the loopback-only
+# configuration, each test on rig ids of its own, everything stopped on exit.
+set -uo pipefail
+source "$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/launch/common.sh"
+work=$(mktemp -d "${TMPDIR:-/tmp}/hydestoc-ddstest-XXXXXX")
+started=()
+cleanup() {
+  [ -n "${KEEP:-}" ] && { echo "kept $work" >&2; return; }
+  for d in "${started[@]}"; do stop_pids "$d/pids"; done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+fail() { echo "FAIL: $*" >&2; for f in "$work"/*/logs/*.log; do [ -f "$f" ] && { echo "== $f" >&2; tail -5 "$f" >&2; }; done; exit 1; }
+
+# up RIG DIR MEMBER...: starts the members on RIG, logs and pids under DIR.
+up() {
+  local rig="$1" dir="$2"; shift 2
+  mkdir -p "$dir/logs"
+  started+=("$dir")
+  for m in "$@"; do
+    "$bin/hydestoc-$m" --rig "$rig" --log-file "$dir/logs/$m.log" > /dev/null 2>&1 &
+    echo "$! $m" >> "$dir/pids"
+  done
+}
+
+# pid_of DIR MEMBER: the process id up() recorded for MEMBER.
+pid_of() { awk -v m="$2" '$2 == m {print $1}' "$1/pids" | tail -n 1; }
+
+# local_twin OUT FLAGS...: the same campaign on the local rig.
+local_twin() { local out="$1"; shift; "$bin/hydestoc-mc" --log-level warn --out "$out" "$@" > /dev/null; }

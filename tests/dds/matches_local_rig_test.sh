@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Over real processes, the DDS campaign's episodes.csv and summary.json are
+# byte-identical to the local rig's: plain, and with a scheduled live change.
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+flags=(--controller pid --scenario reference --episodes 3 --seed 21)
+"$root/launch/montecarlo.sh" pid "${flags[@]}" --out "$work/dds" --log-level warn > /dev/null ||
+  fail "montecarlo.sh exited $?"
+local_twin "$work/local" "${flags[@]}"
+cmp "$work/dds/episodes.csv" "$work/local/episodes.csv" || fail "episodes.csv differ"
+cmp "$work/dds/summary.json" "$work/local/summary.json" || fail "summary.json differ"
+
+change=(--switch-at 90:tvc=off+h_switch=3)
+"$root/launch/montecarlo.sh" pid "${flags[@]}" "${change[@]}" --out "$work/dds2" --log-level warn \
+  > /dev/null || fail "montecarlo.sh with --switch-at exited $?"
+local_twin "$work/local2" "${flags[@]}" "${change[@]}"
+cmp "$work/dds2/episodes.csv" "$work/local2/episodes.csv" || fail "with a scheduled change: differ"
+cmp -s "$work/dds/episodes.csv" "$work/dds2/episodes.csv" && fail "the change changed nothing"
+echo "ok: DDS == local rig, with and without a scheduled change"
