@@ -362,6 +362,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
       next_step_ = step + 1;
       publish_tick(step, attempt);
     }
+    const Clock::time_point ticked = Clock::now();
     for (;;) {
       const bool all_done = wait_until(
           [&] {
@@ -370,8 +371,13 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
             return !episode_over() || result_.has_value();
           },
           Clock::now() + timing_.step_deadline);
-      if (all_done)
+      if (all_done) {
+        if (step >= 0) {
+          step_latency_us_.push_back(
+              std::chrono::duration<double, std::micro>(Clock::now() - ticked).count());
+        }
         break;
+      }
       if (node_.stop().requested())
         return std::nullopt;
       std::string fault;
@@ -388,6 +394,20 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
   EpisodeRow row{index, episode_seed(options_.seed, index), options_.scenario,
                  bus::from_msg(*result_), result_->fallbacks};
   return row;
+}
+
+void LockstepClock::report_rate(Clock::duration elapsed) {
+  if (step_latency_us_.empty())
+    return;
+  const double seconds = std::chrono::duration<double>(elapsed).count();
+  const double rate = static_cast<double>(step_latency_us_.size()) / seconds;
+  std::vector<double> sorted = step_latency_us_;
+  std::sort(sorted.begin(), sorted.end());
+  auto at = [&](double q) { return sorted[static_cast<std::size_t>(q * (sorted.size() - 1))]; };
+  spdlog::info(
+      "lockstep: {} steps in {:.2f} s: {:.0f} steps/s ({:.1f}x real time); step latency p50 "
+      "{:.0f} us, p99 {:.0f} us",
+      sorted.size(), seconds, rate, rate * setup_.vehicle.step_s, at(0.5), at(0.99));
 }
 
 int LockstepClock::run() {
@@ -415,6 +435,7 @@ int LockstepClock::run() {
   Progress progress("episodes", options_.episodes);
   std::size_t landed = 0;
   int status = 0;
+  const Clock::time_point campaign_start = Clock::now();
   for (std::uint64_t i = 0; i < options_.episodes; ++i) {
     const std::uint64_t index = options_.first_episode + i;
     std::optional<EpisodeRow> row = run_episode(index);
@@ -445,6 +466,7 @@ int LockstepClock::run() {
       }
     }
   }
+  report_rate(Clock::now() - campaign_start);
   const Summary summary = summarise(rows);
   write_file_atomically(out.path() / "episodes.csv", csv);
   write_file_atomically(out.path() / "summary.json",

@@ -76,6 +76,7 @@ class LockstepClock {
   EpisodeRow rig_fault_row(std::uint64_t index, std::int64_t step, const std::string& why) const;
   bool drop_lost(std::int64_t step, std::string& fault);
   bool await_replacement(const std::string& role);
+  void report_rate(Clock::duration elapsed);
 
   bus::NodeRuntime& node_;
   CampaignOptions options_;
@@ -104,6 +105,7 @@ class LockstepClock {
   std::map<std::string, std::string> sources_;  ///< source -> member
   std::uint32_t roster_version_ = 0;
   std::int64_t next_step_ = 0;
+  std::vector<double> step_latency_us_;  ///< tick to barrier, each step
 };
 
 }  // namespace hydestoc

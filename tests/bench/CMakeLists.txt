@@ -6,3 +6,13 @@ add_custom_target(bench
   DEPENDS hydestoc-bench-model
   USES_TERMINAL
   COMMENT "Benchmarks: the vehicle model and the local rig")
+
+add_executable(hydestoc-bench-relay relay_main.cpp)
+target_link_libraries(hydestoc-bench-relay PRIVATE hydestoc_bus)
+
+add_custom_target(bench-dds
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_bench.sh 20
+  DEPENDS hydestoc-bench-relay hydestoc-clock hydestoc-dynamics hydestoc-sensor hydestoc-wind
+          hydestoc-pid hydestoc-arbiter
+  USES_TERMINAL
+  COMMENT "Benchmark: lockstep rate of the DDS rig against a bare chain")

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Lockstep rate of the DDS rig: the full PID set against a bare chain of the
+# same shape (hydestoc-bench-relay: same topics, QoS and lockstep member, no
+# logic), measured in the same run on the same clock. Prints both rates, the
+# ratio, the real-time factor and the step latency quantiles.
+#   tests/bench/dds_bench.sh [EPISODES]
+set -euo pipefail
+source "$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/launch/common.sh"
+episodes="${1:-20}"
+work=$(mktemp -d); trap 'stop_pids "$work/pids"; rm -rf "$work"' EXIT
+rate() {  # rate RIG LABEL: run the clock, print its lockstep line
+  "$bin/hydestoc-clock" --rig "$1" --controller pid --scenario reference --episodes "$episodes" \
+    --seed 1 --out "$work/run-$1" --log-file "$work/clock-$1.log" > /dev/null 2>&1
+  echo "$2: $(grep -o 'lockstep: .*' "$work/clock-$1.log")"
+}
+for m in dynamics sensor wind pid arbiter; do
+  "$bin/hydestoc-$m" --rig 221 --log-level warn > /dev/null 2>&1 & echo "$! $m" >> "$work/pids"
+done
+full=$(rate 221 "full set  ")
+stop_pids "$work/pids"
+for r in dynamics sensor wind pid arbiter; do
+  "$root/build/tests/bench/hydestoc-bench-relay" --role $r --rig 222 --log-level warn \
+    > /dev/null 2>&1 & echo "$! relay-$r" >> "$work/pids"
+done
+bare=$(rate 222 "bare chain")
+echo "$full"; echo "$bare"
+f=$(echo "$full" | grep -o '[0-9]* steps/s' | cut -d' ' -f1)
+b=$(echo "$bare" | grep -o '[0-9]* steps/s' | cut -d' ' -f1)
+echo "full / bare = $(( 100 * f / b )) %"

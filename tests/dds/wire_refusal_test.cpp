@@ -1,0 +1,134 @@
+// Bad input on the wire: the dynamics node refuses and counts an actuator
+// command that is not finite, out of range, of another episode or of a
+// stale step, and never applies it; a good one is applied at once. This
+// test plays the clock and the arbiter against a real hydestoc-dynamics.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include "components/bus/convert.h"
+#include "components/bus/dds.h"
+#include "components/bus/topic_traits.h"
+#include "tests/test_support.h"
+
+namespace hydestoc::bus {
+namespace {
+
+constexpr std::uint32_t kRig = 206;
+constexpr std::uint32_t kCampaign = 77;
+
+class WireRefusal : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ensure_loopback_config();
+    dir_ = testing::temp_dir("wire");
+    log_ = dir_ / "dynamics.log";
+    child_ = fork();
+    if (child_ == 0) {
+      const std::string bin = std::string(HYDESTOC_BIN_DIR) + "/hydestoc-dynamics";
+      execl(bin.c_str(), bin.c_str(), "--rig", "206", "--log-file", log_.c_str(), "--log-level",
+            "info", static_cast<char*>(nullptr));
+      _exit(127);
+    }
+  }
+  void TearDown() override {
+    kill(child_, SIGTERM);
+    int status = 0;
+    waitpid(child_, &status, 0);
+    std::filesystem::remove_all(dir_);
+  }
+  std::string log_text() const {
+    std::ifstream in(log_);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+
+  std::filesystem::path dir_, log_;
+  pid_t child_ = 0;
+};
+
+/// Waits up to `timeout` for a VehicleState of `step`.
+std::optional<hydestoc_msg_VehicleState> state_of(Reader<hydestoc_msg_VehicleState>& reader,
+                                                  WaitSet& ws, std::int64_t step,
+                                                  std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < deadline) {
+    ws.wait(std::chrono::milliseconds(50));
+    for (const auto& t : reader.take_all()) {
+      if (t.valid && t.sample.campaign == kCampaign && t.sample.step == step)
+        return t.sample;
+    }
+  }
+  return std::nullopt;
+}
+
+TEST_F(WireRefusal, BadCommandsAreRefusedCountedAndNeverApplied) {
+  Participant p(kRig);
+  WaitSet ws(p);
+  Writer<hydestoc_msg_EpisodeStart> starts(p);
+  Writer<hydestoc_msg_Tick> ticks(p);
+  Writer<hydestoc_msg_ActuatorCommand> commands(p);
+  Reader<hydestoc_msg_VehicleState> states(p);
+  Reader<hydestoc_msg_Hello> hellos(p);
+  ws.attach(states.condition());
+  ws.attach(hellos.condition());
+
+  // Wait for the node to announce itself, then start an episode.
+  bool joined = false;
+  for (int i = 0; i < 200 && !joined; ++i) {
+    ws.wait(std::chrono::milliseconds(50));
+    for (const auto& h : hellos.take_all())
+      joined = joined || (h.valid && !h.sample.leaving);
+  }
+  ASSERT_TRUE(joined) << "hydestoc-dynamics did not join";
+  hydestoc_msg_EpisodeStart start{};
+  start.rig = kRig;
+  start.campaign = kCampaign;
+  copy_text(start.scenario, "calm");
+  copy_text(start.wind, "none");
+  starts.write(start);
+  ASSERT_TRUE(state_of(states, ws, 0, std::chrono::seconds(10))) << "no initial state";
+
+  hydestoc_msg_Tick tick{};
+  tick.rig = kRig;
+  tick.campaign = kCampaign;
+  tick.step = 0;
+  ticks.write(tick);
+
+  auto command = [&](double fe, std::uint32_t episode, std::int64_t step) {
+    hydestoc_msg_ActuatorCommand c{};
+    c.rig = kRig;
+    c.campaign = kCampaign;
+    c.episode = episode;
+    c.step = step;
+    c.valid = true;
+    c.fe = fe;
+    commands.write(c);
+  };
+  command(std::nan(""), 0, 0);  // not finite
+  command(3.0, 0, 0);           // out of range
+  command(0.5, 5, 0);           // another episode
+  command(0.5, 0, -1);          // a stale step
+  EXPECT_FALSE(state_of(states, ws, 1, std::chrono::milliseconds(1500)))
+      << "a refused command was applied";
+
+  command(1.0, 0, 0);  // good: full throttle for one step
+  const std::optional<hydestoc_msg_VehicleState> next =
+      state_of(states, ws, 1, std::chrono::seconds(10));
+  ASSERT_TRUE(next) << "the good command was not applied";
+  EXPECT_GT(next->vy_mps, 0.0);  // full thrust beats gravity
+  const std::string log = log_text();
+  EXPECT_NE(log.find("(4 so far)"), std::string::npos) << log;
+}
+
+}  // namespace
+}  // namespace hydestoc::bus
