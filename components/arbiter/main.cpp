@@ -15,7 +15,6 @@
 #include "components/bus/node_runtime.h"
 #include "components/bus/node_setup.h"
 #include "components/bus/step_cache.h"
-#include "sim/base/tool_main.h"
 
 using namespace hydestoc;       // NOLINT: a node's main
 using namespace hydestoc::bus;  // NOLINT
@@ -32,74 +31,69 @@ CommandKey command_key(const hydestoc_msg_GuidanceCommand& m) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app("The HYDESTOC arbiter: selects each step's actuator command.", "hydestoc-arbiter");
-  NodeOptions options;
-  add_node_options(app, options);
-  return run_tool(app, argc, argv, [&] {
-    const NodeConfig config = load_node_config(options);
-    NodeRuntime node(options.rig);
-    Reader<hydestoc_msg_Measurement> measurement_reader(node.participant());
-    Reader<hydestoc_msg_GuidanceCommand> command_reader(node.participant());
-    Writer<hydestoc_msg_ActuatorCommand> actuator_writer(node.participant());
-    node.waitset().attach(measurement_reader.condition());
-    node.waitset().attach(command_reader.condition());
+  return run_node(
+      argc, argv, "hydestoc-arbiter", "The HYDESTOC arbiter: selects each step's actuator command.",
+      false, nullptr, [&](const NodeConfig& config, NodeRuntime& node) {
+        Reader<hydestoc_msg_Measurement> measurement_reader(node.participant());
+        Reader<hydestoc_msg_GuidanceCommand> command_reader(node.participant());
+        Writer<hydestoc_msg_ActuatorCommand> actuator_writer(node.participant());
+        node.waitset().attach(measurement_reader.condition());
+        node.waitset().attach(command_reader.condition());
 
-    Arbiter arbiter(ArbiterSettings{}, config.vehicle);
-    std::int64_t changed_at = -1;
-    StepCache<hydestoc_msg_Measurement> measurements;
-    StepCache<hydestoc_msg_GuidanceCommand, CommandKey> commands;
-    LockstepMember::Handlers h;
-    h.drain = [&] {
-      measurements.take_from(measurement_reader, node.rig(), step_key<hydestoc_msg_Measurement>,
-                             [](const auto& m) { return std::isfinite(m.y_m); });
-      // Non-finite commands are kept: the arbiter's own rule turns them
-      // into a counted fallback, as on the local rig.
-      commands.take_from(command_reader, node.rig(), command_key, [](const auto&) { return true; });
-    };
-    h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
-      measurements.drop_before({e.campaign, e.episode, 0});
-      commands.drop_before({e.campaign, e.episode, 0, ""});
-      arbiter = Arbiter(ArbiterSettings{static_cast<GuidanceMode>(std::min<int>(e.mode, 2)),
-                                        e.h_switch_m, e.tvc, e.latch},
-                        config.vehicle);
-      changed_at = -1;
-    };
-    h.step = [&](const hydestoc_msg_Tick& t) {
-      if (t.has_change && changed_at != t.step) {
-        arbiter.apply(from_msg(t.change));
-        changed_at = t.step;
-      }
-      const hydestoc_msg_Measurement* m = measurements.find(step_key(t));
-      if (!m)
-        return StepStatus::kWaiting;
-      GuidanceCommands in;
-      for (std::uint32_t i = 0; i < std::min<std::uint32_t>(t.source_count, 4); ++i) {
-        const hydestoc_msg_GuidanceCommand* c =
-            commands.find({t.campaign, t.episode, t.step, t.source_members[i]});
-        if (!c)
-          return StepStatus::kWaiting;
-        in[t.sources[i]] = command_of(*c);
-      }
-      const Selection s = arbiter.select(from_msg(*m), in);
-      hydestoc_msg_ActuatorCommand out{};
-      out.rig = t.rig;
-      out.campaign = t.campaign;
-      out.episode = t.episode;
-      out.step = t.step;
-      copy_text(out.source, s.source);
-      out.valid = s.command.has_value();
-      if (s.command) {
-        out.fe = s.command->fe;
-        out.fs = s.command->fs;
-        out.psi_rad = s.command->psi_rad;
-      }
-      out.fallbacks = arbiter.fallbacks();
-      if (s.fell_back)
-        spdlog::warn("step {}: fell back to {}", t.step, s.source);
-      actuator_writer.write(out);
-      return StepStatus::kDone;
-    };
-    LockstepMember member(node.participant(), node.waitset(), {"arbiter", "", true}, h);
-    return member.run(node.stop());
-  });
+        Arbiter arbiter(ArbiterSettings{}, config.vehicle);
+        std::int64_t changed_at = -1;
+        StepCache<hydestoc_msg_Measurement> measurements;
+        StepCache<hydestoc_msg_GuidanceCommand, CommandKey> commands;
+        LockstepMember::Handlers h;
+        h.drain = [&] {
+          measurements.take_from(measurement_reader, node.rig(), step_key<hydestoc_msg_Measurement>,
+                                 [](const auto& m) { return std::isfinite(m.y_m); });
+          // Non-finite commands are kept: the arbiter's own rule turns them
+          // into a counted fallback, as on the local rig.
+          commands.take_from(command_reader, node.rig(), command_key,
+                             [](const auto&) { return true; });
+        };
+        h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
+          measurements.drop_before({e.campaign, e.episode, 0});
+          commands.drop_before({e.campaign, e.episode, 0, ""});
+          arbiter = Arbiter(ArbiterSettings{static_cast<GuidanceMode>(std::min<int>(e.mode, 2)),
+                                            e.h_switch_m, e.tvc, e.latch},
+                            config.vehicle);
+          changed_at = -1;
+        };
+        h.step = [&](const hydestoc_msg_Tick& t) {
+          if (t.has_change && changed_at != t.step) {
+            arbiter.apply(from_msg(t.change));
+            changed_at = t.step;
+          }
+          const hydestoc_msg_Measurement* m = measurements.find(step_key(t));
+          if (!m)
+            return StepStatus::kWaiting;
+          GuidanceCommands in;
+          for (std::uint32_t i = 0; i < std::min<std::uint32_t>(t.source_count, 4); ++i) {
+            const hydestoc_msg_GuidanceCommand* c =
+                commands.find({t.campaign, t.episode, t.step, t.source_members[i]});
+            if (!c)
+              return StepStatus::kWaiting;
+            in[t.sources[i]] = command_of(*c);
+          }
+          const Selection s = arbiter.select(from_msg(*m), in);
+          hydestoc_msg_ActuatorCommand out{};
+          stamp_step(out, t);
+          copy_text(out.source, s.source);
+          out.valid = s.command.has_value();
+          if (s.command) {
+            out.fe = s.command->fe;
+            out.fs = s.command->fs;
+            out.psi_rad = s.command->psi_rad;
+          }
+          out.fallbacks = arbiter.fallbacks();
+          if (s.fell_back)
+            spdlog::warn("step {}: fell back to {}", t.step, s.source);
+          actuator_writer.write(out);
+          return StepStatus::kDone;
+        };
+        LockstepMember member(node.participant(), node.waitset(), {"arbiter", "", true}, h);
+        return member.run(node.stop());
+      });
 }

@@ -20,6 +20,21 @@ void copy_text(char (&field)[N], const std::string& text) {
   field[n] = '\0';
 }
 
+/// Copies (rig, campaign, episode) of `from` into `to`.
+template <typename To, typename From>
+void stamp_episode(To& to, const From& from) {
+  to.rig = from.rig;
+  to.campaign = from.campaign;
+  to.episode = from.episode;
+}
+
+/// Copies (rig, campaign, episode, step) of `from` into `to`.
+template <typename To, typename From>
+void stamp_step(To& to, const From& from) {
+  stamp_episode(to, from);
+  to.step = from.step;
+}
+
 hydestoc_msg_VehicleState to_msg(const VehicleState& s);
 VehicleState from_msg(const hydestoc_msg_VehicleState& m);
 hydestoc_msg_Measurement to_msg(const Measurement& m);

@@ -4,6 +4,7 @@
 
 #include "components/rig/campaign.h"
 #include "sim/base/input_error.h"
+#include "sim/base/tool_main.h"
 
 namespace hydestoc::bus {
 
@@ -25,6 +26,20 @@ NodeConfig load_node_config(const NodeOptions& o) {
       load_scenario_file(o.scenarios_file.empty() ? dir / "scenarios.yaml" : o.scenarios_file);
   c.gains = load_pid_gains(o.gains_file.empty() ? dir / "pid_gains.yaml" : o.gains_file);
   return c;
+}
+
+int run_node(int argc, char** argv, const char* name, const char* description, bool with_gains,
+             const std::function<void(CLI::App&)>& add_options,
+             const std::function<int(const NodeConfig&, NodeRuntime&)>& body) {
+  CLI::App app(description, name);
+  NodeOptions options;
+  add_node_options(app, options, with_gains);
+  if (add_options) add_options(app);
+  return run_tool(app, argc, argv, [&] {
+    const NodeConfig config = load_node_config(options);
+    NodeRuntime node(options.rig);
+    return body(config, node);
+  });
 }
 
 }  // namespace hydestoc::bus

@@ -6,7 +6,9 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 
+#include "components/bus/node_runtime.h"
 #include "components/pid/pid.h"
 #include "sim/scenario.h"
 #include "sim/vehicle_config.h"
@@ -31,5 +33,13 @@ struct NodeConfig {
 
 /// Loads (and validates) the files, the shipped ones where none is given.
 NodeConfig load_node_config(const NodeOptions& options);
+
+/// The frame of every node's main: the command line (--rig, the files,
+/// --gains when `with_gains`, and what `add_options` adds), the logger, the
+/// files loaded, the runtime (stop signal, participant, waitset), then
+/// `body`. Returns the exit status.
+int run_node(int argc, char** argv, const char* name, const char* description, bool with_gains,
+             const std::function<void(CLI::App&)>& add_options,
+             const std::function<int(const NodeConfig&, NodeRuntime&)>& body);
 
 }  // namespace hydestoc::bus

@@ -15,99 +15,91 @@
 #include "components/bus/node_setup.h"
 #include "components/bus/step_cache.h"
 #include "components/dynamics/dynamics.h"
-#include "sim/base/tool_main.h"
 
 using namespace hydestoc;       // NOLINT: a node's main
 using namespace hydestoc::bus;  // NOLINT
 
 int main(int argc, char** argv) {
-  CLI::App app("The vehicle dynamics (Simbody), each lockstep step.", "hydestoc-dynamics");
-  NodeOptions options;
-  add_node_options(app, options);
-  return run_tool(app, argc, argv, [&] {
-    const NodeConfig config = load_node_config(options);
-    NodeRuntime node(options.rig);
-    Reader<hydestoc_msg_ActuatorCommand> command_reader(node.participant());
-    Reader<hydestoc_msg_WindForce> wind_reader(node.participant());
-    Writer<hydestoc_msg_VehicleState> state_writer(node.participant());
-    Writer<hydestoc_msg_EpisodeResult> result_writer(node.participant());
-    node.waitset().attach(command_reader.condition());
-    node.waitset().attach(wind_reader.condition());
+  return run_node(
+      argc, argv, "hydestoc-dynamics", "The vehicle dynamics (Simbody), each lockstep step.", false,
+      nullptr, [&](const NodeConfig& config, NodeRuntime& node) {
+        Reader<hydestoc_msg_ActuatorCommand> command_reader(node.participant());
+        Reader<hydestoc_msg_WindForce> wind_reader(node.participant());
+        Writer<hydestoc_msg_VehicleState> state_writer(node.participant());
+        Writer<hydestoc_msg_EpisodeResult> result_writer(node.participant());
+        node.waitset().attach(command_reader.condition());
+        node.waitset().attach(wind_reader.condition());
 
-    Dynamics dynamics(config.vehicle, config.scenarios.rules);
-    std::optional<hydestoc_msg_EpisodeStart> episode;
-    StepCache<hydestoc_msg_ActuatorCommand> commands;
-    StepCache<hydestoc_msg_WindForce> winds;
-    const double psi_max = config.vehicle.nozzle_max_angle_rad;
-    auto current = [&](const auto& m) {
-      return episode && m.campaign == episode->campaign && m.episode == episode->episode &&
-             m.step >= dynamics.state().step;
-    };
-    auto publish_state = [&](const hydestoc_msg_EpisodeStart& e) {
-      hydestoc_msg_VehicleState s = to_msg(dynamics.state());
-      s.rig = e.rig;
-      s.campaign = e.campaign;
-      s.episode = e.episode;
-      s.done = dynamics.done();
-      state_writer.write(s);
-    };
-    std::int64_t refused_seen = 0;
-    LockstepMember::Handlers h;
-    h.drain = [&] {
-      commands.take_from(command_reader, node.rig(), step_key<hydestoc_msg_ActuatorCommand>,
-                         [&](const hydestoc_msg_ActuatorCommand& c) {
-                           const bool in_range = std::isfinite(c.fe) && std::isfinite(c.fs) &&
-                                                 std::isfinite(c.psi_rad) && c.fe >= 0.0 &&
-                                                 c.fe <= 1.0 && std::abs(c.fs) <= 1.0 &&
-                                                 std::abs(c.psi_rad) <= psi_max;
-                           return current(c) && (in_range || !c.valid);
-                         });
-      winds.take_from(wind_reader, node.rig(), step_key<hydestoc_msg_WindForce>,
-                      [&](const hydestoc_msg_WindForce& w) {
-                        return current(w) && std::isfinite(w.fx_n) && std::isfinite(w.fy_n);
-                      });
-      const std::int64_t refused = commands.refused() + winds.refused();
-      if (refused > refused_seen) {
-        spdlog::warn("refused {} bad sample(s) on the wire ({} so far)", refused - refused_seen,
-                     refused);
-        refused_seen = refused;
-      }
-    };
-    h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
-      episode = e;
-      commands.clear();
-      winds.clear();
-      const ScenarioSet& set = config.scenarios.set(e.scenario);
-      Scenario scenario = draw_scenario(set, config.vehicle, e.base_seed, e.episode);
-      scenario.wind = config.scenarios.wind(e.wind);
-      dynamics.reset(scenario);
-      publish_state(e);
-    };
-    h.step = [&](const hydestoc_msg_Tick& t) {
-      const hydestoc_msg_ActuatorCommand* c = commands.find(step_key(t));
-      const hydestoc_msg_WindForce* w = winds.find(step_key(t));
-      if (!c || (t.wind_active && !w))
-        return StepStatus::kWaiting;
-      if (!c->valid) {
-        dynamics.abort_as_rig_fault("no usable guidance command");
-      } else {
-        WindForce wind;
-        if (t.wind_active)
-          wind = WindForce{w->fx_n, w->fy_n};
-        dynamics.step(ActuatorCommand{c->fe, c->fs, c->psi_rad}, wind);
-        publish_state(*episode);
-      }
-      if (!dynamics.done())
-        return StepStatus::kDone;
-      hydestoc_msg_EpisodeResult r = to_msg(dynamics.result());
-      r.rig = t.rig;
-      r.campaign = t.campaign;
-      r.episode = t.episode;
-      r.fallbacks = c->fallbacks;
-      result_writer.write(r);
-      return StepStatus::kEpisodeOver;
-    };
-    LockstepMember member(node.participant(), node.waitset(), {"dynamics", "", true}, h);
-    return member.run(node.stop());
-  });
+        Dynamics dynamics(config.vehicle, config.scenarios.rules);
+        std::optional<hydestoc_msg_EpisodeStart> episode;
+        StepCache<hydestoc_msg_ActuatorCommand> commands;
+        StepCache<hydestoc_msg_WindForce> winds;
+        const double psi_max = config.vehicle.nozzle_max_angle_rad;
+        auto current = [&](const auto& m) {
+          return episode && m.campaign == episode->campaign && m.episode == episode->episode &&
+                 m.step >= dynamics.state().step;
+        };
+        auto publish_state = [&](const hydestoc_msg_EpisodeStart& e) {
+          hydestoc_msg_VehicleState s = to_msg(dynamics.state());
+          stamp_episode(s, e);
+          s.done = dynamics.done();
+          state_writer.write(s);
+        };
+        std::int64_t refused_seen = 0;
+        LockstepMember::Handlers h;
+        h.drain = [&] {
+          commands.take_from(command_reader, node.rig(), step_key<hydestoc_msg_ActuatorCommand>,
+                             [&](const hydestoc_msg_ActuatorCommand& c) {
+                               const bool in_range = std::isfinite(c.fe) && std::isfinite(c.fs) &&
+                                                     std::isfinite(c.psi_rad) && c.fe >= 0.0 &&
+                                                     c.fe <= 1.0 && std::abs(c.fs) <= 1.0 &&
+                                                     std::abs(c.psi_rad) <= psi_max;
+                               return current(c) && (in_range || !c.valid);
+                             });
+          winds.take_from(wind_reader, node.rig(), step_key<hydestoc_msg_WindForce>,
+                          [&](const hydestoc_msg_WindForce& w) {
+                            return current(w) && std::isfinite(w.fx_n) && std::isfinite(w.fy_n);
+                          });
+          const std::int64_t refused = commands.refused() + winds.refused();
+          if (refused > refused_seen) {
+            spdlog::warn("refused {} bad sample(s) on the wire ({} so far)", refused - refused_seen,
+                         refused);
+            refused_seen = refused;
+          }
+        };
+        h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
+          episode = e;
+          commands.clear();
+          winds.clear();
+          const ScenarioSet& set = config.scenarios.set(e.scenario);
+          Scenario scenario = draw_scenario(set, config.vehicle, e.base_seed, e.episode);
+          scenario.wind = config.scenarios.wind(e.wind);
+          dynamics.reset(scenario);
+          publish_state(e);
+        };
+        h.step = [&](const hydestoc_msg_Tick& t) {
+          const hydestoc_msg_ActuatorCommand* c = commands.find(step_key(t));
+          const hydestoc_msg_WindForce* w = winds.find(step_key(t));
+          if (!c || (t.wind_active && !w))
+            return StepStatus::kWaiting;
+          if (!c->valid) {
+            dynamics.abort_as_rig_fault("no usable guidance command");
+          } else {
+            WindForce wind;
+            if (t.wind_active)
+              wind = WindForce{w->fx_n, w->fy_n};
+            dynamics.step(ActuatorCommand{c->fe, c->fs, c->psi_rad}, wind);
+            publish_state(*episode);
+          }
+          if (!dynamics.done())
+            return StepStatus::kDone;
+          hydestoc_msg_EpisodeResult r = to_msg(dynamics.result());
+          stamp_episode(r, t);
+          r.fallbacks = c->fallbacks;
+          result_writer.write(r);
+          return StepStatus::kEpisodeOver;
+        };
+        LockstepMember member(node.participant(), node.waitset(), {"dynamics", "", true}, h);
+        return member.run(node.stop());
+      });
 }

@@ -11,56 +11,53 @@
 #include "components/bus/node_setup.h"
 #include "components/bus/step_cache.h"
 #include "components/pid/pid.h"
-#include "sim/base/tool_main.h"
 
 using namespace hydestoc;       // NOLINT: a node's main
 using namespace hydestoc::bus;  // NOLINT
 
 int main(int argc, char** argv) {
-  CLI::App app("The reference three-loop PID guidance, each lockstep step.", "hydestoc-pid");
-  NodeOptions options;
   std::string source = kPidSource;
-  add_node_options(app, options, /*with_gains=*/true);
-  app.add_option("--source", source, "the guidance source name it serves")->capture_default_str();
-  return run_tool(app, argc, argv, [&] {
-    const NodeConfig config = load_node_config(options);
-    NodeRuntime node(options.rig);
-    Reader<hydestoc_msg_Measurement> measurement_reader(node.participant());
-    Writer<hydestoc_msg_GuidanceCommand> command_writer(node.participant());
-    node.waitset().attach(measurement_reader.condition());
+  return run_node(
+      argc, argv, "hydestoc-pid", "The reference three-loop PID guidance, each lockstep step.",
+      true,
+      [&](CLI::App& app) {
+        app.add_option("--source", source, "the guidance source name it serves")
+            ->capture_default_str();
+      },
+      [&](const NodeConfig& config, NodeRuntime& node) {
+        Reader<hydestoc_msg_Measurement> measurement_reader(node.participant());
+        Writer<hydestoc_msg_GuidanceCommand> command_writer(node.participant());
+        node.waitset().attach(measurement_reader.condition());
 
-    Pid pid(config.gains);
-    StepCache<hydestoc_msg_Measurement> measurements;
-    std::string member_name;
-    LockstepMember::Handlers h;
-    h.drain = [&] {
-      measurements.take_from(measurement_reader, node.rig(), step_key<hydestoc_msg_Measurement>,
-                             [](const auto& m) { return std::isfinite(m.x_m); });
-    };
-    h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
-      measurements.drop_before({e.campaign, e.episode, 0});
-      pid.reset();
-    };
-    h.step = [&](const hydestoc_msg_Tick& t) {
-      const hydestoc_msg_Measurement* m = measurements.find(step_key(t));
-      if (!m)
-        return StepStatus::kWaiting;
-      const ActuatorCommand c = pid.command(from_msg(*m));
-      hydestoc_msg_GuidanceCommand out{};
-      out.rig = t.rig;
-      out.campaign = t.campaign;
-      out.episode = t.episode;
-      out.step = t.step;
-      copy_text(out.source, source);
-      copy_text(out.member, member_name);
-      out.fe = c.fe;
-      out.fs = c.fs;
-      out.psi_rad = c.psi_rad;
-      command_writer.write(out);
-      return StepStatus::kDone;
-    };
-    LockstepMember member(node.participant(), node.waitset(), {"guidance", source, false}, h);
-    member_name = member.name();
-    return member.run(node.stop());
-  });
+        Pid pid(config.gains);
+        StepCache<hydestoc_msg_Measurement> measurements;
+        std::string member_name;
+        LockstepMember::Handlers h;
+        h.drain = [&] {
+          measurements.take_from(measurement_reader, node.rig(), step_key<hydestoc_msg_Measurement>,
+                                 [](const auto& m) { return std::isfinite(m.x_m); });
+        };
+        h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
+          measurements.drop_before({e.campaign, e.episode, 0});
+          pid.reset();
+        };
+        h.step = [&](const hydestoc_msg_Tick& t) {
+          const hydestoc_msg_Measurement* m = measurements.find(step_key(t));
+          if (!m)
+            return StepStatus::kWaiting;
+          const ActuatorCommand c = pid.command(from_msg(*m));
+          hydestoc_msg_GuidanceCommand out{};
+          stamp_step(out, t);
+          copy_text(out.source, source);
+          copy_text(out.member, member_name);
+          out.fe = c.fe;
+          out.fs = c.fs;
+          out.psi_rad = c.psi_rad;
+          command_writer.write(out);
+          return StepStatus::kDone;
+        };
+        LockstepMember member(node.participant(), node.waitset(), {"guidance", source, false}, h);
+        member_name = member.name();
+        return member.run(node.stop());
+      });
 }

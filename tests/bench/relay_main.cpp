@@ -23,10 +23,7 @@ namespace {
 template <typename Out, typename In>
 Out stamped(const In& in) {
   Out out{};
-  out.rig = in.rig;
-  out.campaign = in.campaign;
-  out.episode = in.episode;
-  out.step = in.step;
+  stamp_step(out, in);
   return out;
 }
 
@@ -118,9 +115,7 @@ int main(int argc, char** argv) {
       if (!is_dynamics)
         return;
       hydestoc_msg_VehicleState s{};
-      s.rig = e.rig;
-      s.campaign = e.campaign;
-      s.episode = e.episode;
+      stamp_episode(s, e);
       state_out->write(s);
     };
     h.step = [&](const hydestoc_msg_Tick& t) {
@@ -159,9 +154,7 @@ int main(int argc, char** argv) {
         if (!s.done)
           return StepStatus::kDone;
         hydestoc_msg_EpisodeResult r{};
-        r.rig = t.rig;
-        r.campaign = t.campaign;
-        r.episode = t.episode;
+        stamp_episode(r, t);
         r.steps = s.step;
         result_out->write(r);
         return StepStatus::kEpisodeOver;
