@@ -7,8 +7,11 @@
 //   step, publish its outputs, report StepDone(k) -> goodbye on stop.
 // A Tick for a step already done (a re-run of the barrier after the roster
 // changed) only repeats StepDone: no step is computed twice, so random
-// streams stay where the local rig has them. A member the roster no longer
-// lists (it was replaced) retires. Waits use the waitset, never sleeps.
+// streams stay where the local rig has them. An ungated member (see
+// MemberIdentity::gated) runs each next step on its inputs alone; the Tick
+// still tells a member that joined mid-episode where to start. A member the
+// roster no longer lists (it was replaced) retires. Waits use the waitset,
+// never sleeps.
 
 #include <cstdint>
 #include <functional>
@@ -26,6 +29,11 @@ struct MemberIdentity {
   std::string role;    ///< dynamics, sensor, wind, guidance, arbiter
   std::string source;  ///< guidance: the source it serves
   bool required = true;
+  /// false: the member runs step k as soon as its inputs for step k are
+  /// there, without waiting for Tick(k) (those inputs exist only once step
+  /// k is due). It shortens the chain of a step by the hops in front of the
+  /// first gated member; only members that need nothing from the Tick may.
+  bool gated = true;
 };
 
 /// What a node's step function says.

@@ -34,7 +34,8 @@ int run_node(int argc, char** argv, const char* name, const char* description, b
   CLI::App app(description, name);
   NodeOptions options;
   add_node_options(app, options, with_gains);
-  if (add_options) add_options(app);
+  if (add_options)
+    add_options(app);
   return run_tool(app, argc, argv, [&] {
     const NodeConfig config = load_node_config(options);
     NodeRuntime node(options.rig);

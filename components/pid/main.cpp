@@ -56,7 +56,8 @@ int main(int argc, char** argv) {
           command_writer.write(out);
           return StepStatus::kDone;
         };
-        LockstepMember member(node.participant(), node.waitset(), {"guidance", source, false}, h);
+        LockstepMember member(node.participant(), node.waitset(),
+                              {"guidance", source, false, /*gated=*/false}, h);
         member_name = member.name();
         return member.run(node.stop());
       });

@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
           wind_writer.write(m);
           return StepStatus::kDone;
         };
-        LockstepMember member(node.participant(), node.waitset(), {"wind", "", false}, h);
+        LockstepMember member(node.participant(), node.waitset(),
+                              {"wind", "", false, /*gated=*/false}, h);
         return member.run(node.stop());
       });
 }

@@ -163,7 +163,9 @@ int main(int argc, char** argv) {
     };
     const bool guidance = role == "pid";
     LockstepMember member(p, node.waitset(),
-                          {guidance ? "guidance" : role, guidance ? kPidSource : "", !guidance}, h);
+                          {guidance ? "guidance" : role, guidance ? kPidSource : "", !guidance,
+                           /*gated=*/is_arbiter || is_dynamics},
+                          h);
     name = member.name();
     return member.run(node.stop());
   });

@@ -12,7 +12,9 @@ expect_refused() {  # expect_refused "message fragment" command...
   local fragment="$1"; shift
   local out="$work/run"
   rm -rf "$out"
-  "$@" --out "$out" > "$work/stdout" 2> "$work/stderr"
+  local out_flag=(--out "$out")
+  [ "$(basename "$1")" = hydestoc-ctl ] && out_flag=()
+  "$@" "${out_flag[@]}" > "$work/stdout" 2> "$work/stderr"
   local status=$?
   if [ $status -ne 2 ]; then
     echo "FAIL: exit $status, expected 2: $*"; failures=$((failures + 1))
@@ -38,5 +40,11 @@ expect_refused "--open-loop: expected fe=F,fs=S,psi=P" "$bin/hydestoc-sim" --ope
 
 printf 'gravity_mps2: [1\n' > "$work/broken.yaml"
 expect_refused "broken.yaml: malformed YAML" "$mc" --vehicle "$work/broken.yaml" --episodes 1
+
+clock="$bin/hydestoc-clock"
+printf 'controller: pid\nepisodez: 3\n' > "$work/campaign.yaml"
+expect_refused "campaign.yaml: episodez: unknown field" "$clock" --campaign "$work/campaign.yaml"
+expect_refused "--trajectories: per-step trajectories are written by the local rig" "$clock" --trajectories 1
+expect_refused "--change: expected mode=..." "$bin/hydestoc-ctl" --change speed=3
 
 exit $failures
