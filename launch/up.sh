@@ -23,7 +23,7 @@ mkdir -p "$dir/logs"
 [ -f "$dir/pids" ] && die "$dir/pids exists: the set seems up already (launch/down.sh --run-dir $dir)"
 for m in $members; do
   [ -x "$bin/hydestoc-$m" ] || die "no $bin/hydestoc-$m: build first (launch/build.sh)"
-  "$bin/hydestoc-$m" --rig "$rig" --log-file "$dir/logs/$m.log" --log-level info "${extra[@]}" \
+  "$bin/hydestoc-$m" --rig "$rig" --log-file "$dir/logs/$m.log" --log-level info ${extra[@]+"${extra[@]}"} \
     > /dev/null 2>> "$dir/logs/$m.stderr" &
   echo "$! $m" >> "$dir/pids"
 done

@@ -292,11 +292,6 @@ std::array<double, 2> VehicleModel::to_world(const std::array<double, 2>& body_p
   return Vec2d{p.x_m, p.y_m} + rotate(p.theta_rad, body_point);
 }
 
-std::array<double, 2> VehicleModel::velocity_of(const std::array<double, 2>& body_point) const {
-  const RigidPose p = pose();
-  return Vec2d{p.vx_mps, p.vy_mps} + spin(p.omega_radps, rotate(p.theta_rad, body_point));
-}
-
 const VehicleGeometry& VehicleModel::geometry() const {
   return impl_->physics->geometry();
 }

@@ -33,7 +33,7 @@ CommandKey command_key(const hydestoc_msg_GuidanceCommand& m) {
 int main(int argc, char** argv) {
   return run_node(
       argc, argv, "hydestoc-arbiter", "The HYDESTOC arbiter: selects each step's actuator command.",
-      false, nullptr, [&](const NodeConfig& config, NodeRuntime& node) {
+      nullptr, [&](const NodeConfig& config, NodeRuntime& node) {
         Reader<hydestoc_msg_Measurement> measurement_reader(node.participant());
         Reader<hydestoc_msg_GuidanceCommand> command_reader(node.participant());
         Writer<hydestoc_msg_ActuatorCommand> actuator_writer(node.participant());
@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
 
         Arbiter arbiter(ArbiterSettings{}, config.vehicle);
         std::int64_t changed_at = -1;
+        bool bad_mode = false;  // an episode start this arbiter cannot serve
         StepCache<hydestoc_msg_Measurement> measurements;
         StepCache<hydestoc_msg_GuidanceCommand, CommandKey> commands;
         LockstepMember::Handlers h;
@@ -56,7 +57,10 @@ int main(int argc, char** argv) {
         h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
           measurements.drop_before({e.campaign, e.episode, 0});
           commands.drop_before({e.campaign, e.episode, 0, ""});
-          arbiter = Arbiter(ArbiterSettings{static_cast<GuidanceMode>(std::min<int>(e.mode, 2)),
+          bad_mode = e.mode > 2;
+          if (bad_mode)
+            spdlog::error("episode {}: unknown guidance mode {}", e.episode, e.mode);
+          arbiter = Arbiter(ArbiterSettings{static_cast<GuidanceMode>(bad_mode ? 0 : e.mode),
                                             e.h_switch_m, e.tvc, e.latch},
                             config.vehicle);
           changed_at = -1;
@@ -77,7 +81,7 @@ int main(int argc, char** argv) {
               return StepStatus::kWaiting;
             in[t.sources[i]] = command_of(*c);
           }
-          const Selection s = arbiter.select(from_msg(*m), in);
+          const Selection s = bad_mode ? Selection{} : arbiter.select(from_msg(*m), in);
           hydestoc_msg_ActuatorCommand out{};
           stamp_step(out, t);
           copy_text(out.source, s.source);
@@ -93,7 +97,8 @@ int main(int argc, char** argv) {
           actuator_writer.write(out);
           return StepStatus::kDone;
         };
-        LockstepMember member(node.participant(), node.waitset(), {"arbiter", "", true}, h);
+        LockstepMember member(node.participant(), node.waitset(), {"arbiter", ""}, config.digest,
+                              h);
         return member.run(node.stop());
       });
 }

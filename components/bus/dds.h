@@ -88,8 +88,7 @@ class Writer {
 template <typename T>
 struct Taken {
   T sample;
-  bool valid = false;        ///< false: only an instance-state change
-  bool writer_gone = false;  ///< the instance has no live writer any more
+  bool valid = false;  ///< false: only an instance-state change
 };
 
 template <typename T>
@@ -166,8 +165,7 @@ std::vector<Taken<T>> Reader<T>::take_all() {
     const dds_return_t n =
         check(dds_take(reader_.get(), samples, infos, kBatch, kBatch), "dds_take");
     for (dds_return_t i = 0; i < n; ++i) {
-      out.push_back(
-          Taken<T>{buffer[i], infos[i].valid_data, infos[i].instance_state != DDS_IST_ALIVE});
+      out.push_back(Taken<T>{buffer[i], infos[i].valid_data});
     }
     if (n < static_cast<dds_return_t>(kBatch))
       return out;

@@ -10,11 +10,13 @@
 namespace hydestoc::bus {
 
 LockstepMember::LockstepMember(const Participant& participant, WaitSet& waitset,
-                               MemberIdentity identity, Handlers handlers)
+                               MemberIdentity identity, std::uint64_t config_digest,
+                               Handlers handlers)
     : participant_(participant),
       waitset_(waitset),
       identity_(std::move(identity)),
       handlers_(std::move(handlers)),
+      config_digest_(config_digest),
       name_(fmt::format("{}-{}", identity_.source.empty() ? identity_.role : identity_.source,
                         ::getpid())),
       hello_(participant),
@@ -33,7 +35,7 @@ void LockstepMember::say_hello(bool leaving) {
   copy_text(hello.member, name_);
   copy_text(hello.role, identity_.role);
   copy_text(hello.source, identity_.source);
-  hello.required = identity_.required;
+  hello.config_digest = config_digest_;
   hello.leaving = leaving;
   hello_.write(hello);
 }
@@ -55,13 +57,18 @@ void LockstepMember::on_wake() {
   for (const auto& r : rosters_.take_all()) {
     if (!r.valid || r.sample.rig != participant_.rig())
       continue;
+    if (r.sample.campaign != roster_campaign_) {  // a new clock: a new roster history
+      roster_campaign_ = r.sample.campaign;
+      listed_ = false;
+    }
     bool on = false;
     for (std::uint32_t i = 0; i < std::min<std::uint32_t>(r.sample.count, 16); ++i) {
       on = on || name_ == r.sample.members[i];
     }
     if (on)
       listed_ = true;
-    if (listed_ && !on)
+    // Only a guidance source is ever handed to another process (a swap).
+    if (listed_ && !on && identity_.role == "guidance")
       retired_ = true;
   }
   for (const auto& s : starts_.take_all()) {
@@ -110,8 +117,7 @@ void LockstepMember::on_wake() {
 
 int LockstepMember::run(const StopSignal& stop) {
   say_hello(false);
-  spdlog::info("{}: joined rig {} as {}{}", name_, participant_.rig(), identity_.role,
-               identity_.required ? " (required)" : " (optional)");
+  spdlog::info("{}: joined rig {} as {}", name_, participant_.rig(), identity_.role);
   while (!stop.requested() && !retired_) {
     waitset_.wait(std::chrono::seconds(1));  // bounded, so that a stop is never missed
     on_wake();

@@ -28,7 +28,6 @@ namespace hydestoc::bus {
 struct MemberIdentity {
   std::string role;    ///< dynamics, sensor, wind, guidance, arbiter
   std::string source;  ///< guidance: the source it serves
-  bool required = true;
   /// false: the member runs step k as soon as its inputs for step k are
   /// there, without waiting for Tick(k) (those inputs exist only once step
   /// k is due). It shortens the chain of a step by the hops in front of the
@@ -50,9 +49,11 @@ class LockstepMember {
     std::function<StepStatus(const hydestoc_msg_Tick&)> step;
   };
 
-  /// `waitset` must have the node's input readers attached.
+  /// `waitset` must have the node's input readers attached; `config_digest`
+  /// (config_digest() of node_setup.h) lets the clock refuse a member that
+  /// loaded other configuration files than it did.
   LockstepMember(const Participant& participant, WaitSet& waitset, MemberIdentity identity,
-                 Handlers handlers);
+                 std::uint64_t config_digest, Handlers handlers);
   /// Runs until a stop signal, or retirement. Returns the exit status.
   int run(const StopSignal& stop);
   const std::string& name() const { return name_; }
@@ -66,6 +67,7 @@ class LockstepMember {
   WaitSet& waitset_;
   MemberIdentity identity_;
   Handlers handlers_;
+  std::uint64_t config_digest_;
   std::string name_;
   Writer<hydestoc_msg_Hello> hello_;
   Writer<hydestoc_msg_StepDone> done_;
@@ -77,7 +79,8 @@ class LockstepMember {
   std::int64_t last_done_ = -1;
   bool last_over_ = false;
   std::optional<hydestoc_msg_Tick> pending_;
-  bool listed_ = false;  ///< has appeared on a roster
+  std::uint32_t roster_campaign_ = 0;
+  bool listed_ = false;  ///< has appeared on a roster of this campaign
   bool retired_ = false;
 };
 

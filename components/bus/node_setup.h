@@ -22,23 +22,30 @@ struct NodeOptions {
   std::filesystem::path gains_file;
 };
 
-/// Adds --rig, --vehicle, --scenarios (and --gains when `with_gains`).
-void add_node_options(CLI::App& app, NodeOptions& options, bool with_gains = false);
+/// Adds --rig, --vehicle, --scenarios and --gains: every member takes all
+/// three files, so that the clock can check they all fly the same ones.
+void add_node_options(CLI::App& app, NodeOptions& options);
 
 struct NodeConfig {
   VehicleConfig vehicle;
   ScenarioFile scenarios;
   PidGains gains;
+  std::uint64_t digest = 0;  ///< config_digest() of the three files
 };
+
+/// FNV-1a over the bytes of the vehicle, scenarios and gains files (the
+/// shipped ones where a path is empty): members and clock must agree on it.
+std::uint64_t config_digest(const std::filesystem::path& vehicle,
+                            const std::filesystem::path& scenarios,
+                            const std::filesystem::path& gains);
 
 /// Loads (and validates) the files, the shipped ones where none is given.
 NodeConfig load_node_config(const NodeOptions& options);
 
-/// The frame of every node's main: the command line (--rig, the files,
-/// --gains when `with_gains`, and what `add_options` adds), the logger, the
-/// files loaded, the runtime (stop signal, participant, waitset), then
-/// `body`. Returns the exit status.
-int run_node(int argc, char** argv, const char* name, const char* description, bool with_gains,
+/// The frame of every node's main: the command line (--rig, the files, and
+/// what `add_options` adds), the logger, the files loaded, the runtime (stop
+/// signal, participant, waitset), then `body`. Returns the exit status.
+int run_node(int argc, char** argv, const char* name, const char* description,
              const std::function<void(CLI::App&)>& add_options,
              const std::function<int(const NodeConfig&, NodeRuntime&)>& body);
 

@@ -6,7 +6,9 @@
 #include <algorithm>
 
 #include "components/bus/convert.h"
+#include "components/bus/node_setup.h"
 #include "components/rig/progress.h"
+#include "sim/base/input_error.h"
 #include "sim/base/rng.h"
 #include "sim/base/staged_dir.h"
 #include "sim/fitness.h"
@@ -49,6 +51,16 @@ LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, Cl
                                      : setup_.scenarios.set(setup_.scenario_set).wind;
   wind_name_ = wind.name;
   wind_needed_ = !wind.components.empty();
+  for (const std::string* name : {&options_.scenario, &wind_name_}) {
+    if (name->size() > 31) {
+      throw InputError(fmt::format("'{}': names on the wire hold at most 31 characters", *name));
+    }
+  }
+  if (options_.first_episode + options_.episodes > (1ULL << 31)) {
+    throw InputError("--first-episode/--episodes: episode indices must stay below 2^31");
+  }
+  config_digest_ =
+      bus::config_digest(options_.vehicle_file, options_.scenarios_file, options_.gains_file);
   for (const ScheduledChange& c : setup_.schedule)
     schedule_.add_every_episode(c.step, c.change);
   // Tells this clock's samples from an earlier run's; it never enters a result.
@@ -65,10 +77,24 @@ void LockstepClock::drain() {
   for (const auto& h : hello_reader_.take_all()) {
     if (!h.valid || h.sample.rig != node_.rig())
       continue;
+    const std::string name = h.sample.member;
+    const std::string role = h.sample.role;
     if (h.sample.leaving) {
-      known_.erase(h.sample.member);
+      known_.erase(name);
+    } else if (retired_.count(name) || refused_.count(name)) {
+      continue;
+    } else if (h.sample.config_digest != config_digest_) {
+      spdlog::error(
+          "{} loaded other vehicle, scenarios or gains files than this clock: not admitted "
+          "(give every member and the clock the same files)",
+          name);
+      refused_.insert(name);
+    } else if (role != kDynamics && role != kSensor && role != kArbiter && role != kWind &&
+               role != kGuidance) {
+      spdlog::warn("{}: unknown role '{}': not admitted", name, role);
+      refused_.insert(name);
     } else {
-      known_[h.sample.member] = Member{h.sample.role, h.sample.source, h.sample.required};
+      known_[name] = Member{role, h.sample.source};
     }
   }
   for (const auto& d : done_reader_.take_all()) {
@@ -78,10 +104,15 @@ void LockstepClock::drain() {
         Done{d.sample.campaign, d.sample.episode, d.sample.step, d.sample.episode_over};
   }
   for (const auto& r : result_reader_.take_all()) {
-    if (r.valid && r.sample.rig == node_.rig() && r.sample.campaign == campaign_ &&
-        r.sample.episode == episode_) {
-      result_ = r.sample;
+    if (!r.valid || r.sample.rig != node_.rig() || r.sample.campaign != campaign_ ||
+        r.sample.episode != episode_) {
+      continue;
     }
+    if (r.sample.outcome >= kAllOutcomes.size()) {
+      spdlog::warn("refused an episode result with outcome {}", r.sample.outcome);
+      continue;
+    }
+    result_ = r.sample;
   }
   handle_controls();
 }
@@ -112,6 +143,7 @@ std::vector<std::string> LockstepClock::roster() const {
 void LockstepClock::publish_roster() {
   hydestoc_msg_Roster r{};
   r.rig = node_.rig();
+  r.campaign = campaign_;
   r.version = ++roster_version_;
   const std::vector<std::string> members = roster();
   r.count = static_cast<std::uint32_t>(std::min<std::size_t>(members.size(), 16));
@@ -143,7 +175,7 @@ std::vector<std::string> LockstepClock::missing_roles(bool at_startup) const {
   return missing;
 }
 
-void LockstepClock::admit(bool episode_boundary) {
+void LockstepClock::admit(bool episode_boundary, bool publish) {
   bool changed = false;
   for (const auto& [name, m] : known_) {
     const std::vector<std::string> on = roster();
@@ -159,6 +191,7 @@ void LockstepClock::admit(bool episode_boundary) {
       const auto old = sources_.find(m.source);
       if (old != sources_.end()) {
         spdlog::info("guidance source '{}' handed over from {} to {}", m.source, old->second, name);
+        retired_.insert(old->second);
       } else {
         spdlog::info("guidance source '{}' served by {}", m.source, name);
       }
@@ -171,7 +204,9 @@ void LockstepClock::admit(bool episode_boundary) {
       changed = true;
     }
   }
-  if (changed)
+  for (const std::string& name : retired_)
+    known_.erase(name);
+  if (changed && publish)
     publish_roster();
 }
 
@@ -195,6 +230,10 @@ void LockstepClock::handle_controls() {
     if (!c.valid || c.sample.rig != node_.rig())
       continue;
     const hydestoc_msg_Control& req = c.sample;
+    if (const auto it = answered_.find(req.request); it != answered_.end()) {
+      ack_writer_.write(it->second);  // a resend: the same answer, scheduled once
+      continue;
+    }
     const ArbiterChange change = bus::from_msg(req.change);
     hydestoc_msg_ControlAck ack{};
     ack.rig = node_.rig();
@@ -222,6 +261,7 @@ void LockstepClock::handle_controls() {
       message = fmt::format("applies at episode {} step {}, and from then on", episode_, at);
     }
     copy_text(ack.message, message);
+    answered_[req.request] = ack;
     ack_writer_.write(ack);
     spdlog::info("operator request {}: {}", req.request, message);
   }
@@ -260,57 +300,70 @@ EpisodeRow LockstepClock::rig_fault_row(std::uint64_t index, std::int64_t step,
   return row;
 }
 
-// Handles the members that missed step `step`. Optional ones (wind, guidance
-// sources) are dropped first and the barrier re-run, since a required member
-// may only be waiting for their output; a required member that still misses
-// the re-run, or the loss of the last guidance source, is a rig fault:
-// returns false with `fault` naming it.
+// Handles the members that missed step `step`. A member waits on the ones
+// upstream of it (sensor and wind -> guidance -> arbiter -> dynamics), so
+// only the earliest stage with a member missing is to blame. Optional ones
+// there (wind, guidance sources) are dropped and the barrier re-run; a
+// required one, or the loss of the last guidance source, is a rig fault:
+// returns false with `fault` naming it. Nobody downstream is touched.
 bool LockstepClock::drop_lost(std::int64_t step, std::string& fault) {
-  const std::vector<std::string> lost = not_done(step);
+  const std::vector<std::string> late = not_done(step);
   spdlog::warn("step {} of episode {}: no StepDone from {} within {} ms", step, episode_,
-               joined(lost), timing_.step_deadline.count());
+               joined(late), timing_.step_deadline.count());
+  auto late_in = [&](const std::string& member) {
+    return std::find(late.begin(), late.end(), member) != late.end();
+  };
+  auto role_late = [&](const char* role) {
+    const auto it = roles_.find(role);
+    return it != roles_.end() && late_in(it->second);
+  };
+  auto lose_role = [&](const char* role) {
+    retired_.insert(roles_.at(role));
+    known_.erase(roles_.at(role));
+    roles_.erase(role);
+  };
+  std::string blamed;
+  if (role_late(kSensor)) {
+    blamed = fmt::format("sensor ({})", roles_.at(kSensor));
+    lose_role(kSensor);
+  }
   bool dropped = false;
-  for (const std::string& name : lost) {
-    const auto wind = roles_.find(kWind);
-    if (wind != roles_.end() && wind->second == name) {
-      spdlog::warn("dropped optional member {} (wind): the episode goes on without wind", name);
-      roles_.erase(wind);
-      known_.erase(name);
-      dropped = true;
-    }
+  if (role_late(kWind)) {
+    spdlog::warn("dropped optional member {} (wind): the rest of the campaign has no wind",
+                 roles_.at(kWind));
+    lose_role(kWind);
+    wind_lost_ = true;
+    dropped = true;
+  }
+  if (blamed.empty() && !dropped) {
     for (auto it = sources_.begin(); it != sources_.end();) {
-      if (it->second != name) {
+      if (!late_in(it->second)) {
         ++it;
         continue;
       }
-      spdlog::warn("dropped guidance source '{}' ({}): the arbiter falls back", it->first, name);
+      spdlog::warn("dropped guidance source '{}' ({}): the arbiter falls back", it->first,
+                   it->second);
+      retired_.insert(it->second);
+      known_.erase(it->second);
       it = sources_.erase(it);
-      known_.erase(name);
       dropped = true;
     }
+    if (sources_.empty())
+      blamed = "the last guidance source";
   }
-  if (dropped)
-    publish_roster();
-  if (sources_.empty()) {
-    fault = "lost the last guidance source";
-    return false;
-  }
-  if (dropped)
-    return true;
-  std::vector<std::string> required;
-  for (const std::string& name : lost) {
-    for (auto it = roles_.begin(); it != roles_.end();) {
-      if (it->second == name) {
-        required.push_back(fmt::format("{} ({})", it->first, name));
-        known_.erase(name);
-        it = roles_.erase(it);
-      } else {
-        ++it;
+  if (blamed.empty() && !dropped) {
+    for (const char* role : {kArbiter, kDynamics}) {
+      if (role_late(role)) {
+        blamed = fmt::format("{} ({})", role, roles_.at(role));
+        lose_role(role);
+        break;
       }
     }
   }
   publish_roster();
-  fault = fmt::format("lost {}", joined(required));
+  if (blamed.empty())
+    return true;
+  fault = "lost " + blamed;
   return false;
 }
 
@@ -374,7 +427,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
           Clock::now() + timing_.step_deadline);
       if (all_done) {
         if (step >= 0) {
-          step_latency_us_.push_back(
+          step_latency_.add(
               std::chrono::duration<double, std::micro>(Clock::now() - ticked).count());
         }
         break;
@@ -397,27 +450,44 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
   return row;
 }
 
+void LatencyHistogram::add(double us) {
+  const auto bin = static_cast<std::size_t>(std::max(0.0, us) / kBinUs);
+  ++bins_[std::min(bin, bins_.size() - 1)];
+  ++count_;
+}
+
+double LatencyHistogram::quantile(double q) const {
+  const auto target = static_cast<std::uint64_t>(q * static_cast<double>(count_));
+  std::uint64_t seen = 0;
+  for (std::size_t i = 0; i < bins_.size(); ++i) {
+    seen += bins_[i];
+    if (seen > target)
+      return static_cast<double>(i + 1) * kBinUs;
+  }
+  return static_cast<double>(bins_.size()) * kBinUs;
+}
+
 void LockstepClock::report_rate(Clock::duration elapsed) {
-  if (step_latency_us_.empty())
+  if (step_latency_.count() == 0)
     return;
   const double seconds = std::chrono::duration<double>(elapsed).count();
-  const double rate = static_cast<double>(step_latency_us_.size()) / seconds;
-  std::vector<double> sorted = step_latency_us_;
-  std::sort(sorted.begin(), sorted.end());
-  auto at = [&](double q) { return sorted[static_cast<std::size_t>(q * (sorted.size() - 1))]; };
+  const double rate = static_cast<double>(step_latency_.count()) / seconds;
   spdlog::info(
       "lockstep: {} steps in {:.2f} s: {:.0f} steps/s ({:.1f}x real time); step latency p50 "
       "{:.0f} us, p99 {:.0f} us",
-      sorted.size(), seconds, rate, rate * setup_.vehicle.step_s, at(0.5), at(0.99));
+      step_latency_.count(), seconds, rate, rate * setup_.vehicle.step_s,
+      step_latency_.quantile(0.5), step_latency_.quantile(0.99));
 }
 
 int LockstepClock::run() {
   // Wait for the members the campaign needs.
   spdlog::info("rig {}: waiting up to {} ms for the members", node_.rig(),
                timing_.startup_timeout.count());
+  std::optional<StagedDir> out;
+  out.emplace(options_.out, options_.replace);  // refuses a bad --out before any wait
   const bool complete = wait_until(
       [&] {
-        admit(true);
+        admit(true, /*publish=*/false);
         return missing_roles(true).empty();
       },
       Clock::now() + timing_.startup_timeout);
@@ -429,7 +499,7 @@ int LockstepClock::run() {
     return 1;
   }
 
-  StagedDir out(options_.out, options_.replace);
+  publish_roster();
   const CampaignColumns columns = campaign_columns(options_, wind_name_);
   std::string csv = episodes_csv_header();
   std::vector<EpisodeRow> rows;
@@ -449,7 +519,10 @@ int LockstepClock::run() {
       status = 1;
       break;
     }
-    csv += episodes_csv_row(columns, *row);
+    CampaignColumns row_columns = columns;
+    if (wind_lost_)
+      row_columns.wind += "(lost)";  // this row flew (partly) without its wind
+    csv += episodes_csv_row(row_columns, *row);
     if (row->result.outcome == Outcome::kLanded)
       ++landed;
     const bool fault = row->result.outcome == Outcome::kRigFault;
@@ -469,11 +542,22 @@ int LockstepClock::run() {
   }
   report_rate(Clock::now() - campaign_start);
   const Summary summary = summarise(rows);
-  write_file_atomically(out.path() / "episodes.csv", csv);
-  write_file_atomically(out.path() / "summary.json",
+  if (status != 0) {
+    // What ran is kept for the record, beside the run folder, never over it.
+    std::filesystem::path partial = options_.out;
+    partial += ".incomplete";
+    out.reset();
+    out.emplace(partial, /*replace=*/true);
+    spdlog::error("the campaign is incomplete: {} not written; the {} episodes run are in {}",
+                  options_.out.string(), rows.size(), partial.string());
+  }
+  write_file_atomically(out->path() / "episodes.csv", csv);
+  write_file_atomically(out->path() / "summary.json",
                         summary_json(columns, options_.scenario, options_.seed, summary));
-  write_file_atomically(out.path() / "summary.txt", summary_table(summary));
-  out.commit();
+  write_file_atomically(out->path() / "summary.txt", summary_table(summary));
+  out->commit();
+  if (status != 0)
+    return status;
   fmt::print("{} on {} over DDS, rig {} ({} episodes from seed {}):\n{}", options_.controller,
              options_.scenario, node_.rig(), rows.size(), options_.seed, summary_table(summary));
   return status;

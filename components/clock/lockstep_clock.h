@@ -22,6 +22,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,21 @@ struct ClockTiming {
   double realtime_factor = 0.0;  ///< 0: as fast as possible
 };
 
+/// Step latencies in 10 us bins up to 100 ms (the last bin takes the rest),
+/// so that a campaign of any length needs the same memory.
+class LatencyHistogram {
+ public:
+  void add(double us);
+  std::uint64_t count() const { return count_; }
+  /// The upper edge of the bin holding quantile q, in microseconds.
+  double quantile(double q) const;
+
+ private:
+  static constexpr double kBinUs = 10.0;
+  std::vector<std::uint64_t> bins_ = std::vector<std::uint64_t>(10000, 0);
+  std::uint64_t count_ = 0;
+};
+
 class LockstepClock {
  public:
   LockstepClock(bus::NodeRuntime& node, CampaignOptions options, ClockTiming timing);
@@ -49,7 +65,6 @@ class LockstepClock {
  private:
   struct Member {
     std::string role, source;
-    bool required = false;
   };
   struct Done {
     std::uint32_t campaign = 0, episode = 0;
@@ -66,7 +81,7 @@ class LockstepClock {
   void publish_roster();
   std::vector<std::string> missing_roles(bool at_startup = false) const;
   bool episode_over() const;
-  void admit(bool episode_boundary);
+  void admit(bool episode_boundary, bool publish = true);
   bool done_by(const std::string& member, std::int64_t step) const;
   std::vector<std::string> not_done(std::int64_t step) const;
   void handle_controls();
@@ -98,6 +113,11 @@ class LockstepClock {
   bus::Reader<hydestoc_msg_Control> control_reader_;
 
   std::map<std::string, Member> known_;  ///< announced and not gone
+  std::set<std::string> retired_;        ///< handed over or lost: never re-admitted
+  std::set<std::string> refused_;        ///< refused for another configuration
+  std::uint64_t config_digest_ = 0;
+  std::map<std::uint64_t, hydestoc_msg_ControlAck> answered_;  ///< by request id
+  bool wind_lost_ = false;
   std::map<std::string, Done> done_;
   std::optional<hydestoc_msg_EpisodeResult> result_;
   // The roster: one member per role, one per guidance source.
@@ -105,7 +125,7 @@ class LockstepClock {
   std::map<std::string, std::string> sources_;  ///< source -> member
   std::uint32_t roster_version_ = 0;
   std::int64_t next_step_ = 0;
-  std::vector<double> step_latency_us_;  ///< tick to barrier, each step
+  LatencyHistogram step_latency_;  ///< tick to barrier, each step
 };
 
 }  // namespace hydestoc

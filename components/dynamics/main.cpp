@@ -21,7 +21,7 @@ using namespace hydestoc::bus;  // NOLINT
 
 int main(int argc, char** argv) {
   return run_node(
-      argc, argv, "hydestoc-dynamics", "The vehicle dynamics (Simbody), each lockstep step.", false,
+      argc, argv, "hydestoc-dynamics", "The vehicle dynamics (Simbody), each lockstep step.",
       nullptr, [&](const NodeConfig& config, NodeRuntime& node) {
         Reader<hydestoc_msg_ActuatorCommand> command_reader(node.participant());
         Reader<hydestoc_msg_WindForce> wind_reader(node.participant());
@@ -99,7 +99,8 @@ int main(int argc, char** argv) {
           result_writer.write(r);
           return StepStatus::kEpisodeOver;
         };
-        LockstepMember member(node.participant(), node.waitset(), {"dynamics", "", true}, h);
+        LockstepMember member(node.participant(), node.waitset(), {"dynamics", ""}, config.digest,
+                              h);
         return member.run(node.stop());
       });
 }

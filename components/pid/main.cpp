@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   std::string source = kPidSource;
   return run_node(
       argc, argv, "hydestoc-pid", "The reference three-loop PID guidance, each lockstep step.",
-      true,
+
       [&](CLI::App& app) {
         app.add_option("--source", source, "the guidance source name it serves")
             ->capture_default_str();
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
           return StepStatus::kDone;
         };
         LockstepMember member(node.participant(), node.waitset(),
-                              {"guidance", source, false, /*gated=*/false}, h);
+                              {"guidance", source, /*gated=*/false}, config.digest, h);
         member_name = member.name();
         return member.run(node.stop());
       });

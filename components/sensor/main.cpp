@@ -16,8 +16,8 @@ using namespace hydestoc::bus;  // NOLINT
 
 int main(int argc, char** argv) {
   return run_node(argc, argv, "hydestoc-sensor",
-                  "The sensor: truth plus seeded noise and bias, each lockstep step.", false,
-                  nullptr, [&](const NodeConfig& config, NodeRuntime& node) {
+                  "The sensor: truth plus seeded noise and bias, each lockstep step.", nullptr,
+                  [&](const NodeConfig& config, NodeRuntime& node) {
                     Reader<hydestoc_msg_VehicleState> state_reader(node.participant());
                     Writer<hydestoc_msg_Measurement> measurement_writer(node.participant());
                     node.waitset().attach(state_reader.condition());
@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
                       return StepStatus::kDone;
                     };
                     LockstepMember member(node.participant(), node.waitset(),
-                                          {"sensor", "", true, /*gated=*/false}, h);
+                                          {"sensor", "", /*gated=*/false}, config.digest, h);
                     return member.run(node.stop());
                   });
 }

@@ -17,7 +17,7 @@ using namespace hydestoc::bus;  // NOLINT
 int main(int argc, char** argv) {
   return run_node(
       argc, argv, "hydestoc-wind",
-      "The wind injector: the episode's wind force, each lockstep step.", false, nullptr,
+      "The wind injector: the episode's wind force, each lockstep step.", nullptr,
       [&](const NodeConfig& config, NodeRuntime& node) {
         Reader<hydestoc_msg_VehicleState> state_reader(node.participant());
         Writer<hydestoc_msg_WindForce> wind_writer(node.participant());
@@ -47,8 +47,8 @@ int main(int argc, char** argv) {
           wind_writer.write(m);
           return StepStatus::kDone;
         };
-        LockstepMember member(node.participant(), node.waitset(),
-                              {"wind", "", false, /*gated=*/false}, h);
+        LockstepMember member(node.participant(), node.waitset(), {"wind", "", /*gated=*/false},
+                              config.digest, h);
         return member.run(node.stop());
       });
 }

@@ -34,7 +34,21 @@ wait $clock && fail "the clock exited 0 after losing dynamics"
 took=$(( $(date +%s) - killed_at ))
 [ $took -le 8 ] || fail "the clock took $took s to give up"
 grep -q "rig fault.*lost dynamics" "$work/b/clock.log" || fail "dynamics not named"
-grep -q ",rig_fault," "$work/b/run/episodes.csv" || fail "no rig_fault row"
+[ -e "$work/b/run" ] && fail "an incomplete campaign wrote the run folder"
+grep -q ",rig_fault," "$work/b/run.incomplete/episodes.csv" || fail "no rig_fault row kept"
+
+# 2b. kill -9 the sensor: the sensor is named, not the members waiting on it.
+rig=207
+up $rig "$work/d" dynamics sensor wind pid arbiter
+"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 2 --seed 4 \
+  --realtime 3 --step-deadline 2 --rejoin-timeout 1 --out "$work/d/run" \
+  --log-file "$work/d/clock.log" > /dev/null 2>&1 &
+clock=$!
+sleep 2
+kill -9 "$(pid_of "$work/d" sensor)"
+wait $clock && fail "the clock exited 0 after losing the sensor"
+grep -q "rig fault.*lost sensor" "$work/d/clock.log" || fail "the sensor was not named"
+grep -q "dropped guidance source" "$work/d/clock.log" && fail "a healthy guidance source was blamed"
 
 # 3. a member missing at the start.
 rig=204
@@ -46,4 +60,15 @@ start=$(date +%s)
 grep -q "missing after 2000 ms: sensor" "$work/c/clock.err" || fail "$(cat "$work/c/clock.err")"
 [ -e "$work/c/run" ] && fail "a run folder was written"
 [ $(( $(date +%s) - start )) -le 6 ] || fail "the start-up deadline was not kept"
-echo "ok: optional member dropped, dynamics named as a rig fault, missing member named"
+# 4. a member that loaded other files is refused, by name.
+rig=208
+sed 's/kp: 10.0/kp: 11.0/' "$root/config/pid_gains.yaml" > "$work/gains.yaml"
+up $rig "$work/e" dynamics sensor arbiter wind
+"$bin/hydestoc-pid" --rig $rig --gains "$work/gains.yaml" > /dev/null 2>&1 &
+echo "$! pid" >> "$work/e/pids"
+"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 1 \
+  --startup-timeout 3 --out "$work/e/run" > /dev/null 2> "$work/e/clock.err" &&
+  fail "the clock ran with a member on other gains"
+grep -q "pid-.* loaded other vehicle, scenarios or gains files" "$work/e/clock.err" ||
+  fail "the mismatched member was not named: $(cat "$work/e/clock.err")"
+echo "ok: optional member dropped, dynamics and sensor named as rig faults, missing and mismatched members named"

@@ -14,6 +14,9 @@ old=$(pid_of "$work/s" pid)
   fail "swap.sh exited $?: $(cat "$work/swap.out")"
 wait $clock || fail "the campaign failed after the swap (exit $?)"
 grep -q "handed over from pid-$old to pid-" "$work/s/clock.log" || fail "no hand-over logged"
+[ "$(grep -c "handed over" "$work/s/clock.log")" -eq 1 ] || fail "the source changed hands again"
+new=$(grep -o "handed over from pid-$old to pid-[0-9]*" "$work/s/clock.log" | grep -o "pid-[0-9]*$")
+grep "roster v" "$work/s/clock.log" | tail -n 1 | grep -q "$new" || fail "$new lost the source"
 for _ in $(seq 50); do kill -0 "$old" 2>/dev/null || break; sleep 0.1; done
 kill -0 "$old" 2>/dev/null && fail "the old pid process did not retire"
 grep -q rig_fault "$work/s/run/episodes.csv" && fail "the swap made a rig fault"
