@@ -13,7 +13,7 @@ expect_refused() {  # expect_refused "message fragment" command...
   local out="$work/run"
   rm -rf "$out"
   local out_flag=(--out "$out")
-  [ "$(basename "$1")" = hydestoc-ctl ] && out_flag=()
+  case "$(basename "$1")" in hydestoc-mc|hydestoc-sim|hydestoc-clock) ;; *) out_flag=() ;; esac
   "$@" "${out_flag[@]}" > "$work/stdout" 2> "$work/stderr"
   local status=$?
   if [ $status -ne 2 ]; then
@@ -46,5 +46,8 @@ printf 'controller: pid\nepisodez: 3\n' > "$work/campaign.yaml"
 expect_refused "campaign.yaml: episodez: unknown field" "$clock" --campaign "$work/campaign.yaml"
 expect_refused "--trajectories: per-step trajectories are written by the local rig" "$clock" --trajectories 1
 expect_refused "--change: expected mode=..." "$bin/hydestoc-ctl" --change speed=3
+
+expect_refused "--rig" "$bin/hydestoc-sensor" --rig 300
+expect_refused "/no/such/gains.yaml: cannot open the file" "$bin/hydestoc-pid" --gains /no/such/gains.yaml
 
 exit $failures

@@ -205,9 +205,9 @@ TEST_F(VehiclePhysics, FastTouchdownIsACrash) {
   EXPECT_GT(-r.td_vy_mps, v.max_touchdown_vy_mps);
 }
 
-TEST_F(VehiclePhysics, SameInputsGiveTheSameBits) {
-  auto run = [this] {
-    VehicleModel model(v);
+TEST_F(VehiclePhysics, SameInputsGiveTheSameBitsAfterAnyHistory) {
+  VehicleModel model(v);
+  auto run = [&] {
     model.reset(at_height(10.0), v.propellant_kg);
     double nozzle = 0.0;
     for (int k = 1; k <= 200; ++k) {
@@ -216,7 +216,11 @@ TEST_F(VehiclePhysics, SameInputsGiveTheSameBits) {
     }
     return model.pose();
   };
-  const RigidPose a = run(), b = run();
+    const RigidPose a = run();
+  // A different history in between: a landing, with the fine ground steps.
+  model.reset(at_height(0.3 - v.leg_foot_m[1]), v.propellant_kg);
+  for (int k = 1; k <= 120; ++k) model.advance_to(k * v.step_s, VehicleInputs{});
+  const RigidPose b = run();
   EXPECT_EQ(a.x_m, b.x_m);
   EXPECT_EQ(a.y_m, b.y_m);
   EXPECT_EQ(a.theta_rad, b.theta_rad);
