@@ -94,25 +94,15 @@ void LockstepMember::on_wake() {
       pending_ = t.sample;
     }
   }
-  for (;;) {
-    if (!pending_ && !identity_.gated && episode_ && !last_over_) {
-      hydestoc_msg_Tick next{};  // the next step, due once its inputs are there
-      next.rig = participant_.rig();
-      next.campaign = episode_->campaign;
-      next.episode = episode_->episode;
-      next.step = last_done_ + 1;
-      pending_ = next;
-    }
-    if (!pending_)
-      return;
-    const StepStatus status = handlers_.step(*pending_);
-    if (status == StepStatus::kWaiting)
-      return;
-    last_done_ = pending_->step;
-    last_over_ = status == StepStatus::kEpisodeOver;
-    report_done(pending_->step, pending_->attempt, last_over_);
-    pending_.reset();
-  }
+  if (!pending_)
+    return;
+  const StepStatus status = handlers_.step(*pending_);
+  if (status == StepStatus::kWaiting)
+    return;
+  last_done_ = pending_->step;
+  last_over_ = status == StepStatus::kEpisodeOver;
+  report_done(pending_->step, pending_->attempt, last_over_);
+  pending_.reset();
 }
 
 int LockstepMember::run(const StopSignal& stop) {

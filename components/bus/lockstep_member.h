@@ -7,9 +7,8 @@
 //   step, publish its outputs, report StepDone(k) -> goodbye on stop.
 // A Tick for a step already done (a re-run of the barrier after the roster
 // changed) only repeats StepDone: no step is computed twice, so random
-// streams stay where the local rig has them. An ungated member (see
-// MemberIdentity::gated) runs each next step on its inputs alone; the Tick
-// still tells a member that joined mid-episode where to start. A member the
+// streams stay where the local rig has them. A member that joined
+// mid-episode (a swap) starts at the step of the first Tick it sees. A member the
 // roster no longer lists (it was replaced) retires. Waits use the waitset,
 // never sleeps.
 
@@ -28,11 +27,6 @@ namespace hydestoc::bus {
 struct MemberIdentity {
   std::string role;    ///< dynamics, sensor, wind, guidance, arbiter
   std::string source;  ///< guidance: the source it serves
-  /// false: the member runs step k as soon as its inputs for step k are
-  /// there, without waiting for Tick(k) (those inputs exist only once step
-  /// k is due). It shortens the chain of a step by the hops in front of the
-  /// first gated member; only members that need nothing from the Tick may.
-  bool gated = true;
 };
 
 /// What a node's step function says.

@@ -212,8 +212,7 @@ void LockstepClock::admit(bool episode_boundary, bool publish) {
 
 bool LockstepClock::done_by(const std::string& member, std::int64_t step) const {
   const auto d = done_.find(member);
-  // Ungated members may already be a step ahead.
-  return d != done_.end() && d->second.episode == episode_ && d->second.step >= step;
+  return d != done_.end() && d->second.episode == episode_ && d->second.step == step;
 }
 
 std::vector<std::string> LockstepClock::not_done(std::int64_t step) const {

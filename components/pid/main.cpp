@@ -56,8 +56,8 @@ int main(int argc, char** argv) {
           command_writer.write(out);
           return StepStatus::kDone;
         };
-        LockstepMember member(node.participant(), node.waitset(),
-                              {"guidance", source, /*gated=*/false}, config.digest, h);
+        LockstepMember member(node.participant(), node.waitset(), {"guidance", source},
+                              config.digest, h);
         member_name = member.name();
         return member.run(node.stop());
       });

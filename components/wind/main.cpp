@@ -47,8 +47,7 @@ int main(int argc, char** argv) {
           wind_writer.write(m);
           return StepStatus::kDone;
         };
-        LockstepMember member(node.participant(), node.waitset(), {"wind", "", /*gated=*/false},
-                              config.digest, h);
+        LockstepMember member(node.participant(), node.waitset(), {"wind", ""}, config.digest, h);
         return member.run(node.stop());
       });
 }

@@ -11,8 +11,8 @@
 #include "components/arbiter/arbiter.h"
 #include "components/bus/convert.h"
 #include "components/bus/lockstep_member.h"
-#include "components/bus/node_setup.h"
 #include "components/bus/node_runtime.h"
+#include "components/bus/node_setup.h"
 #include "components/bus/step_cache.h"
 #include "sim/base/tool_main.h"
 
@@ -164,8 +164,7 @@ int main(int argc, char** argv) {
     };
     const bool guidance = role == "pid";
     LockstepMember member(p, node.waitset(),
-                          {guidance ? "guidance" : role, guidance ? kPidSource : "",
-                           /*gated=*/is_arbiter || is_dynamics},
+                          {guidance ? "guidance" : role, guidance ? kPidSource : ""},
                           config_digest({}, {}, {}), h);
     name = member.name();
     return member.run(node.stop());

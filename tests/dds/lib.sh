@@ -4,10 +4,9 @@ set -uo pipefail
 source "$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/launch/common.sh"
 work=$(mktemp -d "${TMPDIR:-/tmp}/hydestoc-ddstest-XXXXXX")
 started=()
-cleanup() {
-  [ -n "${KEEP:-}" ] && { echo "kept $work" >&2; return; }
+cleanup() {  # KEEP=1 keeps the files for a post-mortem; the processes always go
   for d in "${started[@]}"; do stop_pids "$d/pids"; done
-  rm -rf "$work"
+  if [ -n "${KEEP:-}" ]; then echo "kept $work" >&2; else rm -rf "$work"; fi
 }
 trap cleanup EXIT
 fail() { echo "FAIL: $*" >&2; for f in "$work"/*/logs/*.log; do [ -f "$f" ] && { echo "== $f" >&2; tail -5 "$f" >&2; }; done; exit 1; }
