@@ -6,6 +6,14 @@ add_library(hydestoc_components STATIC
   wind/wind.cpp)
 target_link_libraries(hydestoc_components PUBLIC hydestoc_sim)
 
+# DDPG building blocks (the agent of issue 4 is built on them).
+add_library(hydestoc_ddpg STATIC
+  ddpg/adam.cpp
+  ddpg/mlp.cpp
+  ddpg/ou_noise.cpp
+  ddpg/replay_buffer.cpp)
+target_link_libraries(hydestoc_ddpg PUBLIC hydestoc_base Eigen3::Eigen)
+
 add_library(hydestoc_rig STATIC
   rig/campaign.cpp
   rig/local_rig.cpp

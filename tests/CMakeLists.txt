@@ -16,6 +16,9 @@ hydestoc_test(component_tests
   components/sensor_wind_test.cpp)
 hydestoc_test(rig_tests
   rig/campaign_test.cpp)
+hydestoc_test(ddpg_tests
+  components/ddpg_test.cpp)
+target_link_libraries(ddpg_tests PRIVATE hydestoc_ddpg)
 
 add_subdirectory(bench)
 

@@ -1,0 +1,136 @@
+// The DDPG building blocks: exact gradients of any layer stack (checked by
+// finite differences), Adam against a hand computation, the soft update,
+// the replay ring and the OU process's statistics.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "components/ddpg/adam.h"
+#include "components/ddpg/mlp.h"
+#include "components/ddpg/ou_noise.h"
+#include "components/ddpg/replay_buffer.h"
+
+namespace hydestoc {
+namespace {
+
+using MlpD = Mlp<double>;
+
+/// L = sum(c .* y) over a batch, for fixed random c.
+double loss(MlpD& net, const MlpD::Matrix& x, const MlpD::Matrix& c) {
+  return (net.forward(x).array() * c.array()).sum();
+}
+
+TEST(Mlp, GradientsOfEveryParameterAndOfTheInputMatchFiniteDifferences) {
+  Rng rng(5);
+  MlpD net({4, 6, 5, 2}, {Activation::kRelu, Activation::kSigmoid, Activation::kTanh}, rng, 0.5);
+  MlpD::Matrix x(4, 3), c(2, 3);
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    x.data()[i] = rng.uniform(-1.0, 1.0);
+  for (Eigen::Index i = 0; i < c.size(); ++i)
+    c.data()[i] = rng.uniform(-1.0, 1.0);
+
+  net.zero_gradients();
+  loss(net, x, c);
+  const MlpD::Matrix dx = net.backward(c);
+  const double h = 1e-6;
+  int checked = 0;
+  auto check = [&](double& p, double analytic) {
+    const double keep = p;
+    p = keep + h;
+    const double up = loss(net, x, c);
+    p = keep - h;
+    const double down = loss(net, x, c);
+    p = keep;
+    const double numeric = (up - down) / (2 * h);
+    EXPECT_NEAR(analytic, numeric, 1e-6 * std::max(1.0, std::abs(numeric)));
+    ++checked;
+  };
+  for (std::size_t l = 0; l < net.layers().size(); ++l) {
+    auto& layer = net.layers()[l];
+    const auto grad = net.gradients()[l];
+    for (Eigen::Index i = 0; i < layer.w.size(); ++i)
+      check(layer.w.data()[i], grad.w.data()[i]);
+    for (Eigen::Index i = 0; i < layer.b.size(); ++i)
+      check(layer.b.data()[i], grad.b.data()[i]);
+  }
+  for (Eigen::Index i = 0; i < x.size(); ++i)
+    check(x.data()[i], dx.data()[i]);
+  EXPECT_EQ(checked, (6 * 4 + 6) + (5 * 6 + 5) + (2 * 5 + 2) + 12);
+}
+
+TEST(Adam, TwoStepsMatchTheHandComputation) {
+  Rng rng(1);
+  MlpD net({1, 1}, {Activation::kIdentity}, rng, 1.0);
+  net.layers()[0].w(0, 0) = 0.5;
+  const double lr = 0.1, b1 = 0.9, b2 = 0.999, eps = 1e-8;
+  Adam<double> adam(net, AdamSettings{lr, b1, b2, eps});
+  net.gradients()[0].w(0, 0) = 2.0;
+  adam.step(net);
+  // t = 1: the bias-corrected moments are g and g^2, so the step is lr * sign(g).
+  EXPECT_NEAR(net.layers()[0].w(0, 0), 0.5 - lr * 2.0 / (2.0 + eps), 1e-15);
+  EXPECT_EQ(net.gradients()[0].w(0, 0), 0.0);  // zeroed after the step
+  net.gradients()[0].w(0, 0) = 1.0;
+  adam.step(net);
+  const double m = b1 * (1 - b1) * 2.0 + (1 - b1) * 1.0;
+  const double v = b2 * (1 - b2) * 4.0 + (1 - b2) * 1.0;
+  const double step = lr * (m / (1 - b1 * b1)) / (std::sqrt(v / (1 - b2 * b2)) + eps);
+  EXPECT_NEAR(net.layers()[0].w(0, 0), 0.5 - lr * 2.0 / (2.0 + eps) - step, 1e-12);
+}
+
+TEST(Mlp, SoftUpdateBlendsEveryParameter) {
+  Rng rng(2);
+  MlpD a({3, 4, 2}, {Activation::kRelu, Activation::kTanh}, rng, 0.1);
+  MlpD b({3, 4, 2}, {Activation::kRelu, Activation::kTanh}, rng, 0.1);
+  const MlpD before = a;
+  soft_update(a, b, 0.25);
+  for (std::size_t l = 0; l < a.layers().size(); ++l) {
+    EXPECT_TRUE(a.layers()[l].w.isApprox(0.25 * b.layers()[l].w + 0.75 * before.layers()[l].w));
+    EXPECT_TRUE(a.layers()[l].b.isApprox(0.25 * b.layers()[l].b + 0.75 * before.layers()[l].b));
+  }
+}
+
+TEST(ReplayBuffer, WrapsAroundKeepingTheNewestAndSamplesOnlyThem) {
+  ReplayBuffer buffer(2, 1, 3);
+  for (int i = 0; i < 5; ++i) {
+    buffer.add(Eigen::VectorXf::Constant(2, i), Eigen::VectorXf::Constant(1, i), float(i),
+               Eigen::VectorXf::Constant(2, i + 1), i == 4);
+  }
+  EXPECT_EQ(buffer.size(), 3);
+  EXPECT_EQ(buffer.reward(0), 2.0f);  // the oldest kept
+  EXPECT_EQ(buffer.reward(2), 4.0f);
+  Rng rng(3);
+  ReplayBuffer::Batch batch(2, 1, 600);
+  buffer.sample(rng, batch);
+  std::set<float> seen;
+  for (Eigen::Index j = 0; j < 600; ++j) {
+    const float r = batch.rewards(0, j);
+    seen.insert(r);
+    EXPECT_EQ(batch.states(0, j), r);
+    EXPECT_EQ(batch.next_states(1, j), r + 1);
+    EXPECT_EQ(batch.dones(0, j), r == 4.0f ? 1.0f : 0.0f);
+  }
+  EXPECT_EQ(seen, (std::set<float>{2.0f, 3.0f, 4.0f}));
+}
+
+TEST(OuNoise, MeanAndVarianceMatchTheStationaryProcess) {
+  OuNoise noise(1, OuSettings{0.15, 0.2, 1.0, 0.0});
+  Rng rng(4);
+  for (int i = 0; i < 1000; ++i)
+    noise.sample(rng);  // burn in
+  double sum = 0.0, sq = 0.0;
+  const int n = 400000;
+  for (int i = 0; i < n; ++i) {
+    const double x = noise.sample(rng)[0];
+    sum += x;
+    sq += x * x;
+  }
+  const double mean = sum / n, var = sq / n - mean * mean;
+  EXPECT_NEAR(noise.stationary_variance(), 0.04 / (1.0 - 0.85 * 0.85), 1e-12);
+  EXPECT_NEAR(mean, 0.0, 0.01);
+  EXPECT_NEAR(var, noise.stationary_variance(), 0.03 * noise.stationary_variance());
+}
+
+}  // namespace
+}  // namespace hydestoc
