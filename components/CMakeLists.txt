@@ -9,6 +9,7 @@ target_link_libraries(hydestoc_components PUBLIC hydestoc_sim)
 # DDPG building blocks (the agent of issue 4 is built on them).
 add_library(hydestoc_ddpg STATIC
   ddpg/adam.cpp
+  ddpg/agent.cpp
   ddpg/mlp.cpp
   ddpg/ou_noise.cpp
   ddpg/replay_buffer.cpp)

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "components/ddpg/adam.h"
+#include "components/ddpg/agent.h"
 #include "components/ddpg/mlp.h"
 #include "components/ddpg/ou_noise.h"
 #include "components/ddpg/replay_buffer.h"
@@ -130,6 +131,60 @@ TEST(OuNoise, MeanAndVarianceMatchTheStationaryProcess) {
   EXPECT_NEAR(noise.stationary_variance(), 0.04 / (1.0 - 0.85 * 0.85), 1e-12);
   EXPECT_NEAR(mean, 0.0, 0.01);
   EXPECT_NEAR(var, noise.stationary_variance(), 0.03 * noise.stationary_variance());
+}
+
+/// A fixed batch of random transitions.
+ReplayBuffer::Batch random_batch(int state_size, int action_size, int n, Rng& rng) {
+  ReplayBuffer::Batch b(state_size, action_size, n);
+  for (auto* m : {&b.states, &b.actions, &b.rewards, &b.next_states}) {
+    for (Eigen::Index i = 0; i < m->size(); ++i)
+      m->data()[i] = float(rng.uniform(-1.0, 1.0));
+  }
+  for (Eigen::Index j = 0; j < n; ++j)
+    b.dones(0, j) = j % 10 == 0 ? 1.0f : 0.0f;
+  return b;
+}
+
+TEST(DdpgAgent, CriticFitsTheTdTargetsOfAFixedBatch) {
+  Rng rng(7);
+  DdpgSettings s;
+  s.batch = 32;
+  DdpgAgent agent(3, 2, s, rng);
+  const ReplayBuffer::Batch batch = random_batch(3, 2, 32, rng);
+  const float first = agent.update(batch).critic_loss;
+  float last = first;
+  for (int i = 0; i < 300; ++i)
+    last = agent.update(batch).critic_loss;
+  EXPECT_LT(last, 0.1f * first);
+}
+
+TEST(DdpgAgent, ActorStepRaisesTheCriticsValueOfItsActions) {
+  Rng rng(8);
+  DdpgSettings s;
+  s.batch = 32;
+  s.critic_learning_rate = 0.0;  // hold the critic, so only the actor moves
+  s.tau = 0.0;
+  DdpgAgent agent(3, 2, s, rng);
+  const ReplayBuffer::Batch batch = random_batch(3, 2, 32, rng);
+  const float before = agent.update(batch).actor_loss;
+  float after = before;
+  for (int i = 0; i < 50; ++i)
+    after = agent.update(batch).actor_loss;
+  EXPECT_LT(after, before);  // actor loss is -mean Q
+}
+
+TEST(DdpgAgent, SameSeedGivesTheSameBits) {
+  auto train = [] {
+    Rng rng(9);
+    DdpgSettings s;
+    s.batch = 16;
+    DdpgAgent agent(3, 2, s, rng);
+    const ReplayBuffer::Batch batch = random_batch(3, 2, 16, rng);
+    for (int i = 0; i < 20; ++i)
+      agent.update(batch);
+    return agent.actor().layers()[0].w;
+  };
+  EXPECT_EQ(train(), train());
 }
 
 }  // namespace
