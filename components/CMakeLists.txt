@@ -12,7 +12,8 @@ add_library(hydestoc_ddpg STATIC
   ddpg/agent.cpp
   ddpg/mlp.cpp
   ddpg/ou_noise.cpp
-  ddpg/replay_buffer.cpp)
+  ddpg/replay_buffer.cpp
+  ddpg/reward_shaping.cpp)
 target_link_libraries(hydestoc_ddpg PUBLIC hydestoc_base Eigen3::Eigen)
 
 add_library(hydestoc_rig STATIC
