@@ -12,9 +12,10 @@ add_library(hydestoc_ddpg STATIC
   ddpg/agent.cpp
   ddpg/mlp.cpp
   ddpg/ou_noise.cpp
+  ddpg/policy.cpp
   ddpg/replay_buffer.cpp
   ddpg/reward_shaping.cpp)
-target_link_libraries(hydestoc_ddpg PUBLIC hydestoc_base Eigen3::Eigen)
+target_link_libraries(hydestoc_ddpg PUBLIC hydestoc_base Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 add_library(hydestoc_rig STATIC
   rig/campaign.cpp

@@ -18,6 +18,7 @@ hydestoc_test(rig_tests
   rig/campaign_test.cpp)
 hydestoc_test(ddpg_tests
   components/ddpg_test.cpp
+  components/policy_test.cpp
   components/reward_shaping_test.cpp)
 target_link_libraries(ddpg_tests PRIVATE hydestoc_ddpg)
 

@@ -1,0 +1,172 @@
+#include "components/ddpg/policy.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "sim/base/input_error.h"
+#include "sim/base/staged_dir.h"
+#include "sim/normalised_state.h"
+
+namespace hydestoc {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    hash ^= c;
+    hash *= 0x100000001b3ULL;
+  }
+  return hash;
+}
+
+template <typename M>
+Json values(const M& m) {
+  Json out = Json::array();
+  for (Eigen::Index i = 0; i < m.size(); ++i)
+    out.push_back(m.data()[i]);
+  return out;
+}
+
+Json body_of(const Policy& p) {
+  Json layers = Json::array();
+  for (const auto& layer : p.actor.layers()) {
+    layers.push_back({{"inputs", layer.w.cols()},
+                      {"outputs", layer.w.rows()},
+                      {"activation", activation_name(layer.activation)},
+                      {"weights_column_major", values(layer.w)},
+                      {"biases", values(layer.b)}});
+  }
+  return Json{{"format", "hydestoc-policy"},
+              {"version", Policy::kVersion},
+              {"state", "dx, dy, vx, vy, theta, omega (normalised), leg_left, leg_right"},
+              {"action", "fe, fs, psi_rad = tanh output * action_scale"},
+              {"state_mean", p.state_mean},
+              {"state_std", p.state_std},
+              {"action_scale", p.action_scale},
+              {"rsf", p.rsf},
+              {"seed", p.seed},
+              {"trained_by", p.trained_by},
+              {"actor", layers}};
+}
+
+[[noreturn]] void refuse(const std::filesystem::path& file, const std::string& why) {
+  throw InputError(fmt::format("{}: not a usable policy: {}", file.string(), why));
+}
+
+template <std::size_t N>
+std::array<float, N> float_array(const Json& j, const char* key,
+                                 const std::filesystem::path& file) {
+  const Json& a = j.at(key);
+  if (!a.is_array() || a.size() != N)
+    refuse(file, fmt::format("{} must hold {} numbers", key, N));
+  std::array<float, N> out{};
+  for (std::size_t i = 0; i < N; ++i)
+    out[i] = a.at(i).get<float>();
+  return out;
+}
+
+}  // namespace
+
+Eigen::VectorXf Policy::features(const Measurement& m) {
+  const NormalisedState s = normalise(m);
+  Eigen::VectorXf f(kPolicyStateSize);
+  f << float(s.dx), float(s.dy), float(s.vx), float(s.vy), float(s.theta), float(s.omega),
+      m.foot_contact[0] ? 1.0f : 0.0f, m.foot_contact[1] ? 1.0f : 0.0f;
+  return f;
+}
+
+ActuatorCommand Policy::command(const Measurement& m) {
+  Eigen::MatrixXf z = features(m);
+  for (int i = 0; i < kPolicyStateSize; ++i)
+    z(i, 0) = (z(i, 0) - state_mean[i]) / state_std[i];
+  const Eigen::MatrixXf& a = actor.forward(z);
+  return ActuatorCommand{a(0, 0) * action_scale[0], a(1, 0) * action_scale[1],
+                         a(2, 0) * action_scale[2]};
+}
+
+void save_policy(const Policy& policy, const std::filesystem::path& file) {
+  Json j = body_of(policy);
+  const std::string body = j.dump();
+  j["checksum_fnv1a64"] = fmt::format("{:016x}", fnv1a(body));
+  write_file_atomically(file, j.dump(1) + "\n");
+}
+
+Policy load_policy(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in)
+    throw InputError(fmt::format("{}: cannot open the file", file.string()));
+  std::stringstream text;
+  text << in.rdbuf();
+  Json j;
+  try {
+    j = Json::parse(text.str());
+  } catch (const nlohmann::json::exception& e) {
+    refuse(file, fmt::format("truncated or malformed ({})", e.what()));
+  }
+  try {
+    if (j.value("format", "") != "hydestoc-policy")
+      refuse(file, "not a hydestoc policy file");
+    if (j.at("version").get<int>() != Policy::kVersion) {
+      refuse(file, fmt::format("version {} (this build reads {})", j.at("version").get<int>(),
+                               Policy::kVersion));
+    }
+    const std::string stored = j.at("checksum_fnv1a64").get<std::string>();
+    j.erase("checksum_fnv1a64");
+    if (stored != fmt::format("{:016x}", fnv1a(j.dump()))) {
+      refuse(file, "checksum mismatch: the file was changed or corrupted");
+    }
+    Policy p;
+    p.state_mean = float_array<kPolicyStateSize>(j, "state_mean", file);
+    p.state_std = float_array<kPolicyStateSize>(j, "state_std", file);
+    p.action_scale = float_array<kPolicyActionSize>(j, "action_scale", file);
+    for (float s : p.state_std) {
+      if (!(s > 0.0f))
+        refuse(file, "state_std must be positive");
+    }
+    p.rsf = j.at("rsf").get<std::string>();
+    p.seed = j.at("seed").get<std::uint64_t>();
+    p.trained_by = j.at("trained_by").get<std::string>();
+    std::vector<int> sizes;
+    std::vector<Activation> activations;
+    const Json& layers = j.at("actor");
+    for (const Json& l : layers) {
+      if (sizes.empty())
+        sizes.push_back(l.at("inputs").get<int>());
+      if (l.at("inputs").get<int>() != sizes.back())
+        refuse(file, "actor layers do not chain");
+      sizes.push_back(l.at("outputs").get<int>());
+      activations.push_back(parse_activation(l.at("activation").get<std::string>(),
+                                             file.string() + ": actor activation"));
+    }
+    if (sizes.size() < 2 || sizes.front() != kPolicyStateSize ||
+        sizes.back() != kPolicyActionSize) {
+      refuse(file, fmt::format("the actor must map {} state values to {} actions", kPolicyStateSize,
+                               kPolicyActionSize));
+    }
+    Rng unused(0);
+    p.actor = Mlp<float>(sizes, activations, unused, 1.0);
+    for (std::size_t l = 0; l < layers.size(); ++l) {
+      auto& layer = p.actor.layers()[l];
+      const Json& w = layers[l].at("weights_column_major");
+      const Json& b = layers[l].at("biases");
+      if (w.size() != static_cast<std::size_t>(layer.w.size()) ||
+          b.size() != static_cast<std::size_t>(layer.b.size())) {
+        refuse(file, fmt::format("layer {} holds the wrong number of parameters", l));
+      }
+      for (Eigen::Index i = 0; i < layer.w.size(); ++i)
+        layer.w.data()[i] = w[i].get<float>();
+      for (Eigen::Index i = 0; i < layer.b.size(); ++i)
+        layer.b.data()[i] = b[i].get<float>();
+    }
+    return p;
+  } catch (const nlohmann::json::exception& e) {
+    refuse(file, fmt::format("a field is missing or of the wrong type ({})", e.what()));
+  }
+}
+
+}  // namespace hydestoc

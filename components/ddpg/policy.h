@@ -1,0 +1,50 @@
+#pragma once
+
+// A trained DDPG policy as the guidance uses it: the actor network, the
+// state standardisation fitted before training, the action scaling, and
+// where it came from (the reward-shaping individual, the seed, the build).
+//
+// The file (JSON) is versioned, self-describing and checksummed: FNV-1a 64
+// over the canonical text of everything but the checksum. A truncated,
+// corrupted or mismatched file is refused naming the file and the fault.
+// Floats are written in the shortest form that reads back to the same bits.
+//
+// The policy's input is the normalised state (sim/normalised_state.h) plus
+// the two foot contacts, standardised: z = (s - mean) / std.
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "components/ddpg/mlp.h"
+#include "sim/signals.h"
+
+namespace hydestoc {
+
+inline constexpr int kPolicyStateSize = 8;   ///< dx, dy, vx, vy, theta, omega, legL, legR
+inline constexpr int kPolicyActionSize = 3;  ///< fe, fs, psi
+
+struct Policy {
+  static constexpr int kVersion = 1;
+
+  Mlp<float> actor;
+  std::array<float, kPolicyStateSize> state_mean{};
+  std::array<float, kPolicyStateSize> state_std{};
+  /// tanh outputs times these: fe, fs, psi (rad).
+  std::array<float, kPolicyActionSize> action_scale{1.0f, 1.0f, 0.2617994f};
+  std::string rsf;         ///< name of the reward-shaping individual
+  std::uint64_t seed = 0;  ///< training seed
+  std::string trained_by;  ///< the command, the build configuration
+
+  /// The state vector the actor sees for a measurement (before standardising).
+  static Eigen::VectorXf features(const Measurement& m);
+  /// The command for one measurement.
+  ActuatorCommand command(const Measurement& m);
+};
+
+void save_policy(const Policy& policy, const std::filesystem::path& file);
+/// Refuses (InputError) a missing, truncated, corrupted or mismatched file.
+Policy load_policy(const std::filesystem::path& file);
+
+}  // namespace hydestoc

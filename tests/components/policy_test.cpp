@@ -1,0 +1,106 @@
+// The policy file: a round trip keeps every bit; a truncated, corrupted or
+// mismatched file is refused with its name and the fault.
+
+#include "components/ddpg/policy.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "sim/base/input_error.h"
+#include "tests/test_support.h"
+
+namespace hydestoc {
+namespace {
+
+Policy random_policy(int inputs = kPolicyStateSize) {
+  Rng rng(3);
+  Policy p;
+  p.actor = Mlp<float>({inputs, 16, 16, kPolicyActionSize},
+                       {Activation::kRelu, Activation::kSigmoid, Activation::kTanh}, rng, 0.5);
+  for (int i = 0; i < kPolicyStateSize; ++i) {
+    p.state_mean[i] = float(rng.uniform(-0.1, 0.1));
+    p.state_std[i] = float(rng.uniform(0.5, 2.0));
+  }
+  p.rsf = "reference";
+  p.seed = 42;
+  p.trained_by = "test";
+  return p;
+}
+
+std::string read(const std::filesystem::path& f) {
+  std::ifstream in(f);
+  std::stringstream t;
+  t << in.rdbuf();
+  return t.str();
+}
+
+void write(const std::filesystem::path& f, const std::string& text) {
+  std::ofstream(f) << text;
+}
+
+std::string refusal(const std::filesystem::path& f) {
+  try {
+    load_policy(f);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(PolicyFile, RoundTripKeepsEveryBit) {
+  const auto dir = testing::temp_dir("policy");
+  Policy p = random_policy();
+  save_policy(p, dir / "p.json");
+  Policy q = load_policy(dir / "p.json");
+  EXPECT_EQ(q.rsf, "reference");
+  EXPECT_EQ(q.seed, 42u);
+  Rng rng(4);
+  for (int i = 0; i < 50; ++i) {
+    Measurement m;
+    m.x_m = rng.uniform(-5, 5);
+    m.y_m = rng.uniform(0, 20);
+    m.vx_mps = rng.uniform(-3, 3);
+    m.vy_mps = rng.uniform(-12, 1);
+    m.theta_rad = rng.uniform(-0.3, 0.3);
+    m.omega_radps = rng.uniform(-1, 1);
+    const ActuatorCommand a = p.command(m), b = q.command(m);
+    EXPECT_EQ(a.fe, b.fe);
+    EXPECT_EQ(a.fs, b.fs);
+    EXPECT_EQ(a.psi_rad, b.psi_rad);
+    EXPECT_LE(std::abs(a.psi_rad), 0.2618);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PolicyFile, TruncatedCorruptedAndMismatchedFilesAreRefused) {
+  const auto dir = testing::temp_dir("policy-bad");
+  save_policy(random_policy(), dir / "good.json");
+  const std::string good = read(dir / "good.json");
+
+  write(dir / "truncated.json", good.substr(0, good.size() / 2));
+  EXPECT_NE(refusal(dir / "truncated.json").find("truncated.json: not a usable policy: truncated"),
+            std::string::npos);
+
+  std::string corrupted = good;
+  const auto at = corrupted.find("\"biases\"");
+  corrupted[corrupted.find_first_of("123456789", at)] ^= 1;  // one digit changed
+  write(dir / "corrupted.json", corrupted);
+  EXPECT_NE(refusal(dir / "corrupted.json").find("checksum mismatch"), std::string::npos);
+
+  save_policy(random_policy(7), dir / "mismatched.json");
+  EXPECT_NE(refusal(dir / "mismatched.json").find("must map 8 state values to 3 actions"),
+            std::string::npos);
+
+  std::string versioned = good;
+  versioned.replace(versioned.find("\"version\": 1"), 12, "\"version\": 9");
+  write(dir / "versioned.json", versioned);
+  EXPECT_NE(refusal(dir / "versioned.json").find("version 9"), std::string::npos);
+
+  EXPECT_NE(refusal(dir / "missing.json").find("cannot open"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace hydestoc
