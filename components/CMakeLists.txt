@@ -23,7 +23,7 @@ add_library(hydestoc_rig STATIC
   rig/progress.cpp
   rig/results.cpp
   rig/trajectory_csv.cpp)
-target_link_libraries(hydestoc_rig PUBLIC hydestoc_components hydestoc_tool nlohmann_json::nlohmann_json)
+target_link_libraries(hydestoc_rig PUBLIC hydestoc_components hydestoc_ddpg hydestoc_tool nlohmann_json::nlohmann_json)
 target_compile_definitions(hydestoc_rig PRIVATE HYDESTOC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
 add_executable(hydestoc-mc rig/mc_main.cpp)
@@ -35,13 +35,14 @@ target_link_libraries(hydestoc-sim PRIVATE hydestoc_rig)
 add_library(hydestoc_bus STATIC
   bus/convert.cpp
   bus/dds.cpp
+  bus/guidance_node.cpp
   bus/lockstep_member.cpp
   bus/node_setup.cpp
   bus/stop_signal.cpp)
 target_link_libraries(hydestoc_bus PUBLIC hydestoc_rig lander_types CycloneDDS::ddsc)
 target_compile_definitions(hydestoc_bus PRIVATE HYDESTOC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
-foreach(node dynamics sensor wind pid arbiter ctl)
+foreach(node dynamics sensor wind pid ddpg arbiter ctl)
   add_executable(hydestoc-${node} ${node}/main.cpp)
   target_link_libraries(hydestoc-${node} PRIVATE hydestoc_bus)
 endforeach()

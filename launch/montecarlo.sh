@@ -9,11 +9,12 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 [ $# -ge 1 ] || die "usage: launch/montecarlo.sh SET [--rig N] CLOCK_FLAGS... --out DIR"
 set_name="$1"; shift
 set_members "$set_name" > /dev/null
-rig=""; flags=(); files=()
+rig=""; flags=(); files=(); policy=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --rig) rig="$2"; shift 2 ;;
     --vehicle|--scenarios|--gains) files+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
+    --policy) policy=(--policy "$2"); flags+=("$1" "$2"); shift 2 ;;
     *) flags+=("$1"); shift ;;
   esac
 done
@@ -27,7 +28,8 @@ if [ -z "$rig" ]; then  # the first id with no live set of this host on it
   trap 'rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
 fi
 dir=$(mktemp -d "${TMPDIR:-/tmp}/hydestoc-rig$rig-XXXXXX")
-"$root/launch/up.sh" "$set_name" --rig "$rig" --run-dir "$dir" -- "${files[@]}" > /dev/null
+"$root/launch/up.sh" "$set_name" --rig "$rig" --run-dir "$dir" ${policy[@]+"${policy[@]}"} \
+  -- ${files[@]+"${files[@]}"} > /dev/null
 trap '"$root/launch/down.sh" --run-dir "$dir"; rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
 status=0
 "$bin/hydestoc-clock" --rig "$rig" --log-file "$dir/logs/clock.log" "${flags[@]}" || status=$?

@@ -1,17 +1,19 @@
 #!/usr/bin/env bash
 # Starts a component set in the background.
-#   launch/up.sh SET [--rig N] [--run-dir DIR] [-- extra flags for every member]
+#   launch/up.sh SET [--rig N] [--run-dir DIR] [--policy FILE] [-- extra flags for every member]
+# --policy goes to the ddpg member.
 # Logs go to DIR/logs/<member>.log, the processes to DIR/pids (one
 # "pid member" per line). Default DIR: runs/rig-N. Prints DIR.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 [ $# -ge 1 ] || die "usage: launch/up.sh SET [--rig N] [--run-dir DIR] [-- member flags]"
 set_name="$1"; shift
-rig=0; dir=""; extra=()
+rig=0; dir=""; extra=(); policy=
 while [ $# -gt 0 ]; do
   case "$1" in
     --rig) rig="$2"; shift 2 ;;
     --run-dir) dir="$2"; shift 2 ;;
+    --policy) policy="$2"; shift 2 ;;
     --) shift; extra=("$@"); break ;;
     *) die "unknown argument '$1'" ;;
   esac
@@ -23,7 +25,12 @@ mkdir -p "$dir/logs"
 [ -f "$dir/pids" ] && die "$dir/pids exists: the set seems up already (launch/down.sh --run-dir $dir)"
 for m in $members; do
   [ -x "$bin/hydestoc-$m" ] || die "no $bin/hydestoc-$m: build first (launch/build.sh)"
-  "$bin/hydestoc-$m" --rig "$rig" --log-file "$dir/logs/$m.log" --log-level info ${extra[@]+"${extra[@]}"} \
+  own=()
+  if [ "$m" = ddpg ]; then
+    [ -n "$policy" ] || die "set '$set_name' has a ddpg member: give --policy FILE"
+    own=(--policy "$policy")
+  fi
+  "$bin/hydestoc-$m" --rig "$rig" --log-file "$dir/logs/$m.log" --log-level info ${own[@]+"${own[@]}"} ${extra[@]+"${extra[@]}"} \
     > /dev/null 2>> "$dir/logs/$m.stderr" &
   echo "$! $m" >> "$dir/pids"
 done

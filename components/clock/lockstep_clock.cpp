@@ -37,7 +37,7 @@ std::string joined(const std::vector<std::string>& names) {
 LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, ClockTiming timing)
     : node_(node),
       options_(std::move(options)),
-      setup_(make_rig_setup(options_)),
+      setup_(make_rig_setup(options_, /*policy_here=*/false)),
       timing_(timing),
       roster_writer_(node.participant()),
       start_writer_(node.participant()),
@@ -172,6 +172,9 @@ std::vector<std::string> LockstepClock::missing_roles(bool at_startup) const {
     missing.push_back(kWind);
   if (!sources_.count(kPidSource))
     missing.push_back("guidance source 'pid'");
+  if (at_startup && needs_ddpg(setup_) && !sources_.count(kDdpgSource)) {
+    missing.push_back("guidance source 'ddpg'");
+  }
   return missing;
 }
 
@@ -241,7 +244,7 @@ void LockstepClock::handle_controls() {
     const bool any = change.mode || change.h_switch_m || change.tvc;
     if (!any) {
       message = "refused: the request changes nothing";
-    } else if (change.mode && *change.mode != GuidanceMode::kPid) {
+    } else if (change.mode && *change.mode != GuidanceMode::kPid && !sources_.count(kDdpgSource)) {
       message = "refused: this rig has no DDPG guidance source for mode ddpg or hydestoc";
     } else if (change.h_switch_m && !(*change.h_switch_m >= 0.0)) {
       message = "refused: h_switch must be >= 0 m";

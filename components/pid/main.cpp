@@ -2,14 +2,8 @@
 //   Measurement(k) -> GuidanceCommand(k) of source "pid" (every step, selected
 //   or not, so that a hand-over is bumpless).
 
-#include <cmath>
-
 #include "components/arbiter/arbiter.h"
-#include "components/bus/convert.h"
-#include "components/bus/lockstep_member.h"
-#include "components/bus/node_runtime.h"
-#include "components/bus/node_setup.h"
-#include "components/bus/step_cache.h"
+#include "components/bus/guidance_node.h"
 #include "components/pid/pid.h"
 
 using namespace hydestoc;       // NOLINT: a node's main
@@ -19,46 +13,14 @@ int main(int argc, char** argv) {
   std::string source = kPidSource;
   return run_node(
       argc, argv, "hydestoc-pid", "The reference three-loop PID guidance, each lockstep step.",
-
       [&](CLI::App& app) {
         app.add_option("--source", source, "the guidance source name it serves")
             ->capture_default_str();
       },
       [&](const NodeConfig& config, NodeRuntime& node) {
-        Reader<hydestoc_msg_Measurement> measurement_reader(node.participant());
-        Writer<hydestoc_msg_GuidanceCommand> command_writer(node.participant());
-        node.waitset().attach(measurement_reader.condition());
-
         Pid pid(config.gains);
-        StepCache<hydestoc_msg_Measurement> measurements;
-        std::string member_name;
-        LockstepMember::Handlers h;
-        h.drain = [&] {
-          measurements.take_from(measurement_reader, node.rig(), step_key<hydestoc_msg_Measurement>,
-                                 [](const auto& m) { return std::isfinite(m.x_m); });
-        };
-        h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
-          measurements.drop_before({e.campaign, e.episode, 0});
-          pid.reset();
-        };
-        h.step = [&](const hydestoc_msg_Tick& t) {
-          const hydestoc_msg_Measurement* m = measurements.find(step_key(t));
-          if (!m)
-            return StepStatus::kWaiting;
-          const ActuatorCommand c = pid.command(from_msg(*m));
-          hydestoc_msg_GuidanceCommand out{};
-          stamp_step(out, t);
-          copy_text(out.source, source);
-          copy_text(out.member, member_name);
-          out.fe = c.fe;
-          out.fs = c.fs;
-          out.psi_rad = c.psi_rad;
-          command_writer.write(out);
-          return StepStatus::kDone;
-        };
-        LockstepMember member(node.participant(), node.waitset(), {"guidance", source},
-                              config.digest, h);
-        member_name = member.name();
-        return member.run(node.stop());
+        return run_guidance_node(config, node, source,
+                                 GuidanceLaw{[&] { pid.reset(); },
+                                             [&](const Measurement& m) { return pid.command(m); }});
       });
 }

@@ -41,6 +41,7 @@ void add_campaign_options(CLI::App& app, CampaignOptions& o) {
   app.add_option("--vehicle", o.vehicle_file, "vehicle file (default: the shipped one)");
   app.add_option("--scenarios", o.scenarios_file, "scenarios file (default: the shipped one)");
   app.add_option("--gains", o.gains_file, "PID gains file (default: the shipped one)");
+  app.add_option("--policy", o.policy_file, "DDPG policy file (for ddpg and hydestoc)");
   app.add_option("--switch-at", o.switch_at,
                  "STEP:CHANGE, a live change at a step of every episode "
                  "(mode=pid|ddpg|hydestoc, h_switch=M, tvc=on|off, joined by '+')");
@@ -51,7 +52,7 @@ void add_campaign_options(CLI::App& app, CampaignOptions& o) {
   app.add_flag("--replace", o.replace, "replace the run folder if it exists");
 }
 
-RigSetup make_rig_setup(const CampaignOptions& o) {
+RigSetup make_rig_setup(const CampaignOptions& o, bool policy_here) {
   const fs::path config = shipped_config_dir();
   RigSetup setup;
   setup.vehicle =
@@ -79,20 +80,24 @@ RigSetup make_rig_setup(const CampaignOptions& o) {
   for (const std::string& text : o.switch_at) {
     setup.schedule.push_back(parse_scheduled_change(text, "--switch-at"));
   }
-  // DDPG guidance arrives with its own component; until then refuse any
-  // configuration that would need it rather than silently fall back to PID.
-  bool needs_ddpg = setup.arbiter.mode != GuidanceMode::kPid;
-  for (const ScheduledChange& c : setup.schedule) {
-    needs_ddpg = needs_ddpg || (c.change.mode && *c.change.mode != GuidanceMode::kPid);
-  }
-  if (needs_ddpg) {
+  if (!o.policy_file.empty())
+    setup.policy = load_policy(o.policy_file);
+  // Refuse rather than silently fly PID where DDPG was asked for.
+  if (policy_here && needs_ddpg(setup) && !setup.policy) {
     throw InputError(
-        "--controller/--switch-at: ddpg and hydestoc need the DDPG guidance source, which this "
-        "build does not have yet; use pid");
+        "--controller/--switch-at: ddpg and hydestoc need the DDPG source: give --policy FILE");
   }
   if (o.episodes == 0)
     throw InputError("--episodes: expected at least 1, got 0");
   return setup;
+}
+
+bool needs_ddpg(const RigSetup& setup) {
+  bool needs = setup.arbiter.mode != GuidanceMode::kPid;
+  for (const ScheduledChange& c : setup.schedule) {
+    needs = needs || (c.change.mode && *c.change.mode != GuidanceMode::kPid);
+  }
+  return needs;
 }
 
 CampaignColumns campaign_columns(const CampaignOptions& o, const std::string& wind) {

@@ -31,6 +31,7 @@ struct CampaignOptions {
   std::filesystem::path vehicle_file;
   std::filesystem::path scenarios_file;
   std::filesystem::path gains_file;
+  std::filesystem::path policy_file;  ///< the DDPG source's policy
   std::vector<std::string> switch_at;
   std::vector<std::uint64_t> trajectories;
   std::filesystem::path out;
@@ -42,11 +43,16 @@ std::filesystem::path shipped_config_dir();
 
 /// Adds --controller, --scenario, --episodes, --first-episode, --seed,
 /// --h-switch, --tvc, --latch, --wind, --vehicle, --scenarios, --gains,
-/// --switch-at, --trajectories, --out and --replace.
+/// --policy, --switch-at, --trajectories, --out and --replace.
 void add_campaign_options(CLI::App& app, CampaignOptions& options);
 
-/// Loads and validates every file and argument; throws InputError.
-RigSetup make_rig_setup(const CampaignOptions& options);
+/// Loads and validates every file and argument; throws InputError. A rig
+/// whose DDPG source is another process (the DDS clock) passes
+/// `policy_here` false: then no --policy is needed for ddpg or hydestoc.
+RigSetup make_rig_setup(const CampaignOptions& options, bool policy_here = true);
+/// Whether the campaign's modes (its controller, its scheduled changes)
+/// need the DDPG source.
+bool needs_ddpg(const RigSetup& setup);
 CampaignColumns campaign_columns(const CampaignOptions& options, const std::string& wind);
 
 /// Runs the campaign, writes the run folder and returns its summary.

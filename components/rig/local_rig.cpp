@@ -27,6 +27,7 @@ LocalRig::LocalRig(const RigSetup& setup)
       wind_spec_(setup_.wind ? setup_.scenarios.wind(*setup_.wind) : set_->wind),
       dynamics_(setup_.vehicle, setup_.scenarios.rules),
       pid_(setup_.gains),
+      ddpg_(setup_.policy),
       arbiter_(setup_.arbiter, setup_.vehicle) {}
 
 EpisodeRecord LocalRig::run_episode(std::uint64_t base_seed, std::uint64_t index,
@@ -52,6 +53,8 @@ EpisodeRecord LocalRig::run_episode(std::uint64_t base_seed, std::uint64_t index
     const WindForce wind = wind_.force(state);
     const Measurement measurement = sensor_.measure(state);
     commands[kPidSource] = pid_.command(measurement);
+    if (ddpg_)
+      commands[kDdpgSource] = ddpg_->command(measurement);
 
     Selection selection;
     if (setup_.open_loop) {

@@ -5,8 +5,9 @@
 //   1. scheduled live changes for step k reach the arbiter;
 //   2. wind turns VehicleState_k into WindForce_k; the sensor turns it into
 //      Measurement_k;
-//   3. every guidance source turns Measurement_k into its command (PID runs
-//      every step, selected or not, so that a hand-over is bumpless);
+//   3. every guidance source (PID; DDPG when the setup has a policy) turns
+//      Measurement_k into its command, every step, selected or not, so that
+//      a hand-over is bumpless;
 //   4. the arbiter selects ActuatorCommand_k;
 //   5. dynamics integrates it with WindForce_k to VehicleState_{k+1}.
 // This is the reference the DDS rig must match bit for bit; the offline
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "components/arbiter/arbiter.h"
+#include "components/ddpg/policy.h"
 #include "components/dynamics/dynamics.h"
 #include "components/pid/pid.h"
 #include "components/sensor/sensor.h"
@@ -48,6 +50,8 @@ struct RigSetup {
   /// Commands held from the start to the end instead of guidance (the
   /// study's open-loop validation); the arbiter is bypassed.
   std::optional<ActuatorCommand> open_loop;
+  /// The DDPG guidance source "ddpg", if the campaign has one.
+  std::optional<Policy> policy;
 };
 
 /// One step as the rig saw it, for trajectory files.
@@ -90,6 +94,7 @@ class LocalRig {
   Sensor sensor_;
   Wind wind_;
   Pid pid_;
+  std::optional<Policy> ddpg_;
   Arbiter arbiter_;
 };
 

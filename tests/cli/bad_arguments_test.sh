@@ -47,6 +47,9 @@ expect_refused "campaign.yaml: episodez: unknown field" "$clock" --campaign "$wo
 expect_refused "--trajectories: per-step trajectories are written by the local rig" "$clock" --trajectories 1
 expect_refused "--change: expected mode=..." "$bin/hydestoc-ctl" --change speed=3
 
+expect_refused "need the DDPG source: give --policy FILE" "$mc" --controller hydestoc --episodes 1
+printf '{"format": "hydestoc-policy", "version": 1' > "$work/cut.json"
+expect_refused "cut.json: not a usable policy: truncated" "$mc" --controller ddpg --policy "$work/cut.json" --episodes 1
 expect_refused "--rig" "$bin/hydestoc-sensor" --rig 300
 expect_refused "/no/such/gains.yaml: cannot open the file" "$bin/hydestoc-pid" --gains /no/such/gains.yaml
 

@@ -20,6 +20,25 @@ grep -q "dropped optional member wind" "$work/a/clock.log" || fail "no drop logg
   fail "expected 2 flown episodes: $(cat "$work/a/run/episodes.csv")"
 grep -q rig_fault "$work/a/run/episodes.csv" && fail "losing wind made a rig fault"
 
+# 1b. kill -9 the DDPG process, one of two guidance sources: the arbiter
+# falls back to PID, counted, and the campaign completes.
+rig=210
+"$root/build/tuning/hydestoc-policy" init --seed 3 --hidden 16,16 --out "$work/policy.json"
+up $rig "$work/f" dynamics sensor wind pid arbiter
+"$bin/hydestoc-ddpg" --rig $rig --policy "$work/policy.json" > /dev/null 2>&1 &
+echo "$! ddpg" >> "$work/f/pids"
+"$bin/hydestoc-clock" --rig $rig --controller ddpg --scenario reference --episodes 2 --seed 4 \
+  --realtime 1 --step-deadline 2 --out "$work/f/run" --log-file "$work/f/clock.log" \
+  > /dev/null 2>&1 &
+clock=$!
+sleep 1.5
+kill -9 "$(pid_of "$work/f" ddpg)"
+wait $clock || fail "the campaign did not complete after losing ddpg (exit $?)"
+grep -q "dropped guidance source 'ddpg'" "$work/f/clock.log" || fail "no ddpg drop logged"
+[ "$(awk -F, 'NR > 1 && $18 > 0' "$work/f/run/episodes.csv" | wc -l)" -ge 1 ] ||
+  fail "no fallback counted: $(cat "$work/f/run/episodes.csv")"
+grep -q rig_fault "$work/f/run/episodes.csv" && fail "losing ddpg made a rig fault"
+
 # 2. kill -9 dynamics: a rig fault, a non-zero exit naming dynamics, quickly.
 rig=203
 up $rig "$work/b" dynamics sensor wind pid arbiter

@@ -15,4 +15,14 @@ change=(--switch-at 90:tvc=off+h_switch=3)
 local_twin "$work/local2" "${flags[@]}" "${change[@]}"
 cmp "$work/dds2/episodes.csv" "$work/local2/episodes.csv" || fail "with a scheduled change: differ"
 cmp -s "$work/dds/episodes.csv" "$work/dds2/episodes.csv" && fail "the change changed nothing"
-echo "ok: DDS == local rig, with and without a scheduled change"
+# HYDESTOC with a DDPG source (an untrained policy stands in for a trained
+# one: the pipeline is what is tested), handing over to PID at step 40.
+"$root/build/tuning/hydestoc-policy" init --seed 3 --hidden 16,16 --out "$work/policy.json" ||
+  fail "hydestoc-policy init exited $?"
+hy=(--controller hydestoc --h-switch 8 --scenario reference --episodes 2 --seed 22
+    --policy "$work/policy.json" --switch-at 40:mode=pid)
+"$root/launch/montecarlo.sh" hydestoc "${hy[@]}" --out "$work/dds3" --log-level warn > /dev/null ||
+  fail "montecarlo.sh hydestoc exited $?"
+local_twin "$work/local3" "${hy[@]}"
+cmp "$work/dds3/episodes.csv" "$work/local3/episodes.csv" || fail "hydestoc over DDS differs"
+echo "ok: DDS == local rig: pid, with a scheduled change, and hydestoc with a DDPG source"

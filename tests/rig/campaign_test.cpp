@@ -93,7 +93,7 @@ TEST(Campaign, ScheduledTvcChangeTakesEffectAtItsStep) {
     const auto start = row.rfind(',', end - 1);
     return std::stod(row.substr(start + 1, end - start - 1));
   };
-    EXPECT_NE(psi(99), 0.0);  // on until the change, off from it
+  EXPECT_NE(psi(99), 0.0);  // on until the change, off from it
   for (std::size_t k = 100; k < 150; ++k)
     EXPECT_EQ(psi(k), 0.0) << "step " << k;
   std::filesystem::remove_all(dir);

@@ -216,10 +216,11 @@ TEST_F(VehiclePhysics, SameInputsGiveTheSameBitsAfterAnyHistory) {
     }
     return model.pose();
   };
-    const RigidPose a = run();
+  const RigidPose a = run();
   // A different history in between: a landing, with the fine ground steps.
   model.reset(at_height(0.3 - v.leg_foot_m[1]), v.propellant_kg);
-  for (int k = 1; k <= 120; ++k) model.advance_to(k * v.step_s, VehicleInputs{});
+  for (int k = 1; k <= 120; ++k)
+    model.advance_to(k * v.step_s, VehicleInputs{});
   const RigidPose b = run();
   EXPECT_EQ(a.x_m, b.x_m);
   EXPECT_EQ(a.y_m, b.y_m);

@@ -1,0 +1,48 @@
+#include "components/bus/guidance_node.h"
+
+#include <cmath>
+
+#include "components/bus/convert.h"
+#include "components/bus/lockstep_member.h"
+#include "components/bus/step_cache.h"
+
+namespace hydestoc::bus {
+
+int run_guidance_node(const NodeConfig& config, NodeRuntime& node, const std::string& source,
+                      GuidanceLaw law) {
+  Reader<hydestoc_msg_Measurement> measurement_reader(node.participant());
+  Writer<hydestoc_msg_GuidanceCommand> command_writer(node.participant());
+  node.waitset().attach(measurement_reader.condition());
+  StepCache<hydestoc_msg_Measurement> measurements;
+  std::string member_name;
+  LockstepMember::Handlers h;
+  h.drain = [&] {
+    measurements.take_from(measurement_reader, node.rig(), step_key<hydestoc_msg_Measurement>,
+                           [](const auto& m) { return std::isfinite(m.x_m); });
+  };
+  h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
+    measurements.drop_before({e.campaign, e.episode, 0});
+    if (law.reset)
+      law.reset();
+  };
+  h.step = [&](const hydestoc_msg_Tick& t) {
+    const hydestoc_msg_Measurement* m = measurements.find(step_key(t));
+    if (!m)
+      return StepStatus::kWaiting;
+    const ActuatorCommand c = law.command(from_msg(*m));
+    hydestoc_msg_GuidanceCommand out{};
+    stamp_step(out, t);
+    copy_text(out.source, source);
+    copy_text(out.member, member_name);
+    out.fe = c.fe;
+    out.fs = c.fs;
+    out.psi_rad = c.psi_rad;
+    command_writer.write(out);
+    return StepStatus::kDone;
+  };
+  LockstepMember member(node.participant(), node.waitset(), {"guidance", source}, config.digest, h);
+  member_name = member.name();
+  return member.run(node.stop());
+}
+
+}  // namespace hydestoc::bus
