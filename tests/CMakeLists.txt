@@ -21,6 +21,8 @@ hydestoc_test(ddpg_tests
   components/policy_test.cpp
   components/reward_shaping_test.cpp)
 target_link_libraries(ddpg_tests PRIVATE hydestoc_ddpg)
+hydestoc_test(trainer_tests components/trainer_test.cpp)
+target_link_libraries(trainer_tests PRIVATE hydestoc_training)
 
 add_subdirectory(bench)
 

@@ -1,0 +1,53 @@
+#pragma once
+
+// The landing as a reinforcement-learning environment, on the local rig's
+// components in lockstep order: wind and sensor on the state, the agent's
+// command (clamped like the arbiter's; nozzle held at zero with TVC off),
+// then dynamics. The agent sees the measurement (Policy::features); the
+// reward is the reward-shaping function on the true state, with -10 for a
+// failed ending and +10 for coming to rest on the pad; a timeout truncates
+// (not terminal).
+
+#include <Eigen/Dense>
+#include <cstdint>
+
+#include "components/ddpg/reward_shaping.h"
+#include "components/dynamics/dynamics.h"
+#include "components/rig/local_rig.h"
+#include "components/sensor/sensor.h"
+#include "components/wind/wind.h"
+
+namespace hydestoc {
+
+struct EnvStep {
+  Eigen::VectorXf features;  ///< of the next measurement
+  double reward = 0.0;
+  bool terminal = false;  ///< a real end (not a timeout)
+  bool done = false;
+};
+
+/// Move-only (it owns the Simbody model through Dynamics).
+class LandingEnv {
+ public:
+  LandingEnv(const RigSetup& setup, const RewardShaping& rsf, bool tvc);
+  /// Episode `index` of the seed `base_seed`; returns the first features.
+  Eigen::VectorXf reset(std::uint64_t base_seed, std::uint64_t index);
+  /// One control step with tanh-range actions (fe, fs, psi / psi_max).
+  EnvStep step(const Eigen::VectorXf& action);
+  const EpisodeResult& result() const { return dynamics_.result(); }
+
+ private:
+  double potential() const;
+
+  RigSetup setup_;
+  RewardShaping rsf_;
+  bool tvc_;
+  const ScenarioSet* set_;
+  Dynamics dynamics_;
+  Sensor sensor_;
+  Wind wind_;
+  VehicleState state_;
+  Measurement measurement_;
+};
+
+}  // namespace hydestoc
