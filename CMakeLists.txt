@@ -11,6 +11,22 @@ endif()
 
 add_compile_options(-Wall -Wextra)
 
+# The small dense matrices of DDPG want the vector units. Off by default so
+# that a build runs on any x86-64; results are deterministic per build
+# configuration, so a policy records the one it was trained with.
+set(HYDESTOC_ISA "" CACHE STRING "Instruction set for the whole build, e.g. x86-64-v3 (empty: the compiler's default)")
+if(HYDESTOC_ISA)
+  if(HYDESTOC_ISA STREQUAL "x86-64-v3")
+    file(READ /proc/cpuinfo cpuinfo)
+    foreach(flag avx2 fma bmi2)
+      if(NOT cpuinfo MATCHES " ${flag}")
+        message(FATAL_ERROR "HYDESTOC_ISA=x86-64-v3, but this processor lacks ${flag}")
+      endif()
+    endforeach()
+  endif()
+  add_compile_options(-march=${HYDESTOC_ISA})
+endif()
+
 # Imported targets are directory-scoped, so every dependency is found here.
 find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(Eigen3 3.4 REQUIRED CONFIG)

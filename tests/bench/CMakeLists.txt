@@ -1,11 +1,15 @@
 add_executable(hydestoc-bench-model model_bench.cpp)
 target_link_libraries(hydestoc-bench-model PRIVATE hydestoc_rig benchmark::benchmark)
 
+add_executable(hydestoc-bench-ddpg ddpg_bench.cpp)
+target_link_libraries(hydestoc-bench-ddpg PRIVATE hydestoc_training benchmark::benchmark)
+
 add_custom_target(bench
   COMMAND hydestoc-bench-model
-  DEPENDS hydestoc-bench-model
+  COMMAND hydestoc-bench-ddpg
+  DEPENDS hydestoc-bench-model hydestoc-bench-ddpg
   USES_TERMINAL
-  COMMENT "Benchmarks: the vehicle model and the local rig")
+  COMMENT "Benchmarks: the vehicle model, the local rig and the DDPG agent")
 
 add_executable(hydestoc-bench-relay relay_main.cpp)
 target_link_libraries(hydestoc-bench-relay PRIVATE hydestoc_bus)
