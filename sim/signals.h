@@ -56,4 +56,18 @@ struct Measurement {
   std::array<bool, 2> foot_contact{false, false};
 };
 
+/// A perfect measurement of `s`: the same quantities, no noise.
+inline Measurement exact_measurement(const VehicleState& s) {
+  Measurement m;
+  m.step = s.step;
+  m.x_m = s.x_m;
+  m.y_m = s.y_m;
+  m.vx_mps = s.vx_mps;
+  m.vy_mps = s.vy_mps;
+  m.theta_rad = s.theta_rad;
+  m.omega_radps = s.omega_radps;
+  m.foot_contact = s.foot_contact;
+  return m;
+}
+
 }  // namespace hydestoc

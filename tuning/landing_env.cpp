@@ -7,22 +7,6 @@
 #include "sim/normalised_state.h"
 
 namespace hydestoc {
-namespace {
-
-Measurement truth_as_measurement(const VehicleState& s) {
-  Measurement m;
-  m.x_m = s.x_m;
-  m.y_m = s.y_m;
-  m.vx_mps = s.vx_mps;
-  m.vy_mps = s.vy_mps;
-  m.theta_rad = s.theta_rad;
-  m.omega_radps = s.omega_radps;
-  m.foot_contact = s.foot_contact;
-  return m;
-}
-
-}  // namespace
-
 LandingEnv::LandingEnv(const RigSetup& setup, const RewardShaping& rsf, bool tvc)
     : setup_(setup),
       rsf_(rsf),
@@ -31,7 +15,7 @@ LandingEnv::LandingEnv(const RigSetup& setup, const RewardShaping& rsf, bool tvc
       dynamics_(setup_.vehicle, setup_.scenarios.rules) {}
 
 double LandingEnv::potential() const {
-  return rsf_.potential(normalise(truth_as_measurement(state_)), state_.foot_contact[0],
+  return rsf_.potential(normalise(exact_measurement(state_)), state_.foot_contact[0],
                         state_.foot_contact[1]);
 }
 

@@ -8,21 +8,11 @@ void Sensor::reset(const SensorSpec& spec, std::uint64_t episode_seed) {
 }
 
 Measurement Sensor::measure(const VehicleState& truth) {
-  const std::array<double, 6> values{truth.x_m,    truth.y_m,       truth.vx_mps,
-                                     truth.vy_mps, truth.theta_rad, truth.omega_radps};
-  std::array<double, 6> measured{};
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    measured[i] = values[i] + spec_.bias[i] + spec_.sigma[i] * rng_.normal();
+  Measurement m = exact_measurement(truth);
+  double* const values[] = {&m.x_m, &m.y_m, &m.vx_mps, &m.vy_mps, &m.theta_rad, &m.omega_radps};
+  for (std::size_t i = 0; i < spec_.sigma.size(); ++i) {
+    *values[i] = *values[i] + spec_.bias[i] + spec_.sigma[i] * rng_.normal();
   }
-  Measurement m;
-  m.step = truth.step;
-  m.x_m = measured[0];
-  m.y_m = measured[1];
-  m.vx_mps = measured[2];
-  m.vy_mps = measured[3];
-  m.theta_rad = measured[4];
-  m.omega_radps = measured[5];
-  m.foot_contact = truth.foot_contact;
   return m;
 }
 
