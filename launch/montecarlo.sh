@@ -3,7 +3,8 @@
 # brings the set down and prints the table. Clock flags as hydestoc-clock
 # (the local rig's hydestoc-mc flags); --out is required.
 #   launch/montecarlo.sh SET [--rig N] --controller pid --scenario reference --episodes 20 --seed 3 --out DIR
-# Without --rig a free rig id is chosen, so campaigns side by side never meet.
+# Without --rig a free rig id in 10..199 is chosen, so campaigns side by side
+# never meet (200..230 are left to the tests, which pick their own).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 [ $# -ge 1 ] || die "usage: launch/montecarlo.sh SET [--rig N] CLOCK_FLAGS... --out DIR"
@@ -19,7 +20,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 if [ -z "$rig" ]; then  # the first id with no live set of this host on it
-  for id in $(seq $((10 + $$ % 150)) 230) $(seq 10 230); do
+  for id in $(seq $((10 + $$ % 150)) 199) $(seq 10 199); do
     [ -f "$root/runs/rig-$id/pids" ] && continue
     mkdir -p "$root/runs" && mkdir "$root/runs/rig-$id.lock" 2>/dev/null || continue
     rig=$id; break

@@ -1,5 +1,6 @@
 # Shared by the DDS integration tests: real processes over the loopback-only
-# configuration, each test on rig ids of its own, everything stopped on exit.
+# configuration, each test on rig ids of its own (200..230, which
+# launch/montecarlo.sh never picks), everything stopped on exit.
 set -uo pipefail
 source "$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/launch/common.sh"
 work=$(mktemp -d "${TMPDIR:-/tmp}/hydestoc-ddstest-XXXXXX")
