@@ -1,0 +1,50 @@
+#pragma once
+
+// The body of every node driven by the vehicle state (sensor, wind):
+// VehicleState(k) -> one output sample of type Out for step k.
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "components/bus/convert.h"
+#include "components/bus/lockstep_member.h"
+#include "components/bus/node_runtime.h"
+#include "components/bus/node_setup.h"
+#include "components/bus/step_cache.h"
+
+namespace hydestoc::bus {
+
+/// Runs a member of `role`: `reset` at each episode start, `output` on each
+/// step's state (the node stamps and publishes it). Returns the exit status.
+template <typename Out>
+int run_state_node(const NodeConfig& config, NodeRuntime& node, const std::string& role,
+                   std::function<void(const hydestoc_msg_EpisodeStart&)> reset,
+                   std::function<Out(const VehicleState&)> output) {
+  Reader<hydestoc_msg_VehicleState> state_reader(node.participant());
+  Writer<Out> writer(node.participant());
+  node.waitset().attach(state_reader.condition());
+  StepCache<hydestoc_msg_VehicleState> states;
+  LockstepMember::Handlers h;
+  h.drain = [&] {
+    states.take_from(state_reader, node.rig(), step_key<hydestoc_msg_VehicleState>,
+                     [](const auto& m) { return std::isfinite(m.x_m) && std::isfinite(m.y_m); });
+  };
+  h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
+    states.drop_before({e.campaign, e.episode, 0});
+    reset(e);
+  };
+  h.step = [&](const hydestoc_msg_Tick& t) {
+    const hydestoc_msg_VehicleState* s = states.find(step_key(t));
+    if (!s)
+      return StepStatus::kWaiting;
+    Out out = output(from_msg(*s));
+    stamp_step(out, t);
+    writer.write(out);
+    return StepStatus::kDone;
+  };
+  LockstepMember member(node.participant(), node.waitset(), {role, ""}, config.digest, h);
+  return member.run(node.stop());
+}
+
+}  // namespace hydestoc::bus
