@@ -1,5 +1,6 @@
 add_library(hydestoc_base STATIC
   base/config_reader.cpp
+  base/gnuplot.cpp
   base/logging.cpp
   base/rng.cpp
   base/staged_dir.cpp)

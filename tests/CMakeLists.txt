@@ -28,6 +28,8 @@ add_subdirectory(bench)
 
 add_test(NAME cli.bad_arguments_are_refused
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_arguments_test.sh ${PROJECT_BINARY_DIR})
+add_test(NAME cli.train_resumes_after_a_kill
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_resume_test.sh ${PROJECT_BINARY_DIR})
 
 # Integration tests over real DDS processes (loopback only).
 hydestoc_test(wire_tests dds/wire_refusal_test.cpp)

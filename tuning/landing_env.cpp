@@ -30,6 +30,11 @@ Eigen::VectorXf LandingEnv::reset(std::uint64_t base_seed, std::uint64_t index) 
   return Policy::features(measurement_);
 }
 
+TrainingEnvironment::Score LandingEnv::score() const {
+  const EpisodeResult& r = dynamics_.result();
+  return {r.fitness, r.outcome == Outcome::kLanded, outcome_name(r.outcome)};
+}
+
 EnvStep LandingEnv::step(const Eigen::VectorXf& action) {
   const VehicleConfig& v = setup_.vehicle;
   ActuatorCommand c;

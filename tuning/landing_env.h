@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 #include <cstdint>
+#include <string_view>
 
 #include "components/ddpg/reward_shaping.h"
 #include "components/dynamics/dynamics.h"
@@ -26,15 +27,32 @@ struct EnvStep {
   bool done = false;
 };
 
-/// Move-only (it owns the Simbody model through Dynamics).
-class LandingEnv {
+/// What the trainer trains on: kPolicyStateSize features in,
+/// kPolicyActionSize tanh-range actions out.
+class TrainingEnvironment {
+ public:
+  virtual ~TrainingEnvironment() = default;
+  /// Episode `index` of the seed `base_seed`; returns the first features.
+  virtual Eigen::VectorXf reset(std::uint64_t base_seed, std::uint64_t index) = 0;
+  virtual EnvStep step(const Eigen::VectorXf& action) = 0;
+  /// Of the episode that just ended (done).
+  struct Score {
+    double fitness = 0.0;  ///< what validation maximises
+    bool success = false;
+    std::string_view outcome;
+  };
+  virtual Score score() const = 0;
+};
+
+/// Move-only (it owns the Simbody model through Dynamics). Its score is the
+/// episode's five-term fitness, success a landing on the pad.
+class LandingEnv final : public TrainingEnvironment {
  public:
   LandingEnv(const RigSetup& setup, const RewardShaping& rsf, bool tvc);
-  /// Episode `index` of the seed `base_seed`; returns the first features.
-  Eigen::VectorXf reset(std::uint64_t base_seed, std::uint64_t index);
+  Eigen::VectorXf reset(std::uint64_t base_seed, std::uint64_t index) override;
   /// One control step with tanh-range actions (fe, fs, psi / psi_max).
-  EnvStep step(const Eigen::VectorXf& action);
-  const EpisodeResult& result() const { return dynamics_.result(); }
+  EnvStep step(const Eigen::VectorXf& action) override;
+  Score score() const override;
 
  private:
   double potential() const;

@@ -1,9 +1,11 @@
 // hydestoc-train: trains a DDPG policy on the local rig.
-//   hydestoc-train --rsf config/rsf/reference.yaml --profile small --episodes 500 --seed 1 --out
-//   DIR
+//   hydestoc-train --rsf config/rsf/reference.yaml --profile small --episodes 500 --seed 1
+//                  --out DIR [--resume]
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
+
+#include <optional>
 
 #include "components/ddpg/reward_shaping.h"
 #include "components/rig/campaign.h"
@@ -18,10 +20,15 @@ int main(int argc, char** argv) {
   std::filesystem::path rsf_file = shipped_config_dir() / "rsf" / "reference.yaml";
   std::string profile = "small", tvc = "on";
   CampaignOptions campaign;
-  TrainerSettings s;
-  std::uint64_t episodes = 500, seed = 1, validate_every = 25;
-  std::int64_t max_steps = 500;
-  int validation_episodes = 10;
+  const TrainerSettings defaults;
+  std::uint64_t episodes = defaults.episodes, seed = defaults.seed,
+                validate_every = defaults.validate_every;
+  std::int64_t max_steps = defaults.max_steps;
+  int validation_episodes = defaults.validation_episodes;
+  bool resume = false;
+  // Overrides of the profile's settings; unset means the profile's value.
+  std::optional<double> actor_lr, critic_lr, tau, noise_sigma, noise_theta;
+  std::optional<int> batch;
   app.add_option("--rsf", rsf_file, "reward-shaping individual")->capture_default_str();
   app.add_option("--profile", profile, "small or paper")->capture_default_str();
   app.add_option("--episodes", episodes, "training episodes")->capture_default_str();
@@ -29,37 +36,54 @@ int main(int argc, char** argv) {
   app.add_option("--scenario", campaign.scenario, "scenario set")->capture_default_str();
   app.add_option("--tvc", tvc, "thrust vector control: on or off")->capture_default_str();
   app.add_option("--max-steps", max_steps, "steps per training episode")->capture_default_str();
-  app.add_option("--validate-every", validate_every, "episodes between validations")
+  app.add_option("--validate-every", validate_every,
+                 "episodes between validations (and checkpoints)")
       ->capture_default_str();
   app.add_option("--validation-episodes", validation_episodes, "episodes per validation")
       ->capture_default_str();
+  app.add_option("--actor-lr", actor_lr, "actor learning rate (default: the profile's)");
+  app.add_option("--critic-lr", critic_lr, "critic learning rate (default: the profile's)");
+  app.add_option("--tau", tau, "soft-update rate of the targets (default: the profile's)");
+  app.add_option("--batch", batch, "minibatch size (default: the profile's)");
+  app.add_option("--noise-sigma", noise_sigma, "OU exploration sigma (default: the profile's)");
+  app.add_option("--noise-theta", noise_theta, "OU exploration theta (default: the profile's)");
   app.add_option("--vehicle", campaign.vehicle_file, "vehicle file (default: the shipped one)");
   app.add_option("--scenarios", campaign.scenarios_file, "scenarios file (default: shipped)");
-  app.add_option("--out", campaign.out, "run folder to write")->required();
+  app.add_option("--out", campaign.out, "run folder to write (staged as OUT.partial)")->required();
+  app.add_flag("--resume", resume, "go on from OUT.partial's checkpoint after a kill");
   return run_tool(app, argc, argv, [&] {
-    if (tvc != "on" && tvc != "off") {
+    if (tvc != "on" && tvc != "off")
       throw InputError(fmt::format("--tvc: expected on or off, got '{}'", tvc));
-    }
-    if (episodes == 0 || max_steps < 1 || validate_every == 0 || validation_episodes < 1) {
-      throw InputError(
-          "--episodes, --max-steps, --validate-every, --validation-episodes: "
-          "expected at least 1");
-    }
-    s = trainer_profile(profile);
+    TrainingJob job;
+    job.settings = trainer_profile(profile);
+    TrainerSettings& s = job.settings;
     s.episodes = episodes;
     s.seed = seed;
     s.max_steps = max_steps;
     s.validate_every = validate_every;
     s.validation_episodes = validation_episodes;
     s.tvc = tvc == "on";
-    const RigSetup setup = make_rig_setup(campaign);
-    const RewardShaping rsf = load_reward_shaping(rsf_file);
-    std::string command = "hydestoc-train";
-    for (int i = 1; i < argc; ++i)
-      command += std::string(" ") + argv[i];
-    const TrainingOutcome o = train(setup, rsf, s, campaign.out, command);
-    fmt::print("best validation fitness {:.3f} after {} episodes; policy in {}/policy.json\n",
-               o.best_validation_fitness, o.best_episode, campaign.out.string());
+    s.agent.actor_learning_rate = actor_lr.value_or(s.agent.actor_learning_rate);
+    s.agent.critic_learning_rate = critic_lr.value_or(s.agent.critic_learning_rate);
+    s.agent.tau = tau.value_or(s.agent.tau);
+    s.agent.batch = batch.value_or(s.agent.batch);
+    s.noise.sigma = noise_sigma.value_or(s.noise.sigma);
+    s.noise.theta = noise_theta.value_or(s.noise.theta);
+    validate_settings(s);
+    job.setup = make_rig_setup(campaign);
+    job.rsf = load_reward_shaping(rsf_file);
+    job.config_digest = config_digest(campaign.vehicle_file, campaign.scenarios_file, {});
+    job.dir = campaign.out;
+    job.resume = resume;
+    job.trained_by = "hydestoc-train";
+    for (int i = 1; i < argc; ++i) {
+      if (std::string(argv[i]) != "--resume")
+        job.trained_by += std::string(" ") + argv[i];
+    }
+    const TrainingOutcome o = train(job);
+    fmt::print("best validation fitness {:.3f} ({}/{} landed) after {} episodes; policy in {}\n",
+               o.best_validation_fitness, o.best_validation_landed, s.validation_episodes,
+               o.best_episode, (campaign.out / "policy.json").string());
     return 0;
   });
 }

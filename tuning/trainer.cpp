@@ -8,15 +8,22 @@
 #include "components/ddpg/policy.h"
 #include "components/ddpg/replay_buffer.h"
 #include "components/rig/progress.h"
+#include "sim/base/fnv.h"
+#include "sim/base/gnuplot.h"
 #include "sim/base/input_error.h"
 #include "sim/base/staged_dir.h"
+#include "tuning/checkpoint.h"
 #include "tuning/landing_env.h"
 
 namespace hydestoc {
 namespace {
 
-/// Validation episodes draw from their own seed, never from training's.
+/// Training and validation episodes draw from seeds of their own, so that
+/// neither is a campaign's episode of the same seed.
+constexpr std::uint64_t kTrainingSeedSalt = 0x7a1eed5eedULL;
 constexpr std::uint64_t kValidationSeedSalt = 0x5eed0fa11da7e5ULL;
+constexpr std::uint64_t kStandardisationSeedSalt = 77;
+constexpr std::size_t kSuccessWindow = 100;
 
 Eigen::VectorXf standardised(const Eigen::VectorXf& f, const Policy& p) {
   Eigen::VectorXf z(f.size());
@@ -26,14 +33,15 @@ Eigen::VectorXf standardised(const Eigen::VectorXf& f, const Policy& p) {
 }
 
 /// Mean and spread of the features under uniformly random actions.
-void fit_standardisation(LandingEnv& env, const TrainerSettings& s, Policy& policy) {
+void fit_standardisation(TrainingEnvironment& env, const TrainerSettings& s, Policy& policy) {
   Rng rng(stream_seed(s.seed, "standardisation"));
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(kPolicyStateSize);
   Eigen::VectorXd sq = Eigen::VectorXd::Zero(kPolicyStateSize);
   double n = 0.0;
   Eigen::VectorXf action(kPolicyActionSize);
   for (int e = 0; e < s.standardisation_episodes; ++e) {
-    Eigen::VectorXf f = env.reset(mix_seed(s.seed, 77), static_cast<std::uint64_t>(e));
+    Eigen::VectorXf f =
+        env.reset(mix_seed(s.seed, kStandardisationSeedSalt), static_cast<std::uint64_t>(e));
     for (std::int64_t k = 0; k < s.max_steps; ++k) {
       const Eigen::VectorXd d = f.cast<double>();
       sum += d;
@@ -60,7 +68,7 @@ struct Validation {
   int landed = 0;
 };
 
-Validation validate(LandingEnv& env, DdpgAgent& agent, const Policy& policy,
+Validation validate(TrainingEnvironment& env, DdpgAgent& agent, const Policy& policy,
                     const TrainerSettings& s) {
   Validation v;
   Eigen::MatrixXf z(kPolicyStateSize, 1);
@@ -73,12 +81,128 @@ Validation validate(LandingEnv& env, DdpgAgent& agent, const Policy& policy,
         break;
       f = step.features;
     }
-    v.fitness += env.result().fitness;
-    if (env.result().outcome == Outcome::kLanded)
+    v.fitness += env.score().fitness;
+    if (env.score().success)
       ++v.landed;
   }
   v.fitness /= s.validation_episodes;
   return v;
+}
+
+/// Everything that changes while training: what a checkpoint holds.
+struct TrainingRun {
+  TrainingRun(const TrainingJob& job, Rng& init)
+      : agent(kPolicyStateSize, kPolicyActionSize, job.settings.agent, init),
+        replay(kPolicyStateSize, kPolicyActionSize,
+               static_cast<std::int64_t>(job.settings.replay_capacity)),
+        noise(kPolicyActionSize, job.settings.noise),
+        explore(stream_seed(job.settings.seed, "explore")),
+        sampling(stream_seed(job.settings.seed, "replay")) {}
+
+  DdpgAgent agent;
+  Policy policy;
+  ReplayBuffer replay;
+  OuNoise noise;
+  Rng explore, sampling;
+  std::uint64_t next_episode = 0;
+  TrainingOutcome best;
+  std::string recent;  ///< '1' landed / '0' not, the last kSuccessWindow episodes
+  std::string train_csv =
+      "episode,return,steps,outcome,fitness,landed_last_100,critic_loss,actor_loss,mean_q\n";
+  std::string validation_csv = "episode,mean_fitness,landed\n";
+};
+
+void write_rng(CheckpointWriter& w, const Rng& rng) {
+  for (std::uint64_t word : rng.state())
+    w.u64(word);
+}
+
+Rng read_rng(CheckpointReader& r) {
+  Rng::State state;
+  for (std::uint64_t& word : state)
+    word = r.u64();
+  return Rng::from_state(state);
+}
+
+void save_checkpoint(TrainingRun& run, const std::filesystem::path& file,
+                     std::uint64_t fingerprint) {
+  CheckpointWriter w(fingerprint);
+  w.u64(run.next_episode);
+  w.f64(run.best.best_validation_fitness);
+  w.u64(static_cast<std::uint64_t>(run.best.best_validation_landed));
+  w.u64(run.best.best_episode);
+  w.text(run.recent);
+  w.text(run.train_csv);
+  w.text(run.validation_csv);
+  w.floats(run.policy.state_mean.data(), run.policy.state_mean.size());
+  w.floats(run.policy.state_std.data(), run.policy.state_std.size());
+  write_rng(w, run.explore);
+  write_rng(w, run.sampling);
+  w.vector(run.noise.state());
+  DdpgAgent& a = run.agent;
+  for (Mlp<float>* net : {&a.actor(), &a.critic(), &a.actor_target(), &a.critic_target()})
+    w.network(*net);
+  for (Adam<float>* adam : {&a.actor_adam(), &a.critic_adam()}) {
+    w.u64(static_cast<std::uint64_t>(adam->steps()));
+    w.layers(adam->first_moments());
+    w.layers(adam->second_moments());
+  }
+  w.replay(run.replay);
+  w.save(file);
+}
+
+void load_checkpoint(TrainingRun& run, const std::filesystem::path& file,
+                     std::uint64_t fingerprint) {
+  CheckpointReader r(file, fingerprint);
+  run.next_episode = r.u64();
+  run.best.best_validation_fitness = r.f64();
+  run.best.best_validation_landed = static_cast<int>(r.u64());
+  run.best.best_episode = r.u64();
+  run.recent = r.text();
+  run.train_csv = r.text();
+  run.validation_csv = r.text();
+  r.floats(run.policy.state_mean.data(), run.policy.state_mean.size());
+  r.floats(run.policy.state_std.data(), run.policy.state_std.size());
+  run.explore = read_rng(r);
+  run.sampling = read_rng(r);
+  r.vector(run.noise.state());
+  DdpgAgent& a = run.agent;
+  for (Mlp<float>* net : {&a.actor(), &a.critic(), &a.actor_target(), &a.critic_target()})
+    r.network(*net);
+  for (Adam<float>* adam : {&a.actor_adam(), &a.critic_adam()}) {
+    adam->set_steps(static_cast<std::int64_t>(r.u64()));
+    r.layers(adam->first_moments());
+    r.layers(adam->second_moments());
+  }
+  r.replay(run.replay);
+  r.finish();
+}
+
+std::string learning_curve_script(int validation_episodes) {
+  return fmt::format(
+      R"gp(# The learning curve of a hydestoc-train run (re-render: gnuplot learning_curve.gp).
+set terminal pngcairo size 1000,800 font "sans,10"
+set output "learning_curve.png"
+set datafile separator ","
+set key top left
+set multiplot layout 2,1 title "DDPG training"
+set xlabel "training episode"
+set ylabel "episode return"
+set y2label "landed, last 100 training episodes (%)"
+set y2range [0:100]
+set y2tics
+set ytics nomirror
+plot "train.csv" skip 1 using 1:2 with dots lc rgb "#999999" title "return", \
+     "" skip 1 using 1:($6*100) axes x1y2 with lines lw 2 lc rgb "#1f77b4" title "landed (%)"
+set ylabel "validation mean fitness (0..5)"
+set yrange [0:5]
+set y2label "validation landings (of {0})"
+set y2range [0:{0}]
+plot "validation.csv" skip 1 using 1:2 with linespoints lw 2 lc rgb "#d62728" title "mean fitness", \
+     "" skip 1 using 1:3 axes x1y2 with linespoints lw 1 lc rgb "#2ca02c" title "landed"
+unset multiplot
+)gp",
+      validation_episodes);
 }
 
 }  // namespace
@@ -99,77 +223,141 @@ TrainerSettings trainer_profile(const std::string& name) {
   throw InputError(fmt::format("--profile: expected small or paper, got '{}'", name));
 }
 
-TrainingOutcome train(const RigSetup& setup, const RewardShaping& rsf, const TrainerSettings& s,
-                      const std::filesystem::path& dir, const std::string& trained_by) {
-  StagedDir out(dir, false);
-  LandingEnv env(setup, rsf, s.tvc);
-  Rng init(stream_seed(s.seed, "actor-init"));
-  Rng explore(stream_seed(s.seed, "explore"));
-  Rng sampling(stream_seed(s.seed, "replay"));
-  DdpgAgent agent(kPolicyStateSize, kPolicyActionSize, s.agent, init);
-  Policy policy;
-  policy.rsf = rsf.name;
-  policy.seed = s.seed;
-  policy.trained_by = trained_by;
-  fit_standardisation(env, s, policy);
+void validate_settings(const TrainerSettings& s) {
+  const auto check = [](double v, double lo, double hi, const char* option) {
+    if (!(v > lo && v <= hi))
+      throw InputError(fmt::format("{}: expected a value in ({}, {}], got {}", option, lo, hi, v));
+  };
+  check(s.agent.actor_learning_rate, 0.0, 1.0, "--actor-lr");
+  check(s.agent.critic_learning_rate, 0.0, 1.0, "--critic-lr");
+  check(s.agent.tau, 0.0, 1.0, "--tau");
+  check(s.noise.theta, 0.0, 1.0, "--noise-theta");
+  if (!(s.noise.sigma >= 0.0 && s.noise.sigma <= 10.0)) {
+    throw InputError(
+        fmt::format("--noise-sigma: expected a value in [0, 10], got {}", s.noise.sigma));
+  }
+  if (s.agent.batch < 1)
+    throw InputError(fmt::format("--batch: expected at least 1, got {}", s.agent.batch));
+  if (s.episodes == 0 || s.max_steps < 1 || s.validate_every == 0 || s.validation_episodes < 1) {
+    throw InputError(
+        "--episodes, --max-steps, --validate-every, --validation-episodes: expected at least 1");
+  }
+}
 
-  ReplayBuffer replay(kPolicyStateSize, kPolicyActionSize,
-                      static_cast<std::int64_t>(s.replay_capacity));
+std::uint64_t training_fingerprint(const TrainingJob& job) {
+  const TrainerSettings& s = job.settings;
+  const DdpgSettings& a = s.agent;
+  std::string text = fmt::format(
+      "actor {} {} critic {} {} lr {:a} {:a} gamma {:a} tau {:a} batch {} init {:a} "
+      "noise {:a} {:a} {:a} {:a} episodes {} steps {} seed {} replay {} standardisation {} "
+      "validation {} {} tvc {} set {} wind {} files {:016x} rsf {}",
+      fmt::join(a.actor_hidden, ","), a.actor_activations.size(), fmt::join(a.critic_hidden, ","),
+      a.critic_activations.size(), a.actor_learning_rate, a.critic_learning_rate, a.gamma, a.tau,
+      a.batch, a.final_init, s.noise.theta, s.noise.sigma, s.noise.dt, s.noise.mu, s.episodes,
+      s.max_steps, s.seed, s.replay_capacity, s.standardisation_episodes, s.validate_every,
+      s.validation_episodes, s.tvc, job.setup.scenario_set, job.setup.wind.value_or("-"),
+      job.config_digest, job.rsf.name);
+  for (const Activation act : a.actor_activations)
+    text += activation_name(act);
+  for (const Activation act : a.critic_activations)
+    text += activation_name(act);
+  for (double w : job.rsf.weights)
+    text += fmt::format(" {:a}", w);
+  for (TermForm f : job.rsf.forms)
+    text += f == TermForm::kSquare ? " sq" : " abs";
+  return fnv1a64(text);
+}
+
+TrainingOutcome train(const TrainingJob& job) {
+  LandingEnv env(job.setup, job.rsf, job.settings.tvc);
+  return train(job, env);
+}
+
+TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
+  const TrainerSettings& s = job.settings;
+  validate_settings(s);
+  StagedDir out(job.dir, false, StagedDir::Staging::kResumable);
+  const std::filesystem::path checkpoint = out.path() / "checkpoint.bin";
+  if (out.resumed() && !job.resume) {
+    throw InputError(fmt::format(
+        "{}: holds an interrupted training; pass --resume to go on with it, or remove it",
+        out.path().string()));
+  }
+  const std::uint64_t fingerprint = training_fingerprint(job);
+  Rng init(stream_seed(s.seed, "actor-init"));
+  TrainingRun run(job, init);
+  run.policy.rsf = job.rsf.name;
+  run.policy.seed = s.seed;
+  run.policy.trained_by = job.trained_by;
+  if (job.resume && std::filesystem::exists(checkpoint)) {
+    load_checkpoint(run, checkpoint, fingerprint);
+    spdlog::info("{}: resuming after episode {} of {}", checkpoint.string(), run.next_episode,
+                 s.episodes);
+  } else {
+    fit_standardisation(env, s, run.policy);
+  }
+
   ReplayBuffer::Batch batch(kPolicyStateSize, kPolicyActionSize, s.agent.batch);
-  OuNoise noise(kPolicyActionSize, s.noise);
   Eigen::MatrixXf z(kPolicyStateSize, 1);
-  std::string train_csv = "episode,return,steps,outcome,fitness,critic_loss,actor_loss,mean_q\n";
-  std::string validation_csv = "episode,mean_fitness,landed\n";
-  TrainingOutcome best;
-  Progress progress("training episodes", s.episodes);
-  std::uint64_t landed_recent = 0;
-  for (std::uint64_t e = 0; e < s.episodes; ++e) {
-    Eigen::VectorXf f = env.reset(s.seed, e);
-    noise.reset();
+  Progress progress("training episodes", s.episodes, run.next_episode);
+  for (std::uint64_t e = run.next_episode; e < s.episodes; ++e) {
+    Eigen::VectorXf f = env.reset(mix_seed(s.seed, kTrainingSeedSalt), e);
+    run.noise.reset();
     double ret = 0.0;
     DdpgUpdate last;
     std::int64_t k = 0;
     bool finished = false;
     for (; k < s.max_steps && !finished; ++k) {
-      z.col(0) = standardised(f, policy);
-      Eigen::VectorXf a = agent.act(z).col(0) + noise.sample(explore);
+      z.col(0) = standardised(f, run.policy);
+      Eigen::VectorXf a = run.agent.act(z).col(0) + run.noise.sample(run.explore);
       a = a.cwiseMax(-1.0f).cwiseMin(1.0f);
       const EnvStep step = env.step(a);
-      const Eigen::VectorXf next = standardised(step.features, policy);
-      replay.add(z.col(0), a, float(step.reward), next, step.terminal);
+      const Eigen::VectorXf next = standardised(step.features, run.policy);
+      run.replay.add(z.col(0), a, float(step.reward), next, step.terminal);
       ret += step.reward;
-      if (replay.size() >= s.agent.batch) {
-        replay.sample(sampling, batch);
-        last = agent.update(batch);
+      if (run.replay.size() >= s.agent.batch) {
+        run.replay.sample(run.sampling, batch);
+        last = run.agent.update(batch);
       }
       finished = step.done;
       f = step.features;
     }
-    const EpisodeResult& r = env.result();
-    const std::string outcome = finished ? std::string(outcome_name(r.outcome)) : "truncated";
-    if (finished && r.outcome == Outcome::kLanded)
-      ++landed_recent;
-    train_csv +=
-        fmt::format("{},{},{},{},{},{},{},{}\n", e, ret, k, outcome, finished ? r.fitness : 0.0,
-                    last.critic_loss, last.actor_loss, last.mean_q);
-    if ((e + 1) % s.validate_every == 0 || e + 1 == s.episodes) {
-      const Validation v = validate(env, agent, policy, s);
-      validation_csv += fmt::format("{},{},{}\n", e + 1, v.fitness, v.landed);
-      if (v.fitness > best.best_validation_fitness) {
-        best.best_validation_fitness = v.fitness;
-        best.best_episode = e + 1;
-        policy.actor = agent.actor();
-        save_policy(policy, out.path() / "policy.json");
+    const TrainingEnvironment::Score score = env.score();
+    const bool landed = finished && score.success;
+    run.recent.push_back(landed ? '1' : '0');
+    if (run.recent.size() > kSuccessWindow)
+      run.recent.erase(0, 1);
+    const double success =
+        static_cast<double>(std::count(run.recent.begin(), run.recent.end(), '1')) /
+        static_cast<double>(run.recent.size());
+    const std::string outcome = finished ? std::string(score.outcome) : "truncated";
+    run.train_csv += fmt::format("{},{},{},{},{},{},{},{},{}\n", e, ret, k, outcome,
+                                 finished ? score.fitness : 0.0, success, last.critic_loss,
+                                 last.actor_loss, last.mean_q);
+    run.next_episode = e + 1;
+    if (run.next_episode % s.validate_every == 0 || run.next_episode == s.episodes) {
+      const Validation v = validate(env, run.agent, run.policy, s);
+      run.validation_csv += fmt::format("{},{},{}\n", run.next_episode, v.fitness, v.landed);
+      if (v.fitness > run.best.best_validation_fitness) {
+        run.best = {v.fitness, v.landed, run.next_episode};
+        run.policy.actor = run.agent.actor();
+        save_policy(run.policy, out.path() / "policy.json");
       }
-      spdlog::info("validation after {} episodes: mean fitness {:.2f}, {}/{} landed", e + 1,
-                   v.fitness, v.landed, s.validation_episodes);
+      spdlog::info("validation after {} episodes: mean fitness {:.2f}, {}/{} landed (best {:.2f})",
+                   run.next_episode, v.fitness, v.landed, s.validation_episodes,
+                   run.best.best_validation_fitness);
+      write_file_atomically(out.path() / "train.csv", run.train_csv);
+      write_file_atomically(out.path() / "validation.csv", run.validation_csv);
+      if (run.next_episode < s.episodes)
+        save_checkpoint(run, checkpoint, fingerprint);
     }
-    progress.update(e + 1, fmt::format("return {:.1f}, {} landed so far", ret, landed_recent));
+    progress.update(run.next_episode, fmt::format("return {:.1f}, landed {:.0f}% of the last {}",
+                                                  ret, 100.0 * success, run.recent.size()));
   }
-  write_file_atomically(out.path() / "train.csv", train_csv);
-  write_file_atomically(out.path() / "validation.csv", validation_csv);
+  render_gnuplot(out.path() / "learning_curve.gp", learning_curve_script(s.validation_episodes));
+  std::filesystem::remove(checkpoint);
   out.commit();
-  return best;
+  return run.best;
 }
 
 }  // namespace hydestoc

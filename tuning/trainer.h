@@ -5,9 +5,10 @@
 // training episode acts with the actor plus Ornstein-Uhlenbeck noise, stores
 // every transition and, once the replay holds a batch, updates once per
 // step. Every `validate_every` episodes the noise-free actor flies a fixed
-// set of validation episodes (their own seed), and the policy with the best
-// mean fitness is kept. Every random draw comes from a stream of the
-// training seed, so the same seed gives the same policy, bit for bit.
+// set of validation episodes (their own seed), the policy with the best
+// mean fitness is kept, and a checkpoint is written. Every random draw comes
+// from a stream of the training seed, so the same seed gives the same
+// policy, bit for bit, whether or not the run was killed and resumed.
 
 #include <cstdint>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "components/ddpg/ou_noise.h"
 #include "components/ddpg/reward_shaping.h"
 #include "components/rig/local_rig.h"
+#include "tuning/landing_env.h"
 
 namespace hydestoc {
 
@@ -28,24 +30,46 @@ struct TrainerSettings {
   std::uint64_t seed = 1;
   std::uint64_t replay_capacity = 1000000;
   int standardisation_episodes = 20;
-  std::uint64_t validate_every = 25;
-  int validation_episodes = 10;
+  std::uint64_t validate_every = 20;
+  int validation_episodes = 20;
   bool tvc = true;
 };
 
 /// The two profiles: "paper" (vehicle.md's original settings) and "small"
 /// (the default); an unknown name is refused.
 TrainerSettings trainer_profile(const std::string& name);
+/// Refuses (InputError, naming the option) a learning rate, tau or sigma out
+/// of range, a batch below 1, or zero episodes.
+void validate_settings(const TrainerSettings& settings);
+
+struct TrainingJob {
+  RigSetup setup;
+  RewardShaping rsf;
+  TrainerSettings settings;
+  std::filesystem::path dir;  ///< written as DIR.partial, renamed at the end
+  std::string trained_by;     ///< recorded in the policy
+  /// config_digest() of the files `setup` was read from (in the fingerprint).
+  std::uint64_t config_digest = 0;
+  /// Go on from DIR.partial's checkpoint; without it an existing
+  /// DIR.partial is refused rather than overwritten.
+  bool resume = false;
+};
 
 struct TrainingOutcome {
   double best_validation_fitness = -1.0;
+  int best_validation_landed = 0;
   std::uint64_t best_episode = 0;
 };
 
-/// Trains and writes DIR/policy.json (the best), DIR/train.csv and
-/// DIR/validation.csv; `trained_by` is recorded in the policy.
-TrainingOutcome train(const RigSetup& setup, const RewardShaping& rsf,
-                      const TrainerSettings& settings, const std::filesystem::path& dir,
-                      const std::string& trained_by);
+/// Names the training configuration (settings, RSF, scenarios, files): a
+/// checkpoint is resumed only by the same one.
+std::uint64_t training_fingerprint(const TrainingJob& job);
+
+/// Trains and writes DIR/policy.json (the best), DIR/train.csv,
+/// DIR/validation.csv and DIR/learning_curve.png.
+TrainingOutcome train(const TrainingJob& job);
+/// The same on another environment (the job's setup and RSF then serve only
+/// the fingerprint).
+TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env);
 
 }  // namespace hydestoc

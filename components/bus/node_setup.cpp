@@ -2,8 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
-
 #include "components/rig/campaign.h"
 #include "sim/base/input_error.h"
 #include "sim/base/tool_main.h"
@@ -17,32 +15,6 @@ void add_node_options(CLI::App& app, NodeOptions& o) {
   app.add_option("--vehicle", o.vehicle_file, "vehicle file (default: the shipped one)");
   app.add_option("--scenarios", o.scenarios_file, "scenarios file (default: the shipped one)");
   app.add_option("--gains", o.gains_file, "PID gains file (default: the shipped one)");
-}
-
-namespace {
-
-std::filesystem::path or_shipped(const std::filesystem::path& file, const char* name) {
-  return file.empty() ? shipped_config_dir() / name : file;
-}
-
-}  // namespace
-
-std::uint64_t config_digest(const std::filesystem::path& vehicle,
-                            const std::filesystem::path& scenarios,
-                            const std::filesystem::path& gains) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (const std::filesystem::path& file :
-       {or_shipped(vehicle, "vehicle.yaml"), or_shipped(scenarios, "scenarios.yaml"),
-        or_shipped(gains, "pid_gains.yaml")}) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in)
-      throw InputError(fmt::format("{}: cannot open the file", file.string()));
-    for (char c; in.get(c);) {
-      hash ^= static_cast<unsigned char>(c);
-      hash *= 0x100000001b3ULL;
-    }
-  }
-  return hash;
 }
 
 NodeConfig load_node_config(const NodeOptions& o) {

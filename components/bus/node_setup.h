@@ -33,12 +33,6 @@ struct NodeConfig {
   std::uint64_t digest = 0;  ///< config_digest() of the three files
 };
 
-/// FNV-1a over the bytes of the vehicle, scenarios and gains files (the
-/// shipped ones where a path is empty): members and clock must agree on it.
-std::uint64_t config_digest(const std::filesystem::path& vehicle,
-                            const std::filesystem::path& scenarios,
-                            const std::filesystem::path& gains);
-
 /// Loads (and validates) the files, the shipped ones where none is given.
 NodeConfig load_node_config(const NodeOptions& options);
 

@@ -7,6 +7,7 @@
 
 #include "components/bus/convert.h"
 #include "components/bus/node_setup.h"
+#include "components/rig/campaign.h"
 #include "components/rig/progress.h"
 #include "sim/base/input_error.h"
 #include "sim/base/rng.h"
@@ -60,7 +61,7 @@ LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, Cl
     throw InputError("--first-episode/--episodes: episode indices must stay below 2^31");
   }
   config_digest_ =
-      bus::config_digest(options_.vehicle_file, options_.scenarios_file, options_.gains_file);
+      config_digest(options_.vehicle_file, options_.scenarios_file, options_.gains_file);
   for (const ScheduledChange& c : setup_.schedule)
     schedule_.add_every_episode(c.step, c.change);
   // Tells this clock's samples from an earlier run's; it never enters a result.

@@ -28,6 +28,11 @@ class Adam {
   void step(Mlp<Scalar>& network);
   std::int64_t steps() const { return t_; }
 
+  /// The moments and step count, for checkpoints.
+  std::vector<typename Mlp<Scalar>::Layer>& first_moments() { return m_; }
+  std::vector<typename Mlp<Scalar>::Layer>& second_moments() { return v_; }
+  void set_steps(std::int64_t t) { t_ = t; }
+
  private:
   AdamSettings s_;
   std::vector<typename Mlp<Scalar>::Layer> m_, v_;

@@ -51,6 +51,10 @@ class DdpgAgent {
 
   Mlp<float>& actor() { return actor_; }
   Mlp<float>& critic() { return critic_; }
+  Mlp<float>& actor_target() { return actor_target_; }
+  Mlp<float>& critic_target() { return critic_target_; }
+  Adam<float>& actor_adam() { return actor_adam_; }
+  Adam<float>& critic_adam() { return critic_adam_; }
   const DdpgSettings& settings() const { return settings_; }
 
  private:

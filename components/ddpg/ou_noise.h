@@ -26,6 +26,8 @@ class OuNoise {
   const Eigen::VectorXf& sample(Rng& rng);
   /// The stationary variance of this process.
   double stationary_variance() const;
+  /// The process's current value (for checkpoints).
+  Eigen::VectorXf& state() { return x_; }
 
  private:
   OuSettings s_;

@@ -2,10 +2,9 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
+#include "sim/base/fnv.h"
 #include "sim/base/input_error.h"
 #include "sim/base/staged_dir.h"
 #include "sim/normalised_state.h"
@@ -14,15 +13,6 @@ namespace hydestoc {
 namespace {
 
 using Json = nlohmann::ordered_json;
-
-std::uint64_t fnv1a(const std::string& text) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    hash ^= c;
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
-}
 
 template <typename M>
 Json values(const M& m) {
@@ -92,19 +82,14 @@ ActuatorCommand Policy::command(const Measurement& m) {
 void save_policy(const Policy& policy, const std::filesystem::path& file) {
   Json j = body_of(policy);
   const std::string body = j.dump();
-  j["checksum_fnv1a64"] = fmt::format("{:016x}", fnv1a(body));
+  j["checksum_fnv1a64"] = fmt::format("{:016x}", fnv1a64(body));
   write_file_atomically(file, j.dump(1) + "\n");
 }
 
 Policy load_policy(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in)
-    throw InputError(fmt::format("{}: cannot open the file", file.string()));
-  std::stringstream text;
-  text << in.rdbuf();
   Json j;
   try {
-    j = Json::parse(text.str());
+    j = Json::parse(read_file(file));
   } catch (const nlohmann::json::exception& e) {
     refuse(file, fmt::format("truncated or malformed ({})", e.what()));
   }
@@ -117,7 +102,7 @@ Policy load_policy(const std::filesystem::path& file) {
     }
     const std::string stored = j.at("checksum_fnv1a64").get<std::string>();
     j.erase("checksum_fnv1a64");
-    if (stored != fmt::format("{:016x}", fnv1a(j.dump()))) {
+    if (stored != fmt::format("{:016x}", fnv1a64(j.dump()))) {
       refuse(file, "checksum mismatch: the file was changed or corrupted");
     }
     Policy p;

@@ -40,11 +40,10 @@ void ReplayBuffer::sample(Rng& rng, Batch& batch) const {
   }
 }
 
-Eigen::VectorXf ReplayBuffer::state(std::int64_t i) const {
-  return states_.col(slot(i));
-}
-float ReplayBuffer::reward(std::int64_t i) const {
-  return rewards_(0, slot(i));
+ReplayBuffer::Transition ReplayBuffer::transition(std::int64_t i) const {
+  const std::int64_t k = slot(i);
+  return {states_.col(k), actions_.col(k), rewards_(0, k), next_states_.col(k),
+          dones_(0, k) != 0.0f};
 }
 
 }  // namespace hydestoc

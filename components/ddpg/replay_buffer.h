@@ -23,6 +23,8 @@ class ReplayBuffer {
            const Eigen::VectorXf& next_state, bool done);
   std::int64_t size() const { return size_; }
   std::int64_t capacity() const { return capacity_; }
+  int state_size() const { return static_cast<int>(states_.rows()); }
+  int action_size() const { return static_cast<int>(actions_.rows()); }
 
   struct Batch {
     Matrix states, actions, rewards, next_states, dones;  ///< samples as columns
@@ -30,9 +32,15 @@ class ReplayBuffer {
   };
   /// Fills `batch` (its column count is the batch size).
   void sample(Rng& rng, Batch& batch) const;
-  /// Transition `i` (0 = oldest kept).
-  Eigen::VectorXf state(std::int64_t i) const;
-  float reward(std::int64_t i) const;
+  struct Transition {
+    Eigen::VectorXf state, action;
+    float reward = 0.0f;
+    Eigen::VectorXf next_state;
+    bool done = false;
+  };
+  /// Transition `i` (0 = oldest kept); adding them again in order rebuilds
+  /// a buffer that samples alike.
+  Transition transition(std::int64_t i) const;
 
  private:
   std::int64_t slot(std::int64_t i) const { return (next_ - size_ + i + capacity_) % capacity_; }

@@ -7,6 +7,7 @@
 
 #include "components/rig/progress.h"
 #include "components/rig/trajectory_csv.h"
+#include "sim/base/fnv.h"
 #include "sim/base/input_error.h"
 #include "sim/base/staged_dir.h"
 
@@ -52,14 +53,25 @@ void add_campaign_options(CLI::App& app, CampaignOptions& o) {
   app.add_flag("--replace", o.replace, "replace the run folder if it exists");
 }
 
+fs::path or_shipped(const fs::path& file, const char* name) {
+  return file.empty() ? shipped_config_dir() / name : file;
+}
+
+std::uint64_t config_digest(const fs::path& vehicle, const fs::path& scenarios,
+                            const fs::path& gains) {
+  Fnv1a64 hash;
+  for (const fs::path& file :
+       {or_shipped(vehicle, "vehicle.yaml"), or_shipped(scenarios, "scenarios.yaml"),
+        or_shipped(gains, "pid_gains.yaml")})
+    hash.add(read_file(file));
+  return hash.value();
+}
+
 RigSetup make_rig_setup(const CampaignOptions& o, bool policy_here) {
-  const fs::path config = shipped_config_dir();
   RigSetup setup;
-  setup.vehicle =
-      load_vehicle_config(o.vehicle_file.empty() ? config / "vehicle.yaml" : o.vehicle_file);
-  setup.scenarios =
-      load_scenario_file(o.scenarios_file.empty() ? config / "scenarios.yaml" : o.scenarios_file);
-  setup.gains = load_pid_gains(o.gains_file.empty() ? config / "pid_gains.yaml" : o.gains_file);
+  setup.vehicle = load_vehicle_config(or_shipped(o.vehicle_file, "vehicle.yaml"));
+  setup.scenarios = load_scenario_file(or_shipped(o.scenarios_file, "scenarios.yaml"));
+  setup.gains = load_pid_gains(or_shipped(o.gains_file, "pid_gains.yaml"));
   setup.scenario_set = o.scenario;
   setup.scenarios.set(o.scenario);  // refuses an unknown name
   if (!o.wind.empty()) {

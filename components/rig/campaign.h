@@ -40,6 +40,14 @@ struct CampaignOptions {
 
 /// The folder of the shipped configuration files.
 std::filesystem::path shipped_config_dir();
+/// `file`, or the shipped file `name` where `file` is empty.
+std::filesystem::path or_shipped(const std::filesystem::path& file, const char* name);
+/// FNV-1a over the bytes of the vehicle, scenarios and gains files (the
+/// shipped ones where a path is empty): what DDS members and the clock must
+/// agree on, and what a training checkpoint was made with.
+std::uint64_t config_digest(const std::filesystem::path& vehicle,
+                            const std::filesystem::path& scenarios,
+                            const std::filesystem::path& gains);
 
 /// Adds --controller, --scenario, --episodes, --first-episode, --seed,
 /// --h-switch, --tvc, --latch, --wind, --vehicle, --scenarios, --gains,

@@ -1,5 +1,7 @@
 #include "sim/base/rng.h"
 
+#include "sim/base/fnv.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -8,15 +10,6 @@ namespace {
 
 std::uint64_t rotl(std::uint64_t x, int k) {
   return (x << k) | (x >> (64 - k));
-}
-
-std::uint64_t fnv1a(std::string_view text) {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  for (unsigned char c : text) {
-    hash ^= c;
-    hash *= 0x100000001b3ULL;
-  }
-  return hash;
 }
 
 }  // namespace
@@ -38,13 +31,19 @@ std::uint64_t episode_seed(std::uint64_t base_seed, std::uint64_t index) {
 }
 
 std::uint64_t stream_seed(std::uint64_t episode_seed, std::string_view name) {
-  return mix_seed(episode_seed, fnv1a(name));
+  return mix_seed(episode_seed, fnv1a64(name));
 }
 
 Rng::Rng(std::uint64_t seed) {
   std::uint64_t state = seed;
   for (std::uint64_t& word : s_)
     word = splitmix64(state);
+}
+
+Rng Rng::from_state(const State& state) {
+  Rng rng(0);
+  rng.s_ = state;
+  return rng;
 }
 
 std::uint64_t Rng::next() {

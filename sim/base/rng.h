@@ -11,6 +11,7 @@
 // it is written out here rather than taken from <random>, whose distributions
 // differ between standard libraries.
 
+#include <array>
 #include <cstdint>
 #include <string_view>
 
@@ -32,7 +33,12 @@ std::uint64_t stream_seed(std::uint64_t episode_seed, std::string_view name);
 /// (a copy continues the same sequence).
 class Rng {
  public:
+  using State = std::array<std::uint64_t, 4>;
+
   explicit Rng(std::uint64_t seed);
+  /// Continues from a state() taken earlier (a checkpoint).
+  static Rng from_state(const State& state);
+  State state() const { return s_; }
 
   std::uint64_t next();
   /// Uniform in [0, 1).
@@ -45,7 +51,7 @@ class Rng {
   bool bernoulli(double p);
 
  private:
-  std::uint64_t s_[4];
+  State s_;
 };
 
 }  // namespace hydestoc

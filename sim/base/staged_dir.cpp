@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "sim/base/input_error.h"
 
@@ -11,8 +12,8 @@ namespace hydestoc {
 
 namespace fs = std::filesystem;
 
-StagedDir::StagedDir(fs::path final_dir, bool replace)
-    : final_(std::move(final_dir)), replace_(replace) {
+StagedDir::StagedDir(fs::path final_dir, bool replace, Staging staging)
+    : final_(std::move(final_dir)), replace_(replace), keep_(staging == Staging::kResumable) {
   if (final_.empty())
     throw InputError("--out: expected a folder name, got an empty one");
   if (fs::exists(final_) && !replace_) {
@@ -23,9 +24,11 @@ StagedDir::StagedDir(fs::path final_dir, bool replace)
     throw InputError(fmt::format("{}: exists and is not a folder", final_.string()));
   }
   staging_ = final_;
-  staging_ += fmt::format(".tmp-{}", ::getpid());
+  staging_ += keep_ ? std::string(".partial") : fmt::format(".tmp-{}", ::getpid());
   std::error_code error;
-  fs::remove_all(staging_, error);
+  resumed_ = keep_ && fs::is_directory(staging_);
+  if (!keep_)
+    fs::remove_all(staging_, error);
   fs::create_directories(staging_, error);
   if (error) {
     throw InputError(
@@ -37,12 +40,14 @@ StagedDir::StagedDir(StagedDir&& other) noexcept
     : final_(std::move(other.final_)),
       staging_(std::move(other.staging_)),
       replace_(other.replace_),
+      keep_(other.keep_),
+      resumed_(other.resumed_),
       done_(other.done_) {
   other.done_ = true;
 }
 
 StagedDir::~StagedDir() {
-  if (done_)
+  if (done_ || keep_)
     return;
   std::error_code ignored;
   fs::remove_all(staging_, ignored);
@@ -71,6 +76,17 @@ void write_file_atomically(const fs::path& file, const std::string& content) {
       throw std::runtime_error(fmt::format("{}: write failed", temp.string()));
   }
   fs::rename(temp, file);
+}
+
+std::string read_file(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in)
+    throw InputError(fmt::format("{}: cannot open the file", file.string()));
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad())
+    throw InputError(fmt::format("{}: read failed", file.string()));
+  return bytes.str();
 }
 
 }  // namespace hydestoc

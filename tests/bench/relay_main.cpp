@@ -14,6 +14,7 @@
 #include "components/bus/node_runtime.h"
 #include "components/bus/node_setup.h"
 #include "components/bus/step_cache.h"
+#include "components/rig/campaign.h"
 #include "sim/base/tool_main.h"
 
 using namespace hydestoc;       // NOLINT: a tool's main

@@ -99,8 +99,10 @@ TEST(ReplayBuffer, WrapsAroundKeepingTheNewestAndSamplesOnlyThem) {
                Eigen::VectorXf::Constant(2, i + 1), i == 4);
   }
   EXPECT_EQ(buffer.size(), 3);
-  EXPECT_EQ(buffer.reward(0), 2.0f);  // the oldest kept
-  EXPECT_EQ(buffer.reward(2), 4.0f);
+  EXPECT_EQ(buffer.transition(0).reward, 2.0f);  // the oldest kept
+  EXPECT_EQ(buffer.transition(0).next_state[0], 3.0f);
+  EXPECT_EQ(buffer.transition(2).reward, 4.0f);
+  EXPECT_TRUE(buffer.transition(2).done);
   Rng rng(3);
   ReplayBuffer::Batch batch(2, 1, 600);
   buffer.sample(rng, batch);

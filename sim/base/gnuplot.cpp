@@ -1,0 +1,31 @@
+#include "sim/base/gnuplot.h"
+
+#include <spdlog/spdlog.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "sim/base/staged_dir.h"
+
+namespace hydestoc {
+
+bool render_gnuplot(const std::filesystem::path& file, const std::string& script) {
+  write_file_atomically(file, script);
+  const std::string folder = file.parent_path().empty() ? "." : file.parent_path().string();
+  const std::string name = file.filename().string();
+  const pid_t child = ::fork();
+  if (child == 0) {
+    if (::chdir(folder.c_str()) == 0)
+      ::execlp("gnuplot", "gnuplot", name.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  int status = 0;
+  if (child < 0 || ::waitpid(child, &status, 0) != child || !WIFEXITED(status) ||
+      WEXITSTATUS(status) != 0) {
+    spdlog::warn("{}: gnuplot did not render it (is gnuplot-nox installed? launch/deps.sh)",
+                 file.string());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace hydestoc
