@@ -34,6 +34,7 @@ find_package(Ceres 2.1 REQUIRED CONFIG)
 find_package(spdlog REQUIRED CONFIG)
 find_package(GTest 1.12 REQUIRED CONFIG)
 find_package(CycloneDDS 0.10 REQUIRED CONFIG)
+find_package(Boost 1.74 REQUIRED)  # Boost.Math: the statistical distributions
 find_package(yaml-cpp REQUIRED CONFIG)
 find_package(CLI11 CONFIG QUIET)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)

@@ -1,17 +1,21 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, then runs a Monte Carlo
-# campaign over DDS for each guidance law available, on the same seeds
-# (today: the reference PID; DDPG and HYDESTOC join with the DDPG issue),
-# and prints the comparison. Run folders land under runs/demo-<time>/.
-#   launch/demo.sh [--episodes N] [--seed S] [--scenario SET]
+# campaign over DDS for each guidance law — the reference PID, DDPG with the
+# shipped policy, and HYDESTOC (DDPG above h_switch, PID below) — on the
+# same seeds, and prints the comparison. Run folders land under
+# runs/demo-<time>/.
+#   launch/demo.sh [--episodes N] [--seed S] [--scenario SET] [--policy FILE] [--h-switch M]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-episodes=30; seed=1; scenario=reference
+episodes=30; seed=1; scenario=reference; h_switch=8
+policy="$root/config/policies/ddpg-reference.json"
 while [ $# -gt 0 ]; do
   case "$1" in
     --episodes) episodes="$2"; shift 2 ;;
     --seed) seed="$2"; shift 2 ;;
     --scenario) scenario="$2"; shift 2 ;;
+    --policy) policy="$2"; shift 2 ;;
+    --h-switch) h_switch="$2"; shift 2 ;;
     *) echo "demo.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -19,10 +23,14 @@ done
 "$root/launch/build.sh" > /dev/null
 out="$root/runs/demo-$(date +%Y%m%d-%H%M%S)"
 mkdir -p "$out"
-laws=(pid)
+laws=(pid ddpg hydestoc)
 for law in "${laws[@]}"; do
   echo "== $law over DDS: $episodes $scenario episodes from seed $seed"
-  "$root/launch/montecarlo.sh" pid --controller "$law" --scenario "$scenario" \
+  case "$law" in
+    pid) members=(pid) ;;
+    *) members=(hydestoc --policy "$policy" --h-switch "$h_switch") ;;
+  esac
+  "$root/launch/montecarlo.sh" "${members[@]}" --controller "$law" --scenario "$scenario" \
     --episodes "$episodes" --seed "$seed" --out "$out/$law" --log-level warn
 done
 echo

@@ -145,11 +145,11 @@ ScenarioFile load_scenario_file(const std::filesystem::path& file) {
   return parse_scenario_file(ConfigNode::load_file(file));
 }
 
-const ScenarioSet& ScenarioFile::set(const std::string& name) const {
+const ScenarioSet& ScenarioFile::set(const std::string& name, std::string_view what) const {
   const auto it = sets.find(name);
   if (it == sets.end()) {
     throw InputError(
-        fmt::format("--scenario: expected one of {}, got '{}'", list_names(sets), name));
+        fmt::format("{}: expected one of {}, got '{}'", what, list_names(sets), name));
   }
   return it->second;
 }

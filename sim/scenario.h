@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "sim/base/config_reader.h"
@@ -68,7 +69,8 @@ struct ScenarioFile {
   std::map<std::string, ScenarioSet> sets;
 
   /// The set called `name`; an unknown name is refused, listing the known.
-  const ScenarioSet& set(const std::string& name) const;
+  /// Refuses an unknown name, naming the argument `what` it came from.
+  const ScenarioSet& set(const std::string& name, std::string_view what = "--scenario") const;
   /// The wind called `name`; an unknown name is refused, listing the known.
   const WindSpec& wind(const std::string& name) const;
 };

@@ -23,6 +23,8 @@ hydestoc_test(ddpg_tests
 target_link_libraries(ddpg_tests PRIVATE hydestoc_ddpg)
 hydestoc_test(trainer_tests components/trainer_test.cpp)
 target_link_libraries(trainer_tests PRIVATE hydestoc_training)
+hydestoc_test(pidfit_tests components/pidfit_test.cpp)
+target_link_libraries(pidfit_tests PRIVATE hydestoc_pidfit)
 
 add_subdirectory(bench)
 

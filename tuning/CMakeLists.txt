@@ -7,3 +7,13 @@ add_library(hydestoc_training STATIC checkpoint.cpp landing_env.cpp trainer.cpp)
 target_link_libraries(hydestoc_training PUBLIC hydestoc_rig hydestoc_ddpg)
 add_executable(hydestoc-train train_main.cpp)
 target_link_libraries(hydestoc-train PRIVATE hydestoc_training)
+
+add_library(hydestoc_pidfit STATIC pid_fit.cpp)
+target_link_libraries(hydestoc_pidfit PUBLIC hydestoc_rig Ceres::ceres)
+add_executable(hydestoc-pidfit pidfit_main.cpp)
+target_link_libraries(hydestoc-pidfit PRIVATE hydestoc_pidfit)
+
+add_library(hydestoc_study STATIC statistics.cpp switching_study.cpp)
+target_link_libraries(hydestoc_study PUBLIC hydestoc_rig Boost::headers)
+add_executable(hydestoc-hswitch hswitch_main.cpp)
+target_link_libraries(hydestoc-hswitch PRIVATE hydestoc_study)

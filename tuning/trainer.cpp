@@ -192,7 +192,7 @@ set y2label "landed, last 100 training episodes (%)"
 set y2range [0:100]
 set y2tics
 set ytics nomirror
-plot "train.csv" skip 1 using 1:2 with dots lc rgb "#999999" title "return", \
+plot "train.csv" skip 1 using 1:2 with points pt 7 ps 0.3 lc rgb "#999999" title "return", \
      "" skip 1 using 1:($6*100) axes x1y2 with lines lw 2 lc rgb "#1f77b4" title "landed (%)"
 set ylabel "validation mean fitness (0..5)"
 set yrange [0:5]

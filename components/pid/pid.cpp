@@ -1,7 +1,10 @@
 #include "components/pid/pid.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "sim/normalised_state.h"
 
@@ -37,6 +40,26 @@ PidGains parse_pid_gains(const ConfigNode& root) {
 
 PidGains load_pid_gains(const std::filesystem::path& file) {
   return parse_pid_gains(ConfigNode::load_file(file));
+}
+
+std::string pid_gains_yaml(const PidGains& g, const std::string& header) {
+  // {} prints the shortest decimal that reads back to the same double.
+  const auto loop = [](const char* name, const PidLoopGains& l) {
+    return fmt::format("{}:\n  kp: {}\n  ki: {}\n  kd: {}\n  x_coupling: {}\n", name, l.kp, l.ki,
+                       l.kd, l.x_coupling);
+  };
+  std::string out;
+  std::string line;
+  for (std::istringstream in(header); std::getline(in, line);)
+    out += "# " + line + "\n";
+  out += "# Format: config/FORMATS.md (\"PID gains\").\n";
+  out += fmt::format("integral_limit: {}\n", g.integral_limit);
+  out += loop("main_engine", g.main);
+  out += fmt::format("  target_dy: {}\n  x_gain: {}\n", g.main_target_dy, g.main_x_gain);
+  out += loop("side_thrusters", g.side);
+  out += loop("nozzle", g.nozzle);
+  out += fmt::format("  dx_min: {}\n  dy_max: {}\n", g.nozzle_dx_min, g.nozzle_dy_max);
+  return out;
 }
 
 void Pid::reset() {

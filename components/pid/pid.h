@@ -13,6 +13,7 @@
 // With a foot down every command is zero and the sums stand still.
 
 #include <filesystem>
+#include <string>
 
 #include "sim/base/config_reader.h"
 #include "sim/signals.h"
@@ -37,6 +38,9 @@ struct PidGains {
 
 PidGains load_pid_gains(const std::filesystem::path& file);
 PidGains parse_pid_gains(const ConfigNode& root);
+/// The gains as a file load_pid_gains() reads back to the same bits, with
+/// `header` as its opening comment lines.
+std::string pid_gains_yaml(const PidGains& gains, const std::string& header);
 
 /// Copyable; reset() clears the integrators.
 class Pid {

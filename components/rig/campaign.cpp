@@ -116,7 +116,7 @@ CampaignColumns campaign_columns(const CampaignOptions& o, const std::string& wi
   return CampaignColumns{o.controller, o.h_switch_m, o.tvc == "on", wind};
 }
 
-Summary run_local_campaign(const CampaignOptions& o) {
+CampaignOutcome run_local_campaign(const CampaignOptions& o) {
   const RigSetup setup = make_rig_setup(o);
   for (std::uint64_t index : o.trajectories) {
     if (index < o.first_episode || index >= o.first_episode + o.episodes) {
@@ -176,7 +176,7 @@ Summary run_local_campaign(const CampaignOptions& o) {
                                   {"switch_at", o.switch_at}};
   write_file_atomically(out.path() / "campaign.json", campaign.dump(2) + "\n");
   out.commit();
-  return summary;
+  return {summary, std::move(rows)};
 }
 
 }  // namespace hydestoc

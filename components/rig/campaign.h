@@ -63,7 +63,12 @@ RigSetup make_rig_setup(const CampaignOptions& options, bool policy_here = true)
 bool needs_ddpg(const RigSetup& setup);
 CampaignColumns campaign_columns(const CampaignOptions& options, const std::string& wind);
 
-/// Runs the campaign, writes the run folder and returns its summary.
-Summary run_local_campaign(const CampaignOptions& options);
+struct CampaignOutcome {
+  Summary summary;
+  std::vector<EpisodeRow> rows;  ///< in episode order
+};
+
+/// Runs the campaign, writes the run folder and returns what it wrote.
+CampaignOutcome run_local_campaign(const CampaignOptions& options);
 
 }  // namespace hydestoc

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   hydestoc::CampaignOptions options;
   hydestoc::add_campaign_options(app, options);
   return hydestoc::run_tool(app, argc, argv, [&] {
-    const hydestoc::Summary summary = hydestoc::run_local_campaign(options);
+    const hydestoc::Summary summary = hydestoc::run_local_campaign(options).summary;
     fmt::print("{} on {} ({} episodes from seed {}):\n{}", options.controller, options.scenario,
                options.episodes, options.seed, hydestoc::summary_table(summary));
     spdlog::info("wrote {}", options.out.string());

@@ -13,7 +13,7 @@ expect_refused() {  # expect_refused "message fragment" command...
   local out="$work/run"
   rm -rf "$out"
   local out_flag=(--out "$out")
-  case "$(basename "$1")" in hydestoc-mc|hydestoc-sim|hydestoc-clock) ;; *) out_flag=() ;; esac
+  case "$(basename "$1")" in hydestoc-mc|hydestoc-sim|hydestoc-clock|hydestoc-train|hydestoc-pidfit) ;; *) out_flag=() ;; esac
   "$@" "${out_flag[@]}" > "$work/stdout" 2> "$work/stderr"
   local status=$?
   if [ $status -ne 2 ]; then
@@ -52,5 +52,18 @@ printf '{"format": "hydestoc-policy", "version": 1' > "$work/cut.json"
 expect_refused "cut.json: not a usable policy: truncated" "$mc" --controller ddpg --policy "$work/cut.json" --episodes 1
 expect_refused "--rig" "$bin/hydestoc-sensor" --rig 300
 expect_refused "/no/such/gains.yaml: cannot open the file" "$bin/hydestoc-pid" --gains /no/such/gains.yaml
+
+train="$1/tuning/hydestoc-train"
+expect_refused "--profile: expected small or paper, got 'huge'" "$train" --profile huge
+expect_refused "--tau: expected a value in (0, 1], got 0" "$train" --tau 0
+expect_refused "--episodes, --max-steps" "$train" --episodes 0
+expect_refused "--tvc: expected on or off" "$train" --tvc sometimes
+printf 'name: x\nweights: {pos: 1}\n' > "$work/rsf.yaml"
+expect_refused "rsf.yaml: weights.x: expected a number" "$train" --rsf "$work/rsf.yaml"
+pidfit="$1/tuning/hydestoc-pidfit"
+expect_refused "--ensemble: expected SET:EPISODES" "$pidfit" --ensemble reference
+expect_refused "--ensemble: expected one of" "$pidfit" --ensemble windy:3
+expect_refused "--eval-sets: expected one of" "$pidfit" --eval-sets reference,windy
+expect_refused "/no/such/gains.yaml: cannot open the file" "$pidfit" --gains /no/such/gains.yaml
 
 exit $failures

@@ -64,5 +64,19 @@ TEST(Pid, EveryCommandIsZeroWithAFootDown) {
   EXPECT_EQ(c.psi_rad, 0.0);
 }
 
+TEST(Pid, WrittenGainsReadBackToTheSameBits) {
+  PidGains g = shipped_gains();
+  g.side.kp = 7.123456789012345;
+  g.nozzle.ki = 1e-7 / 3.0;
+  const PidGains back =
+      parse_pid_gains(ConfigNode::load_string(pid_gains_yaml(g, "fitted\nby a test"), "test"));
+  EXPECT_EQ(back.side.kp, g.side.kp);
+  EXPECT_EQ(back.nozzle.ki, g.nozzle.ki);
+  EXPECT_EQ(back.main.kd, g.main.kd);
+  EXPECT_EQ(back.main_x_gain, g.main_x_gain);
+  EXPECT_EQ(back.nozzle_dy_max, g.nozzle_dy_max);
+  EXPECT_EQ(back.integral_limit, g.integral_limit);
+}
+
 }  // namespace
 }  // namespace hydestoc

@@ -1,0 +1,69 @@
+// The PID fit: on a tiny ensemble Ceres lowers the cost, the written gains
+// load unchanged, the residuals are finite even for gains that crash, and
+// the thread count does not change them.
+
+#include "tuning/pid_fit.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "components/rig/campaign.h"
+#include "sim/base/input_error.h"
+
+namespace hydestoc {
+namespace {
+
+RigSetup shipped_setup() {
+  CampaignOptions o;
+  o.out = "unused";
+  return make_rig_setup(o);
+}
+
+PidFitOptions tiny_fit() {
+  PidFitOptions o;
+  o.ensemble = parse_ensemble("reference:2", "--ensemble");
+  o.seed = 4;
+  o.max_iterations = 2;
+  return o;
+}
+
+TEST(PidFit, LowersTheCostAndWritesGainsThatLoad) {
+  const RigSetup setup = shipped_setup();
+  const PidFitResult r = fit_pid_gains(setup, tiny_fit());
+  EXPECT_LT(r.final_cost, r.initial_cost);
+  const PidGains back = parse_pid_gains(
+      ConfigNode::load_string(pid_gains_yaml(r.gains, "test"), "fitted gains"));
+  EXPECT_EQ(back.side.kp, r.gains.side.kp);
+  EXPECT_EQ(back.nozzle.kd, r.gains.nozzle.kd);
+  // The loaded gains give the fit's final cost again.
+  double cost = 0.0;
+  for (double v : pid_fit_residuals(setup, tiny_fit(), back))
+    cost += 0.5 * v * v;
+  EXPECT_DOUBLE_EQ(cost, r.final_cost);
+}
+
+TEST(PidFit, ResidualsAreFiniteForCrashingGainsAndTheSameForAnyJobs) {
+  const RigSetup setup = shipped_setup();
+  PidGains wild = setup.gains;
+  wild.main.kp = -40.0;  // engine off: a free fall, a crash
+  PidFitOptions one = tiny_fit(), two = tiny_fit();
+  two.jobs = 2;
+  const std::vector<double> a = pid_fit_residuals(setup, one, wild);
+  for (double v : a)
+    EXPECT_TRUE(std::isfinite(v));
+  EXPECT_EQ(a, pid_fit_residuals(setup, two, wild));
+  EXPECT_EQ(pid_fit_residuals(setup, one, setup.gains), pid_fit_residuals(setup, two, setup.gains));
+}
+
+TEST(PidFit, RefusesABadEnsemble) {
+  EXPECT_THROW(parse_ensemble("reference", "--ensemble"), InputError);
+  EXPECT_THROW(parse_ensemble("reference:0", "--ensemble"), InputError);
+  EXPECT_THROW(parse_ensemble("reference:2,", "--ensemble"), InputError);
+  PidFitOptions o = tiny_fit();
+  o.ensemble = parse_ensemble("windy:2", "--ensemble");
+  EXPECT_THROW(fit_pid_gains(shipped_setup(), o), InputError);
+}
+
+}  // namespace
+}  // namespace hydestoc

@@ -1,0 +1,55 @@
+#pragma once
+
+// Fitting the PID gains by nonlinear least squares (Ceres) over a fixed,
+// seeded ensemble of episodes flown on the local rig. Each episode gives
+// residuals Ceres can work with, finite for every input:
+//   per-step tracking: the RMS of the lateral offset and of the tilt;
+//   terminal: miss distance, touchdown vx and vy, tilt at touchdown and the
+//   propellant used, each over its scale;
+// an episode that does not end at rest on its feet (crash, out of bounds,
+// tipping, timeout) gets the large finite kFailedResidual on every terminal
+// term instead. Every gain is fitted within bounds (through a tanh map),
+// with forward differences on a fixed step that suits a simulated cost
+// (toolchain.md).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "components/pid/pid.h"
+#include "components/rig/local_rig.h"
+
+namespace hydestoc {
+
+/// Part of the training ensemble: `episodes` episodes of a scenario set.
+struct EnsemblePart {
+  std::string scenario;
+  std::uint64_t episodes = 0;
+};
+
+/// "reference:10,dispersed:10"; refused naming `what`.
+std::vector<EnsemblePart> parse_ensemble(const std::string& text, const std::string& what);
+
+struct PidFitOptions {
+  std::vector<EnsemblePart> ensemble;
+  std::uint64_t seed = 1;  ///< the ensemble's base seed
+  int max_iterations = 20;
+  double step = 0.1;             ///< forward-difference step in u (gain = mid + half tanh(u))
+  double initial_radius = 10.0;  ///< Ceres' initial trust-region radius
+  int jobs = 1;  ///< threads over the ensemble's episodes; the result is the same for any
+};
+
+struct PidFitResult {
+  PidGains gains;
+  double initial_cost = 0.0, final_cost = 0.0;
+  std::string summary;  ///< Ceres' full report
+};
+
+/// The residual vector of one set of gains (exposed for tests).
+std::vector<double> pid_fit_residuals(const RigSetup& base, const PidFitOptions& options,
+                                      const PidGains& gains);
+
+/// Fits from `base.gains`; refuses an empty ensemble or unknown set.
+PidFitResult fit_pid_gains(const RigSetup& base, const PidFitOptions& options);
+
+}  // namespace hydestoc
