@@ -8,7 +8,8 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   libeigen3-dev libsimbody-dev libceres-dev libspdlog-dev libgtest-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libboost-math-dev libbenchmark-dev
-  gnuplot-nox
+  gnuplot-nox fonts-dejavu-core
+  chromium  # headless, to check that the HTML reports render (launch/report.sh --check)
 )
 
 missing=()

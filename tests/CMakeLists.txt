@@ -25,11 +25,15 @@ hydestoc_test(trainer_tests components/trainer_test.cpp)
 target_link_libraries(trainer_tests PRIVATE hydestoc_training)
 hydestoc_test(pidfit_tests components/pidfit_test.cpp)
 target_link_libraries(pidfit_tests PRIVATE hydestoc_pidfit)
+hydestoc_test(study_tests components/statistics_test.cpp components/switching_study_test.cpp)
+target_link_libraries(study_tests PRIVATE hydestoc_study)
 
 add_subdirectory(bench)
 
 add_test(NAME cli.bad_arguments_are_refused
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_arguments_test.sh ${PROJECT_BINARY_DIR})
+add_test(NAME cli.report_is_drawn_and_renders
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli.train_resumes_after_a_kill
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_resume_test.sh ${PROJECT_BINARY_DIR})
 

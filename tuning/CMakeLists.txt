@@ -17,3 +17,8 @@ add_library(hydestoc_study STATIC statistics.cpp switching_study.cpp)
 target_link_libraries(hydestoc_study PUBLIC hydestoc_rig Boost::headers)
 add_executable(hydestoc-hswitch hswitch_main.cpp)
 target_link_libraries(hydestoc-hswitch PRIVATE hydestoc_study)
+
+add_library(hydestoc_report STATIC report.cpp)
+target_link_libraries(hydestoc_report PUBLIC hydestoc_base)
+add_executable(hydestoc-report report_main.cpp)
+target_link_libraries(hydestoc-report PRIVATE hydestoc_report hydestoc_tool)

@@ -91,7 +91,7 @@ std::string plot_script(const std::vector<std::string>& tvc) {
   std::string plots;
   for (std::size_t i = 0; i < tvc.size(); ++i) {
     plots += fmt::format(
-        "{}\"study.csv\" skip 1 using ($1 eq \"{}\" ? $2 : 1/0):7:8 with yerrorlines lw 2 "
+        "{}\"study.csv\" skip 1 using (strcol(1) eq \"{}\" ? $2 : 1/0):7:8 with yerrorlines lw 2 "
         "title \"TVC {} (mean +- std)\"",
         i == 0 ? "" : ", \\\n     ", tvc[i], tvc[i]);
   }
@@ -100,6 +100,8 @@ std::string plot_script(const std::vector<std::string>& tvc) {
 set terminal pngcairo size 900,560 font "sans,10"
 set output "miss_by_h_switch.png"
 set datafile separator ","
+set termoption noenhanced
+set offsets 0.5, 0.5, 0, 0
 set title "HYDESTOC: miss distance by switching altitude"
 set xlabel "h_switch (m)"
 set ylabel "miss distance at rest (m)"

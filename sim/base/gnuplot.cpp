@@ -19,10 +19,17 @@ bool render_gnuplot(const std::filesystem::path& file, const std::string& script
     ::_exit(127);
   }
   int status = 0;
-  if (child < 0 || ::waitpid(child, &status, 0) != child || !WIFEXITED(status) ||
-      WEXITSTATUS(status) != 0) {
-    spdlog::warn("{}: gnuplot did not render it (is gnuplot-nox installed? launch/deps.sh)",
+  if (child < 0 || ::waitpid(child, &status, 0) != child || !WIFEXITED(status)) {
+    spdlog::warn("{}: gnuplot could not be run", file.string());
+    return false;
+  }
+  if (WEXITSTATUS(status) == 127) {
+    spdlog::warn("{}: no gnuplot to render it (launch/deps.sh installs gnuplot-nox)",
                  file.string());
+    return false;
+  }
+  if (WEXITSTATUS(status) != 0) {
+    spdlog::warn("{}: gnuplot failed on it (exit {})", file.string(), WEXITSTATUS(status));
     return false;
   }
   return true;

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# launch/report.sh over two small campaigns: every plot the report names is
+# drawn (distributions per campaign, a trajectory figure per recorded
+# episode, the Lyapunov and chattering table) and headless Chromium renders
+# the page; a folder with no campaign is refused (exit 2) with no report.
+#   report_test.sh BUILD_DIR
+set -uo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+mc="$1/components/hydestoc-mc"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+for law in pid ddpg; do
+  "$mc" --controller "$law" --policy "$root/config/policies/ddpg-reference.json" --episodes 6 \
+    --seed 2 --trajectories 1,4 --out "$work/runs/$law" --log-level warn > /dev/null || fail "$law campaign"
+done
+"$root/launch/report.sh" "$work/runs" --check > "$work/out" 2>&1 || { cat "$work/out"; fail "report"; }
+report="$work/runs/report"
+for f in miss_density miss_box tdspeed_density tdspeed_box trajectory_0_episode_000001 \
+         trajectory_0_episode_000004 trajectory_1_episode_000001 trajectory_1_episode_000004; do
+  grep -q "src=\"$f.png\"" "$report/index.html" || fail "index.html lacks $f.png"
+  [ "$(head -c 4 "$report/$f.png" | od -An -c | tr -d ' ')" = "211PNG" ] || fail "$f.png is no PNG"
+done
+grep -q "Lyapunov" "$report/index.html" || fail "no Lyapunov table"
+grep -q "Fe total variation per s" "$report/index.html" || fail "no chattering column"
+[ -s "$report/screenshot.png" ] || fail "no screenshot"
+echo "ok: report drawn and rendered"
+
+mkdir "$work/empty"
+"$root/launch/report.sh" "$work/empty" > /dev/null 2> "$work/err"
+[ $? -eq 2 ] || fail "an empty folder was not refused"
+grep -q "expected a campaign folder" "$work/err" || { cat "$work/err"; fail "message"; }
+[ -e "$work/empty/report" ] && fail "a refused report left a folder"
+echo "ok: a folder with no campaign is refused"

@@ -1,0 +1,363 @@
+#include "tuning/report.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "sim/base/gnuplot.h"
+#include "sim/base/input_error.h"
+#include "sim/base/staged_dir.h"
+#include "sim/normalised_state.h"
+
+namespace hydestoc {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A CSV file as rows of text fields, with its header's column names.
+struct Csv {
+  std::map<std::string, std::size_t> column;
+  std::vector<std::vector<std::string>> rows;
+
+  std::size_t at(const std::string& name, const fs::path& file) const {
+    const auto it = column.find(name);
+    if (it == column.end())
+      throw InputError(fmt::format("{}: expected a column '{}'", file.string(), name));
+    return it->second;
+  }
+};
+
+/// The fields of a line, empty ones (at the end too) included.
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::size_t at = 0;
+  for (std::size_t comma; (comma = line.find(',', at)) != std::string::npos; at = comma + 1)
+    fields.push_back(line.substr(at, comma - at));
+  fields.push_back(line.substr(at));
+  return fields;
+}
+
+Csv read_csv(const fs::path& file) {
+  std::stringstream in(read_file(file));
+  Csv csv;
+  std::string line;
+  if (!std::getline(in, line))
+    throw InputError(fmt::format("{}: empty, expected a header line", file.string()));
+  const std::vector<std::string> header = split(line);
+  for (std::size_t i = 0; i < header.size(); ++i)
+    csv.column[header[i]] = i;
+  for (std::size_t n = 2; std::getline(in, line); ++n) {
+    if (line.empty())
+      continue;
+    csv.rows.push_back(split(line));
+    if (csv.rows.back().size() != header.size()) {
+      throw InputError(fmt::format("{}: line {}: expected {} fields, got {}", file.string(), n,
+                                   header.size(), csv.rows.back().size()));
+    }
+  }
+  return csv;
+}
+
+double number(const std::string& text, const fs::path& file) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size())
+      return v;
+  } catch (const std::exception&) {
+  }
+  throw InputError(fmt::format("{}: expected a number, got '{}'", file.string(), text));
+}
+
+std::string html_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+struct Campaign {
+  fs::path dir;
+  std::string label;
+  std::vector<double> miss_m, td_speed_mps;  ///< of the episodes at rest
+  std::vector<fs::path> trajectories;
+};
+
+Campaign load_campaign(const fs::path& dir) {
+  Campaign c{dir, dir.filename().string(), {}, {}, {}};
+  const fs::path file = dir / "episodes.csv";
+  const Csv csv = read_csv(file);
+  const std::size_t outcome = csv.at("outcome", file), miss = csv.at("miss_m", file),
+                    td_vy = csv.at("td_vy", file), controller = csv.at("controller", file);
+  if (!csv.rows.empty())
+    c.label = fmt::format("{} ({})", c.label, csv.rows.front()[controller]);
+  for (const auto& row : csv.rows) {
+    if (row[outcome] == "landed" || row[outcome] == "landed_off_pad") {
+      c.miss_m.push_back(number(row[miss], file));
+      c.td_speed_mps.push_back(std::abs(number(row[td_vy], file)));
+    }
+  }
+  if (fs::is_directory(dir / "trajectories")) {
+    for (const auto& entry : fs::directory_iterator(dir / "trajectories"))
+      c.trajectories.push_back(entry.path());
+    std::sort(c.trajectories.begin(), c.trajectories.end());
+  }
+  return c;
+}
+
+/// gnuplot's single-quoted string (labels come from folder names).
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s)
+    out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+/// Density (kernel) and box plots of one quantity per campaign.
+std::string distribution_script(const std::vector<Campaign>& campaigns, const std::string& name,
+                                const std::string& axis) {
+  std::string density, box, xtics;
+  int k = 0;
+  for (std::size_t i = 0; i < campaigns.size(); ++i) {
+    const auto& values = name == "miss" ? campaigns[i].miss_m : campaigns[i].td_speed_mps;
+    if (values.size() < 2)
+      continue;
+    const std::string dat = fmt::format("{}_{}.dat", name, i);
+    density += fmt::format("{}\"{}\" using 1:2 smooth kdensity with lines lw 2 title {}",
+                           density.empty() ? "" : ", \\\n  ", dat, quoted(campaigns[i].label));
+    ++k;
+    box += fmt::format("{}\"{}\" using ({}):1 with boxplot notitle", box.empty() ? "" : ", \\\n  ",
+                       dat, k);
+    xtics += fmt::format("{}{} {}", xtics.empty() ? "" : ", ", quoted(campaigns[i].label), k);
+  }
+  if (k == 0)
+    return {};
+  return fmt::format(R"gp(set terminal pngcairo size 900,420 font "sans,10"
+set termoption noenhanced
+set output "{0}_density.png"
+set title "{1}: density over the episodes at rest"
+set xlabel "{1}"
+set ylabel "density"
+set grid
+plot {2}
+set output "{0}_box.png"
+set title "{1}: box plot over the episodes at rest"
+set xlabel ""
+set ylabel "{1}"
+set style fill solid 0.3
+set xtics ({3})
+set xrange [0.5:{4}.5]
+plot {5}
+)gp",
+                     name, axis, density, xtics, k, box);
+}
+
+std::string trajectory_script(const std::string& stem, const std::string& title) {
+  return fmt::format(R"gp(set terminal pngcairo size 1100,900 font "sans,9"
+set termoption noenhanced
+set output "{0}.png"
+set multiplot layout 3,2 title {1}
+set grid
+set xlabel "x (m)"
+set ylabel "height of the body bottom (m)"
+plot "{0}.dat" using 2:3 with lines lw 2 notitle
+set xlabel "t (s)"
+set ylabel "vy (m/s)"
+plot "{0}.dat" using 1:4 with lines lw 2 notitle
+set ylabel "tilt (deg)"
+plot "{0}.dat" using 1:5 with lines lw 2 notitle
+set ylabel "propellant (kg)"
+plot "{0}.dat" using 1:6 with lines lw 2 notitle
+set ylabel "main engine Fe"
+plot "{0}.dat" using 1:7 with steps lw 1 notitle
+set ylabel "Lyapunov V = s's"
+set logscale y
+plot "{0}.dat" using 1:8 with lines lw 2 notitle
+unset multiplot
+)gp",
+                     stem, quoted(title));
+}
+
+/// The flight of a trajectory: t, x, y, vy, tilt, propellant, fe, V per
+/// step until the first foot contact; fills the figures.
+std::string trajectory_data(const fs::path& file, TrajectoryFigures& f) {
+  const Csv csv = read_csv(file);
+  const std::size_t t = csv.at("t_s", file), x = csv.at("x_m", file), y = csv.at("y_m", file),
+                    vx = csv.at("vx_mps", file), vy = csv.at("vy_mps", file),
+                    th = csv.at("theta_deg", file), om = csv.at("omega_dps", file),
+                    prop = csv.at("propellant_kg", file), fe = csv.at("fe", file),
+                    left = csv.at("foot_left", file), right = csv.at("foot_right", file);
+  std::string dat;
+  double previous_v = NAN, previous_fe = NAN, variation = 0.0, t0 = NAN, t1 = 0.0;
+  std::size_t steps = 0, decreasing = 0;
+  for (const auto& row : csv.rows) {
+    if (row[left] == "1" || row[right] == "1")
+      break;
+    Measurement m;
+    m.x_m = number(row[x], file);
+    m.y_m = number(row[y], file);
+    m.vx_mps = number(row[vx], file);
+    m.vy_mps = number(row[vy], file);
+    m.theta_rad = number(row[th], file) * M_PI / 180.0;
+    m.omega_radps = number(row[om], file) * M_PI / 180.0;
+    const NormalisedState s = normalise(m);
+    const double v = s.dx * s.dx + s.dy * s.dy + s.vx * s.vx + s.vy * s.vy + s.theta * s.theta +
+                     s.omega * s.omega;
+    const double time = number(row[t], file), engine = std::max(0.0, number(row[fe], file));
+    if (std::isnan(t0)) {
+      t0 = time;
+      f.lyapunov_start = v;
+    } else {
+      ++steps;
+      decreasing += v < previous_v ? 1 : 0;
+      variation += std::abs(engine - previous_fe);
+    }
+    f.lyapunov_end = v;
+    previous_v = v;
+    previous_fe = engine;
+    t1 = time;
+    dat += fmt::format("{} {} {} {} {} {} {} {}\n", time, m.x_m, m.y_m, m.vy_mps, row[th],
+                       row[prop], engine, v);
+  }
+  f.lyapunov_decreasing_share = steps > 0 ? double(decreasing) / double(steps) : 0.0;
+  f.chattering_per_s = t1 > t0 ? variation / (t1 - t0) : 0.0;
+  return dat;
+}
+
+void write_values(const fs::path& file, const std::vector<double>& values) {
+  std::string dat;
+  for (double v : values)
+    dat += fmt::format("{} {}\n", v, 1.0 / double(values.size()));  // kdensity weights
+  write_file_atomically(file, dat);
+}
+
+}  // namespace
+
+std::vector<fs::path> find_campaigns(const std::vector<fs::path>& paths) {
+  std::vector<fs::path> found;
+  for (const fs::path& p : paths) {
+    if (fs::exists(p / "episodes.csv")) {
+      found.push_back(p);
+      continue;
+    }
+    if (!fs::is_directory(p))
+      throw InputError(fmt::format("{}: not a folder", p.string()));
+    std::vector<fs::path> inside;
+    for (const auto& entry : fs::directory_iterator(p)) {
+      if (fs::exists(entry.path() / "episodes.csv"))
+        inside.push_back(entry.path());
+    }
+    if (inside.empty()) {
+      throw InputError(fmt::format(
+          "{}: expected a campaign folder (with episodes.csv) or a folder of them", p.string()));
+    }
+    std::sort(inside.begin(), inside.end());
+    found.insert(found.end(), inside.begin(), inside.end());
+  }
+  return found;
+}
+
+TrajectoryFigures trajectory_figures(const fs::path& file) {
+  TrajectoryFigures f;
+  f.file = file.filename().string();
+  trajectory_data(file, f);
+  return f;
+}
+
+std::vector<TrajectoryFigures> write_report(const std::vector<fs::path>& paths, const fs::path& dir,
+                                            bool replace) {
+  std::vector<Campaign> campaigns;
+  for (const fs::path& p : paths)
+    campaigns.push_back(load_campaign(p));
+  StagedDir out(dir, replace);
+  std::string html = R"(<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>hydestoc report</title>
+<style>body{font-family:sans-serif;margin:2em;max-width:1200px} pre{background:#f4f4f4;padding:1em;overflow:auto}
+table{border-collapse:collapse} td,th{border:1px solid #bbb;padding:4px 8px;text-align:right} img{max-width:100%}</style>
+</head><body><h1>hydestoc report</h1>
+)";
+  html += "<h2>Summaries</h2>\n";
+  for (const Campaign& c : campaigns) {
+    html += fmt::format("<h3>{}</h3>\n<pre>{}</pre>\n", html_escape(c.label),
+                        fs::exists(c.dir / "summary.txt")
+                            ? html_escape(read_file(c.dir / "summary.txt"))
+                            : "(no summary.txt)");
+  }
+  for (std::size_t i = 0; i < campaigns.size(); ++i) {
+    write_values(out.path() / fmt::format("miss_{}.dat", i), campaigns[i].miss_m);
+    write_values(out.path() / fmt::format("tdspeed_{}.dat", i), campaigns[i].td_speed_mps);
+  }
+  html += "<h2>Miss distance and touchdown speed</h2>\n";
+  for (const auto& [name, axis] :
+       {std::pair{std::string("miss"), std::string("miss distance (m)")},
+        std::pair{std::string("tdspeed"), std::string("touchdown speed |td_vy| (m/s)")}}) {
+    const std::string script = distribution_script(campaigns, name, axis);
+    if (script.empty()) {
+      html += fmt::format("<p>{}: fewer than two episodes at rest in every campaign.</p>\n", axis);
+      continue;
+    }
+    render_gnuplot(out.path() / (name + ".gp"), script);
+    html += fmt::format(
+        "<img src=\"{0}_density.png\" alt=\"{0} density\">\n"
+        "<img src=\"{0}_box.png\" alt=\"{0} box plot\">\n",
+        name);
+  }
+
+  std::vector<TrajectoryFigures> figures;
+  html += "<h2>Trajectories</h2>\n";
+  std::string rows;
+  for (std::size_t i = 0; i < campaigns.size(); ++i) {
+    for (const fs::path& file : campaigns[i].trajectories) {
+      TrajectoryFigures f;
+      f.campaign = campaigns[i].label;
+      f.file = file.filename().string();
+      const std::string stem = fmt::format("trajectory_{}_{}", i, file.stem().string());
+      write_file_atomically(out.path() / (stem + ".dat"), trajectory_data(file, f));
+      render_gnuplot(out.path() / (stem + ".gp"),
+                     trajectory_script(stem, f.campaign + ": " + f.file));
+      html += fmt::format("<h3>{}: {}</h3>\n<img src=\"{}.png\" alt=\"{}\">\n",
+                          html_escape(f.campaign), f.file, stem, stem);
+      rows += fmt::format(
+          "<tr><td>{}</td><td>{}</td><td>{:.4g}</td><td>{:.4g}</td><td>{:.0f} %</td><td>{}</td>"
+          "<td>{:.3f}</td></tr>\n",
+          html_escape(f.campaign), f.file, f.lyapunov_start, f.lyapunov_end,
+          100.0 * f.lyapunov_decreasing_share, f.lyapunov_end < f.lyapunov_start ? "yes" : "no",
+          f.chattering_per_s);
+      figures.push_back(f);
+    }
+  }
+  if (figures.empty()) {
+    html +=
+        "<p>No trajectories recorded: run the campaign with <code>--trajectories "
+        "LIST</code> (hydestoc-mc) to draw chosen episodes.</p>\n";
+  } else {
+    html +=
+        "<h3>Lyapunov function and chattering (over the flight, to the first foot "
+        "contact)</h3>\n<table><tr><th>campaign</th><th>trajectory</th><th>V start</th>"
+        "<th>V at touchdown</th><th>steps with V falling</th><th>V decreased</th>"
+        "<th>Fe total variation per s</th></tr>\n" +
+        rows + "</table>\n";
+  }
+  html += "</body></html>\n";
+  write_file_atomically(out.path() / "index.html", html);
+  out.commit();
+  return figures;
+}
+
+}  // namespace hydestoc
