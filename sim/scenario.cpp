@@ -148,8 +148,7 @@ ScenarioFile load_scenario_file(const std::filesystem::path& file) {
 const ScenarioSet& ScenarioFile::set(const std::string& name, std::string_view what) const {
   const auto it = sets.find(name);
   if (it == sets.end()) {
-    throw InputError(
-        fmt::format("{}: expected one of {}, got '{}'", what, list_names(sets), name));
+    throw InputError(fmt::format("{}: expected one of {}, got '{}'", what, list_names(sets), name));
   }
   return it->second;
 }

@@ -82,7 +82,6 @@ class VehicleModel {
   double propellant_kg() const;
   /// A point given in the body frame, in the world.
   std::array<double, 2> to_world(const std::array<double, 2>& body_point) const;
-  
 
   const VehicleGeometry& geometry() const;
   const VehicleConfig& config() const;

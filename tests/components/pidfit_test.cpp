@@ -32,8 +32,8 @@ TEST(PidFit, LowersTheCostAndWritesGainsThatLoad) {
   const RigSetup setup = shipped_setup();
   const PidFitResult r = fit_pid_gains(setup, tiny_fit());
   EXPECT_LT(r.final_cost, r.initial_cost);
-  const PidGains back = parse_pid_gains(
-      ConfigNode::load_string(pid_gains_yaml(r.gains, "test"), "fitted gains"));
+  const PidGains back =
+      parse_pid_gains(ConfigNode::load_string(pid_gains_yaml(r.gains, "test"), "fitted gains"));
   EXPECT_EQ(back.side.kp, r.gains.side.kp);
   EXPECT_EQ(back.nozzle.kd, r.gains.nozzle.kd);
   // The loaded gains give the fit's final cost again.

@@ -51,6 +51,33 @@ TEST(LocalRig, ReferencePidLandsAtLeast23Of25FixedReferenceEpisodes) {
   EXPECT_GE(landed, 23);
 }
 
+TEST(LocalRig, ShippedPolicyLandsAndFittedGainsLandCloserThanTheReference) {
+  // The shipped files against the model they were made on: DDPG alone and
+  // the fitted PID each land all of 25 fixed reference episodes, and the
+  // fitted gains miss by less than the reference gains on the same seeds.
+  const auto flown = [](CampaignOptions o) {
+    o.out = "unused";
+    LocalRig rig(make_rig_setup(o));
+    int landed = 0;
+    double miss = 0.0;
+    for (std::uint64_t i = 0; i < 25; ++i) {
+      const EpisodeResult r = rig.run_episode(1, i).result;
+      landed += r.outcome == Outcome::kLanded ? 1 : 0;
+      miss += r.miss_m / 25.0;
+    }
+    return std::pair{landed, miss};
+  };
+  CampaignOptions ddpg;
+  ddpg.controller = "ddpg";
+  ddpg.policy_file = shipped_config_dir() / "policies" / "ddpg-reference.json";
+  EXPECT_EQ(flown(ddpg).first, 25);
+  CampaignOptions fitted;
+  fitted.gains_file = shipped_config_dir() / "pid_gains_fitted.yaml";
+  const auto [fitted_landed, fitted_miss] = flown(fitted);
+  EXPECT_EQ(fitted_landed, 25);
+  EXPECT_LT(fitted_miss, flown(CampaignOptions{}).second);
+}
+
 TEST(Campaign, TwoRunsOfTheSameCampaignWriteByteIdenticalEpisodes) {
   const std::filesystem::path dir = testing::temp_dir("repeat");
   run_local_campaign(small_campaign(dir / "a", 6));
