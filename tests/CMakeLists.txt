@@ -21,7 +21,7 @@ hydestoc_test(ddpg_tests
   components/policy_test.cpp
   components/reward_shaping_test.cpp)
 target_link_libraries(ddpg_tests PRIVATE hydestoc_ddpg)
-hydestoc_test(trainer_tests components/trainer_test.cpp)
+hydestoc_test(trainer_tests components/trainer_test.cpp components/ga_test.cpp)
 target_link_libraries(trainer_tests PRIVATE hydestoc_training)
 hydestoc_test(pidfit_tests components/pidfit_test.cpp)
 target_link_libraries(pidfit_tests PRIVATE hydestoc_pidfit)
@@ -34,6 +34,8 @@ add_test(NAME cli.bad_arguments_are_refused
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_arguments_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli.report_is_drawn_and_renders
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh ${PROJECT_BINARY_DIR})
+add_test(NAME cli.ga_resumes_after_a_kill
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/ga_resume_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli.train_resumes_after_a_kill
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_resume_test.sh ${PROJECT_BINARY_DIR})
 

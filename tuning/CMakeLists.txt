@@ -22,3 +22,7 @@ add_library(hydestoc_report STATIC report.cpp)
 target_link_libraries(hydestoc_report PUBLIC hydestoc_base)
 add_executable(hydestoc-report report_main.cpp)
 target_link_libraries(hydestoc-report PRIVATE hydestoc_report hydestoc_tool)
+
+add_executable(hydestoc-ga ga_main.cpp)
+target_sources(hydestoc_training PRIVATE ga.cpp)
+target_link_libraries(hydestoc-ga PRIVATE hydestoc_training hydestoc_tool)

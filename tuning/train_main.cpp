@@ -47,6 +47,11 @@ int main(int argc, char** argv) {
   app.add_option("--batch", batch, "minibatch size (default: the profile's)");
   app.add_option("--noise-sigma", noise_sigma, "OU exploration sigma (default: the profile's)");
   app.add_option("--noise-theta", noise_theta, "OU exploration theta (default: the profile's)");
+  std::string exploration = "ou";
+  app.add_option("--exploration", exploration,
+                 "ou (Ornstein-Uhlenbeck) or original (a' = 0.8 a + N(0, 0.4^2), the "
+                 "rocket-lander agent's)")
+      ->capture_default_str();
   app.add_option("--vehicle", campaign.vehicle_file, "vehicle file (default: the shipped one)");
   app.add_option("--scenarios", campaign.scenarios_file, "scenarios file (default: shipped)");
   app.add_option("--out", campaign.out, "run folder to write (staged as OUT.partial)")->required();
@@ -69,6 +74,11 @@ int main(int argc, char** argv) {
     s.agent.batch = batch.value_or(s.agent.batch);
     s.noise.sigma = noise_sigma.value_or(s.noise.sigma);
     s.noise.theta = noise_theta.value_or(s.noise.theta);
+    if (exploration == "original")
+      s.exploration = TrainerSettings::Exploration::kShrink;
+    else if (exploration != "ou")
+      throw InputError(
+          fmt::format("--exploration: expected ou or original, got '{}'", exploration));
     validate_settings(s);
     job.setup = make_rig_setup(campaign);
     job.rsf = load_reward_shaping(rsf_file);

@@ -249,14 +249,15 @@ std::uint64_t training_fingerprint(const TrainingJob& job) {
   const DdpgSettings& a = s.agent;
   std::string text = fmt::format(
       "actor {} {} critic {} {} lr {:a} {:a} gamma {:a} tau {:a} batch {} init {:a} "
-      "noise {:a} {:a} {:a} {:a} episodes {} steps {} seed {} replay {} standardisation {} "
+      "noise {} {:a} {:a} {:a} {:a} {:a} {:a} episodes {} steps {} seed {} replay {} "
+      "standardisation {} "
       "validation {} {} tvc {} set {} wind {} files {:016x} rsf {}",
       fmt::join(a.actor_hidden, ","), a.actor_activations.size(), fmt::join(a.critic_hidden, ","),
       a.critic_activations.size(), a.actor_learning_rate, a.critic_learning_rate, a.gamma, a.tau,
-      a.batch, a.final_init, s.noise.theta, s.noise.sigma, s.noise.dt, s.noise.mu, s.episodes,
-      s.max_steps, s.seed, s.replay_capacity, s.standardisation_episodes, s.validate_every,
-      s.validation_episodes, s.tvc, job.setup.scenario_set, job.setup.wind.value_or("-"),
-      job.config_digest, job.rsf.name);
+      a.batch, a.final_init, static_cast<int>(s.exploration), s.noise.theta, s.noise.sigma,
+      s.noise.dt, s.noise.mu, s.shrink.keep, s.shrink.sigma, s.episodes, s.max_steps, s.seed,
+      s.replay_capacity, s.standardisation_episodes, s.validate_every, s.validation_episodes, s.tvc,
+      job.setup.scenario_set, job.setup.wind.value_or("-"), job.config_digest, job.rsf.name);
   for (const Activation act : a.actor_activations)
     text += activation_name(act);
   for (const Activation act : a.critic_activations)
@@ -309,7 +310,11 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
     bool finished = false;
     for (; k < s.max_steps && !finished; ++k) {
       z.col(0) = standardised(f, run.policy);
-      Eigen::VectorXf a = run.agent.act(z).col(0) + run.noise.sample(run.explore);
+      Eigen::VectorXf a = run.agent.act(z).col(0);
+      if (s.exploration == TrainerSettings::Exploration::kShrink)
+        shrink_and_perturb(a, s.shrink, run.explore);
+      else
+        a += run.noise.sample(run.explore);
       a = a.cwiseMax(-1.0f).cwiseMin(1.0f);
       const EnvStep step = env.step(a);
       const Eigen::VectorXf next = standardised(step.features, run.policy);

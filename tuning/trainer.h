@@ -24,7 +24,10 @@ namespace hydestoc {
 
 struct TrainerSettings {
   DdpgSettings agent;
+  enum class Exploration { kOrnsteinUhlenbeck, kShrink };
+  Exploration exploration = Exploration::kOrnsteinUhlenbeck;
   OuSettings noise{0.15, 0.2, 1.0, 0.0};
+  ShrinkNoiseSettings shrink;  ///< the original's a' = 0.8 a + N(0, 0.4^2), if chosen
   std::uint64_t episodes = 500;
   std::int64_t max_steps = 500;  ///< per training episode (a truncation)
   std::uint64_t seed = 1;

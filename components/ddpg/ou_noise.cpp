@@ -26,4 +26,9 @@ double OuNoise::stationary_variance() const {
   return s_.sigma * s_.sigma * s_.dt / (1.0 - keep * keep);
 }
 
+void shrink_and_perturb(Eigen::VectorXf& action, const ShrinkNoiseSettings& s, Rng& rng) {
+  for (Eigen::Index i = 0; i < action.size(); ++i)
+    action[i] = static_cast<float>(s.keep * action[i] + s.sigma * rng.normal());
+}
+
 }  // namespace hydestoc

@@ -34,4 +34,14 @@ class OuNoise {
   Eigen::VectorXf x_;
 };
 
+/// The original rocket-lander agent's exploration (vehicle.md): each action
+/// a' = keep a + N(0, sigma^2), before clipping; keep 0.8, sigma 0.4 there.
+struct ShrinkNoiseSettings {
+  double keep = 0.8;
+  double sigma = 0.4;
+};
+
+/// Applies it to `action` in place, drawing from `rng`.
+void shrink_and_perturb(Eigen::VectorXf& action, const ShrinkNoiseSettings& settings, Rng& rng);
+
 }  // namespace hydestoc

@@ -13,7 +13,7 @@ expect_refused() {  # expect_refused "message fragment" command...
   local out="$work/run"
   rm -rf "$out"
   local out_flag=(--out "$out")
-  case "$(basename "$1")" in hydestoc-mc|hydestoc-sim|hydestoc-clock|hydestoc-train|hydestoc-pidfit) ;; *) out_flag=() ;; esac
+  case "$(basename "$1")" in hydestoc-mc|hydestoc-sim|hydestoc-clock|hydestoc-train|hydestoc-pidfit|hydestoc-ga|hydestoc-hswitch) ;; *) out_flag=() ;; esac
   "$@" "${out_flag[@]}" > "$work/stdout" 2> "$work/stderr"
   local status=$?
   if [ $status -ne 2 ]; then
@@ -58,6 +58,7 @@ expect_refused "--profile: expected small or paper, got 'huge'" "$train" --profi
 expect_refused "--tau: expected a value in (0, 1], got 0" "$train" --tau 0
 expect_refused "--episodes, --max-steps" "$train" --episodes 0
 expect_refused "--tvc: expected on or off" "$train" --tvc sometimes
+expect_refused "--exploration: expected ou or original, got 'gauss'" "$train" --exploration gauss
 printf 'name: x\nweights: {pos: 1}\n' > "$work/rsf.yaml"
 expect_refused "rsf.yaml: weights.x: expected a number" "$train" --rsf "$work/rsf.yaml"
 pidfit="$1/tuning/hydestoc-pidfit"
@@ -65,5 +66,12 @@ expect_refused "--ensemble: expected SET:EPISODES" "$pidfit" --ensemble referenc
 expect_refused "--ensemble: expected one of" "$pidfit" --ensemble windy:3
 expect_refused "--eval-sets: expected one of" "$pidfit" --eval-sets reference,windy
 expect_refused "/no/such/gains.yaml: cannot open the file" "$pidfit" --gains /no/such/gains.yaml
+ga="$1/tuning/hydestoc-ga"
+expect_refused "--preset: expected tiny, small or paper, got 'huge'" "$ga" --preset huge
+expect_refused "expected population >= 2" "$ga" --preset tiny --population 1
+hswitch="$1/tuning/hydestoc-hswitch"
+policy="$(dirname "$0")/../../config/policies/ddpg-reference.json"
+expect_refused "--h-switch: 2 is given twice" "$hswitch" --policy "$policy" --h-switch 2,2
+expect_refused "--tvc: expected on or off, got 'maybe'" "$hswitch" --policy "$policy" --tvc on,maybe
 
 exit $failures

@@ -135,6 +135,22 @@ TEST(OuNoise, MeanAndVarianceMatchTheStationaryProcess) {
   EXPECT_NEAR(var, noise.stationary_variance(), 0.03 * noise.stationary_variance());
 }
 
+TEST(ShrinkNoise, TheOriginalsExplorationHasMeanKeepTimesActionAndItsSigma) {
+  Rng rng(9);
+  const ShrinkNoiseSettings settings;  // 0.8, 0.4
+  double sum = 0.0, sq = 0.0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    Eigen::VectorXf a = Eigen::VectorXf::Constant(1, 0.5f);
+    shrink_and_perturb(a, settings, rng);
+    sum += a[0];
+    sq += a[0] * a[0];
+  }
+  const double mean = sum / n, var = sq / n - mean * mean;
+  EXPECT_NEAR(mean, 0.4, 0.005);
+  EXPECT_NEAR(var, 0.16, 0.02 * 0.16);
+}
+
 /// A fixed batch of random transitions.
 ReplayBuffer::Batch random_batch(int state_size, int action_size, int n, Rng& rng) {
   ReplayBuffer::Batch b(state_size, action_size, n);

@@ -1,0 +1,499 @@
+#include "tuning/ga.h"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <numeric>
+#include <sstream>
+#include <thread>
+
+#include "components/ddpg/policy.h"
+#include "components/rig/campaign.h"
+#include "sim/base/fnv.h"
+#include "sim/base/gnuplot.h"
+#include "sim/base/input_error.h"
+#include "sim/base/staged_dir.h"
+
+namespace hydestoc {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr std::size_t kWeightCount = 13, kFormCount = 6, kGeneCount = kWeightCount + kFormCount;
+// Weight genes (RewardShaping::kWeightNames order).
+constexpr std::size_t kPos = 0, kVel = 3, kMain = 10, kSide = 11;
+constexpr double kMaxWeight = 10.0;
+
+using Genes = std::array<double, kGeneCount>;  ///< weights, then forms (0 square, 1 abs)
+
+Genes genes_of(const RewardShaping& r) {
+  Genes g{};
+  for (std::size_t i = 0; i < kWeightCount; ++i)
+    g[i] = r.weights[i];
+  for (std::size_t i = 0; i < kFormCount; ++i)
+    g[kWeightCount + i] = r.forms[i] == TermForm::kAbs ? 1.0 : 0.0;
+  return g;
+}
+
+/// Coefficients are one-decimal numbers in [0, kMaxWeight].
+double coefficient(double w) {
+  return std::clamp(std::round(w * 10.0) / 10.0, 0.0, kMaxWeight);
+}
+
+RewardShaping rsf_of(const Genes& g, const std::string& name) {
+  RewardShaping r;
+  r.name = name;
+  for (std::size_t i = 0; i < kWeightCount; ++i)
+    r.weights[i] = coefficient(g[i]);
+  for (std::size_t i = 0; i < kFormCount; ++i)
+    r.forms[i] = g[kWeightCount + i] >= 0.5 ? TermForm::kAbs : TermForm::kSquare;
+  return r;
+}
+
+RewardShaping reference_rsf() {
+  return load_reward_shaping(shipped_config_dir() / "rsf" / "reference.yaml");
+}
+
+std::size_t pick(Rng& rng, std::size_t n) {
+  return static_cast<std::size_t>(rng.next() % n);
+}
+
+/// One state term on (with its norm's weight), the action costs on or off.
+std::vector<Genes> mapping_candidates() {
+  const Genes reference = genes_of(reference_rsf());
+  std::vector<Genes> out;
+  for (std::size_t term : {1, 2, 4, 5, 6, 7, 8, 9}) {  // x, y, vx, vy, theta, omega, legs
+    for (bool actions : {true, false}) {
+      Genes g = reference;
+      std::fill(g.begin(), g.begin() + kWeightCount, 0.0);
+      g[term] = 1.0;
+      if (term == 1 || term == 2)
+        g[kPos] = 1.0;
+      if (term == 4 || term == 5)
+        g[kVel] = 1.0;
+      g[kMain] = g[kSide] = actions ? 1.0 : 0.0;
+      out.push_back(g);
+    }
+  }
+  return out;
+}
+
+Genes random_genes(Rng& rng) {
+  constexpr std::array<double, 4> kLadder{0.0, 0.5, 1.0, 2.0};
+  Genes g{};
+  for (std::size_t i = 0; i < kWeightCount; ++i)
+    g[i] = kLadder[pick(rng, kLadder.size())];
+  for (std::size_t i = 0; i < kFormCount; ++i)
+    g[kWeightCount + i] = rng.bernoulli(0.5) ? 1.0 : 0.0;
+  return g;
+}
+
+/// Linear ranking: the best of n is drawn with weight n, the worst with 1.
+std::size_t rank_select(std::size_t n, Rng& rng) {
+  std::uint64_t ticket = rng.next() % (n * (n + 1) / 2);
+  for (std::size_t r = 0; r < n; ++r) {
+    const std::uint64_t weight = n - r;
+    if (ticket < weight)
+      return r;
+    ticket -= weight;
+  }
+  return n - 1;
+}
+
+struct Offspring {
+  Genes genes;
+  std::string phase;
+};
+
+Offspring cross(const std::vector<Genes>& p, Rng& rng) {
+  Offspring o{p[0], ""};
+  switch (pick(rng, 4)) {
+    case 0: {
+      const std::size_t cut = 1 + pick(rng, kGeneCount - 1);
+      std::copy(p[1].begin() + long(cut), p[1].end(), o.genes.begin() + long(cut));
+      o.phase = "one-point";
+      break;
+    }
+    case 1: {
+      std::size_t a = 1 + pick(rng, kGeneCount - 1), b = 1 + pick(rng, kGeneCount - 1);
+      if (a > b)
+        std::swap(a, b);
+      std::copy(p[1].begin() + long(a), p[1].begin() + long(b), o.genes.begin() + long(a));
+      o.phase = "two-point";
+      break;
+    }
+    case 2:
+      for (std::size_t i = 0; i < kGeneCount; ++i)
+        o.genes[i] = p[pick(rng, 3)][i];
+      o.phase = "multi-parent";
+      break;
+    default:
+      for (std::size_t i = 0; i < kGeneCount; ++i)
+        o.genes[i] = rng.bernoulli(0.5) ? p[0][i] : p[1][i];
+      o.phase = "uniform";
+  }
+  return o;
+}
+
+void mutate(Offspring& o, Rng& rng) {
+  Genes& g = o.genes;
+  const std::size_t w = pick(rng, kWeightCount);
+  switch (pick(rng, 5)) {
+    case 0:
+      g[w] = rng.bernoulli(0.5) ? 2.0 * g[w] : 0.5 * g[w];
+      o.phase += "+proportional";
+      break;
+    case 1: {
+      std::vector<std::size_t> square;
+      for (std::size_t i = 0; i < kFormCount; ++i) {
+        if (g[kWeightCount + i] < 0.5)
+          square.push_back(kWeightCount + i);
+      }
+      if (!square.empty())
+        g[square[pick(rng, square.size())]] = 1.0;
+      o.phase += "+order-reduction";
+      break;
+    }
+    case 2:
+      g[w] = std::clamp(g[w] + 0.1 * (static_cast<double>(pick(rng, 11)) - 5.0), 0.0, 2.0);
+      o.phase += "+additive-limited";
+      break;
+    case 3:
+      g[w] += rng.uniform(-1.0, 1.0);
+      o.phase += "+additive-unlimited";
+      break;
+    default:
+      g[kPos] *= rng.bernoulli(0.5) ? 2.0 : 0.5;
+      o.phase += "+euclidean";
+  }
+}
+
+/// The mean potential-based fitness of a policy over `n` seeded landings.
+double test_policy(const GaJob& job, const fs::path& policy, std::uint64_t seed, int n) {
+  RigSetup setup = job.setup;
+  setup.policy = load_policy(policy);
+  setup.arbiter.mode = GuidanceMode::kDdpg;
+  LocalRig rig(setup);
+  double sum = 0.0;
+  for (int e = 0; e < n; ++e)
+    sum += rig.run_episode(seed, static_cast<std::uint64_t>(e)).result.fitness;
+  return sum / n;
+}
+
+std::uint64_t ga_fingerprint(const GaJob& job) {
+  const GaSettings& s = job.settings;
+  TrainingJob t;
+  t.setup = job.setup;
+  t.rsf = reference_rsf();
+  t.settings = s.training;
+  t.config_digest = job.config_digest;
+  return fnv1a64(fmt::format("{} {} {} {} {} {:a} {} {:a} {} {:016x}", s.population, s.generations,
+                             s.elite, s.trainings, s.test_landings, s.elite_threshold,
+                             s.elite_landings, s.mutation_probability, s.seed,
+                             training_fingerprint(t)));
+}
+
+/// Finished evaluations (id -> fitness mean, spread), kept in
+/// DIR.partial/evaluations.csv after each one.
+class EvaluationLog {
+ public:
+  EvaluationLog(fs::path file, std::uint64_t fingerprint, bool resume)
+      : file_(std::move(file)), header_(fmt::format("# hydestoc-ga {:016x}\n", fingerprint)) {
+    if (!resume || !fs::exists(file_))
+      return;
+    std::stringstream in(read_file(file_));
+    std::string line;
+    std::getline(in, line);
+    if (line + "\n" != header_) {
+      throw InputError(
+          fmt::format("{}: cannot resume: written by another search configuration; resume with the "
+                      "options it was started with, or remove the folder",
+                      file_.string()));
+    }
+    for (int id; std::getline(in, line);) {
+      double mean = 0.0, spread = 0.0;
+      if (std::sscanf(line.c_str(), "%d,%lf,%lf", &id, &mean, &spread) != 3)
+        throw InputError(
+            fmt::format("{}: cannot resume: malformed line '{}'", file_.string(), line));
+      done_[id] = {mean, spread};
+      text_ += line + "\n";
+    }
+  }
+  bool find(int id, double& mean, double& spread) const {
+    const std::lock_guard lock(mutex_);
+    const auto it = done_.find(id);
+    if (it == done_.end())
+      return false;
+    std::tie(mean, spread) = it->second;
+    return true;
+  }
+  void add(int id, double mean, double spread) {
+    const std::lock_guard lock(mutex_);
+    done_[id] = {mean, spread};
+    // %a: the exact bits, so a resumed search ranks exactly as before.
+    text_ += fmt::format("{},{:a},{:a}\n", id, mean, spread);
+    write_file_atomically(file_, header_ + text_);
+  }
+
+ private:
+  fs::path file_;
+  std::string header_, text_;
+  std::map<int, std::pair<double, double>> done_;
+  mutable std::mutex mutex_;
+};
+
+void evaluate(const GaJob& job, const fs::path& work, Individual& ind, EvaluationLog& log) {
+  const GaSettings& s = job.settings;
+  for (int k = 0; k < s.trainings; ++k)
+    ind.training_seeds.push_back(
+        mix_seed(mix_seed(s.seed, std::uint64_t(ind.id)), std::uint64_t(k)));
+  ind.evaluated = true;
+  if (log.find(ind.id, ind.fitness_mean, ind.fitness_std))
+    return;
+  std::vector<double> fitness;
+  for (int k = 0; k < s.trainings; ++k) {
+    TrainingJob t;
+    t.setup = job.setup;
+    t.rsf = ind.rsf;
+    t.settings = s.training;
+    t.settings.seed = ind.training_seeds[std::size_t(k)];
+    t.dir = work / "trainings" / fmt::format("individual-{}-training-{}", ind.id, k);
+    t.trained_by = fmt::format("hydestoc-ga individual {} training {}", ind.id, k);
+    t.config_digest = job.config_digest;
+    t.resume = true;  // a training cut by a kill goes on from its checkpoint
+    if (!fs::exists(t.dir / "policy.json"))
+      train(t);
+    double f = test_policy(job, t.dir / "policy.json", mix_seed(s.seed, 0x7e57), s.test_landings);
+    if (f >= s.elite_threshold)
+      f = test_policy(job, t.dir / "policy.json", mix_seed(s.seed, 0xe117e), s.elite_landings);
+    fitness.push_back(f);
+  }
+  const double mean = std::accumulate(fitness.begin(), fitness.end(), 0.0) / double(fitness.size());
+  double var = 0.0;
+  for (double f : fitness)
+    var += (f - mean) * (f - mean) / double(fitness.size());
+  ind.fitness_mean = mean;
+  ind.fitness_std = std::sqrt(var);
+  log.add(ind.id, ind.fitness_mean, ind.fitness_std);
+  spdlog::info("individual {} ({}): fitness {:.3f} +- {:.3f}", ind.id, ind.phase, ind.fitness_mean,
+               ind.fitness_std);
+}
+
+/// Evaluates `todo` on `jobs` threads; each result lands in its own
+/// individual, so any thread count gives the same.
+void evaluate_all(const GaJob& job, const fs::path& work, std::vector<Individual*> todo,
+                  EvaluationLog& log) {
+  std::mutex mutex;
+  std::size_t next = 0;
+  std::exception_ptr failure;
+  const auto worker = [&] {
+    for (;;) {
+      Individual* ind = nullptr;
+      {
+        const std::lock_guard lock(mutex);
+        if (next == todo.size() || failure)
+          return;
+        ind = todo[next++];
+      }
+      try {
+        evaluate(job, work, *ind, log);
+      } catch (...) {
+        const std::lock_guard lock(mutex);
+        failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int i = 1; i < job.jobs; ++i)
+    threads.emplace_back(worker);
+  worker();
+  for (std::thread& t : threads)
+    t.join();
+  if (failure)
+    std::rethrow_exception(failure);
+}
+
+std::string individuals_csv(const std::vector<Individual>& all) {
+  std::string csv = "id,generation,phase,parents";
+  for (const char* w : RewardShaping::kWeightNames)
+    csv += fmt::format(",w_{}", w);
+  for (const char* f : RewardShaping::kFormNames)
+    csv += fmt::format(",form_{}", f);
+  csv += ",fitness_mean,fitness_std,training_seeds\n";
+  for (const Individual& i : all) {
+    csv += fmt::format("{},{},{},{}", i.id, i.generation, i.phase, fmt::join(i.parents, ";"));
+    for (double w : i.rsf.weights)
+      csv += fmt::format(",{}", w);
+    for (TermForm f : i.rsf.forms)
+      csv += f == TermForm::kAbs ? ",abs" : ",square";
+    csv +=
+        fmt::format(",{},{},{}\n", i.fitness_mean, i.fitness_std, fmt::join(i.training_seeds, ";"));
+  }
+  return csv;
+}
+
+constexpr const char* kPlotScript =
+    R"gp(# Fitness by generation (re-render: gnuplot fitness_by_generation.gp).
+set terminal pngcairo size 900,520 font "sans,10"
+set output "fitness_by_generation.png"
+set datafile separator ","
+set title "PbGA: fitness of every individual by generation"
+set xlabel "generation"
+set ylabel "mean potential-based fitness (0..5)"
+set yrange [0:5.2]
+set grid
+set key bottom right
+plot "individuals.csv" skip 1 using ($2 + 0.1 * (rand(0) - 0.5)):24 with points pt 7 ps 0.8 title "individual", \
+     "" skip 1 using 2:24 smooth unique with lines dt 2 title "generation mean"
+)gp";
+
+}  // namespace
+
+GaSettings ga_preset(const std::string& name) {
+  GaSettings s;
+  s.training = trainer_profile("small");
+  if (name == "tiny") {
+    s.population = 4;
+    s.generations = 2;
+    s.elite = 1;
+    s.test_landings = 2;
+    s.elite_landings = 2;
+    s.training.agent.actor_hidden = {16, 16};
+    s.training.agent.critic_hidden = {16, 16};
+    s.training.episodes = 3;
+    s.training.max_steps = 60;
+    s.training.standardisation_episodes = 1;
+    s.training.validate_every = 3;
+    s.training.validation_episodes = 1;
+    return s;
+  }
+  if (name == "small") {
+    s.training.episodes = 400;
+    s.training.agent.tau = 0.005;
+    s.training.validation_episodes = 10;
+    return s;
+  }
+  if (name == "paper") {
+    s.population = 70;
+    s.generations = 15;
+    s.elite = 7;
+    s.trainings = 5;
+    s.training.episodes = 500;
+    s.training.agent.actor_learning_rate = 1e-3;  // the HYDESTOC group's rates
+    s.training.agent.critic_learning_rate = 1e-2;
+    s.training.tvc = false;  // they trained the GA individuals with the nozzle off
+    return s;
+  }
+  throw InputError(fmt::format("--preset: expected tiny, small or paper, got '{}'", name));
+}
+
+std::string rsf_yaml(const RewardShaping& r) {
+  std::string y = fmt::format(
+      "# A reward-shaping individual (config/FORMATS.md).\nname: {}\nweights:\n", r.name);
+  for (std::size_t i = 0; i < kWeightCount; ++i)
+    y += fmt::format("  {}: {}\n", RewardShaping::kWeightNames[i], r.weights[i]);
+  y += "forms:\n";
+  for (std::size_t i = 0; i < kFormCount; ++i)
+    y += fmt::format("  {}: {}\n", RewardShaping::kFormNames[i],
+                     r.forms[i] == TermForm::kAbs ? "abs" : "square");
+  return y;
+}
+
+GaResult run_ga(const GaJob& job) {
+  const GaSettings& s = job.settings;
+  if (s.population < 2 || s.generations < 1 || s.elite < 0 || s.elite >= s.population ||
+      s.trainings < 1 || s.test_landings < 1 || s.elite_landings < 1)
+    throw InputError(
+        "the search's sizes: expected population >= 2, 0 <= elite < population, "
+        "and at least 1 generation, training and test landing");
+  validate_settings(s.training);
+  StagedDir out(job.dir, false, StagedDir::Staging::kResumable);
+  if (out.resumed() && !job.resume) {
+    throw InputError(
+        fmt::format("{}: holds an interrupted search; pass --resume to go on with it, or remove it",
+                    out.path().string()));
+  }
+  EvaluationLog log(out.path() / "evaluations.csv", ga_fingerprint(job), job.resume);
+
+  std::vector<Individual> all;
+  const auto add = [&](const Genes& g, int generation, std::string phase,
+                       std::vector<int> parents) {
+    Individual i;
+    i.id = static_cast<int>(all.size());
+    i.generation = generation;
+    i.phase = std::move(phase);
+    i.parents = std::move(parents);
+    i.rsf = rsf_of(g, fmt::format("ga-{}", i.id));
+    all.push_back(i);
+  };
+  // Generation 0: the replication, the mapping candidates, random ones.
+  Rng seeding(stream_seed(s.seed, "ga-generation-0"));
+  add(genes_of(reference_rsf()), 0, "replication", {});
+  for (const Genes& g : mapping_candidates()) {
+    if (static_cast<int>(all.size()) < s.population)
+      add(g, 0, "mapping", {});
+  }
+  while (static_cast<int>(all.size()) < s.population)
+    add(random_genes(seeding), 0, "random", {});
+  std::vector<int> current(all.size());
+  std::iota(current.begin(), current.end(), 0);
+
+  for (int gen = 0;; ++gen) {
+    std::vector<Individual*> todo;
+    for (int id : current) {
+      if (!all[std::size_t(id)].evaluated)
+        todo.push_back(&all[std::size_t(id)]);
+    }
+    spdlog::info("generation {} of {}: evaluating {} individuals", gen + 1, s.generations,
+                 todo.size());
+    evaluate_all(job, out.path(), todo, log);
+    if (gen + 1 == s.generations)
+      break;
+    // Ids, not pointers: adding offspring grows `all`.
+    std::vector<int> ranked = current;
+    std::stable_sort(ranked.begin(), ranked.end(), [&](int a, int b) {
+      return all[std::size_t(a)].fitness_mean > all[std::size_t(b)].fitness_mean;
+    });
+    Rng rng(stream_seed(s.seed, fmt::format("ga-generation-{}", gen + 1)));
+    std::vector<int> next(ranked.begin(), ranked.begin() + s.elite);  // elitism: kept as they are
+    while (static_cast<int>(next.size()) < s.population) {
+      std::vector<int> parents;
+      std::vector<Genes> genes;
+      for (int p = 0; p < 3; ++p) {
+        parents.push_back(ranked[rank_select(ranked.size(), rng)]);
+        genes.push_back(genes_of(all[std::size_t(parents.back())].rsf));
+      }
+      Offspring o = cross(genes, rng);
+      if (rng.bernoulli(s.mutation_probability))
+        mutate(o, rng);
+      if (o.phase.rfind("multi-parent", 0) != 0)
+        parents.pop_back();
+      add(o.genes, gen + 1, o.phase, parents);
+      next.push_back(all.back().id);
+    }
+    current = next;
+  }
+
+  GaResult result;
+  result.individuals = all;
+  for (const Individual& i : all) {
+    if (i.fitness_mean > all[std::size_t(result.best)].fitness_mean)
+      result.best = i.id;
+  }
+  const Individual& best = all[std::size_t(result.best)];
+  write_file_atomically(out.path() / "individuals.csv", individuals_csv(all));
+  write_file_atomically(out.path() / "best_rsf.yaml", rsf_yaml(best.rsf));
+  fs::copy_file(
+      out.path() / "trainings" / fmt::format("individual-{}-training-0", best.id) / "policy.json",
+      out.path() / "best_policy.json", fs::copy_options::overwrite_existing);
+  render_gnuplot(out.path() / "fitness_by_generation.gp", kPlotScript);
+  fs::remove(out.path() / "evaluations.csv");
+  out.commit();
+  return result;
+}
+
+}  // namespace hydestoc

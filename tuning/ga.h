@@ -1,0 +1,83 @@
+#pragma once
+
+// The PbGA reward-shaping search (method.md §2) over the RSF chromosome:
+// 13 one-decimal coefficients and 6 form genes. Generation 0 holds the
+// replication (the reference RSF), the mapping candidates (one state term
+// on at a time, the action costs on or off) and random individuals; each
+// later generation keeps its elite and fills up with offspring of
+// rank-selected parents, crossed over (one-point, two-point, multi-parent,
+// uniform) and mutated (proportional x2/÷2, order reduction square -> abs,
+// additive limited/unlimited, Euclidean weight). An individual is trained
+// `trainings` times (recorded seeds) and tested on `test_landings` seeded
+// landings; its fitness is the mean potential-based score (0..5), and one
+// of fitness >= elite_threshold is re-tested on an MC of elite_landings.
+//
+// Everything random comes from streams of the search's seed, and each
+// evaluation depends only on its individual, so the search gives the same
+// individuals for any --jobs, and a killed run resumed from its checkpoint
+// (every finished evaluation, in DIR.partial/evaluations.csv) loses no
+// finished work and reaches the same final population.
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "components/ddpg/reward_shaping.h"
+#include "components/rig/local_rig.h"
+#include "tuning/trainer.h"
+
+namespace hydestoc {
+
+struct GaSettings {
+  int population = 8;
+  int generations = 3;
+  int elite = 2;  ///< kept unchanged into the next generation
+  int trainings = 1;
+  int test_landings = 10;
+  double elite_threshold = 4.0;
+  int elite_landings = 10;
+  double mutation_probability = 0.5;  ///< per offspring
+  std::uint64_t seed = 1;
+  TrainerSettings training;  ///< its seed is replaced per training
+};
+
+/// "tiny" (tests: the machinery in seconds), "small" (within an hour on
+/// this machine), "paper" (the study's 70 x 15, 5 trainings); else refused.
+GaSettings ga_preset(const std::string& name);
+
+struct Individual {
+  int id = 0;
+  int generation = 0;
+  std::string phase;  ///< replication, mapping, random, elite, crossover kind + mutation
+  std::vector<int> parents;
+  RewardShaping rsf;
+  std::vector<std::uint64_t> training_seeds;
+  double fitness_mean = 0.0;  ///< mean over the trainings
+  double fitness_std = 0.0;   ///< spread over the trainings
+  bool evaluated = false;
+};
+
+struct GaJob {
+  RigSetup setup;
+  GaSettings settings;
+  std::filesystem::path dir;  ///< written as DIR.partial, renamed at the end
+  std::uint64_t config_digest = 0;
+  int jobs = 1;
+  bool resume = false;
+};
+
+struct GaResult {
+  std::vector<Individual> individuals;  ///< every one evaluated, by id
+  int best = 0;                         ///< id of the best
+};
+
+/// Writes DIR/individuals.csv, DIR/best_rsf.yaml, DIR/best_policy.json and
+/// DIR/fitness_by_generation.png.
+GaResult run_ga(const GaJob& job);
+
+/// The genes as one-decimal coefficients and forms (what operators act on).
+std::string rsf_yaml(const RewardShaping& rsf);
+
+}  // namespace hydestoc
