@@ -21,7 +21,8 @@ hydestoc_test(ddpg_tests
   components/policy_test.cpp
   components/reward_shaping_test.cpp)
 target_link_libraries(ddpg_tests PRIVATE hydestoc_ddpg)
-hydestoc_test(trainer_tests components/trainer_test.cpp components/ga_test.cpp)
+hydestoc_test(trainer_tests components/trainer_test.cpp components/ga_test.cpp
+  components/crossval_test.cpp)
 target_link_libraries(trainer_tests PRIVATE hydestoc_training)
 hydestoc_test(pidfit_tests components/pidfit_test.cpp)
 target_link_libraries(pidfit_tests PRIVATE hydestoc_pidfit)

@@ -487,6 +487,17 @@ GaResult run_ga(const GaJob& job) {
   const Individual& best = all[std::size_t(result.best)];
   write_file_atomically(out.path() / "individuals.csv", individuals_csv(all));
   write_file_atomically(out.path() / "best_rsf.yaml", rsf_yaml(best.rsf));
+  // Each generation's best, for retraining them side by side on fresh seeds.
+  fs::create_directories(out.path() / "generation_best");
+  for (int gen = 0; gen < s.generations; ++gen) {
+    const Individual* top = nullptr;
+    for (const Individual& i : all) {
+      if (i.generation == gen && (top == nullptr || i.fitness_mean > top->fitness_mean))
+        top = &i;
+    }
+    write_file_atomically(out.path() / "generation_best" / fmt::format("generation-{}.yaml", gen),
+                          rsf_yaml(top->rsf));
+  }
   fs::copy_file(
       out.path() / "trainings" / fmt::format("individual-{}-training-0", best.id) / "policy.json",
       out.path() / "best_policy.json", fs::copy_options::overwrite_existing);

@@ -70,13 +70,16 @@ Eigen::VectorXf Policy::features(const Measurement& m) {
   return f;
 }
 
-ActuatorCommand Policy::command(const Measurement& m) {
-  Eigen::MatrixXf z = features(m);
+Eigen::VectorXf Policy::act(const Eigen::VectorXf& f) {
+  Eigen::MatrixXf z = f;
   for (int i = 0; i < kPolicyStateSize; ++i)
     z(i, 0) = (z(i, 0) - state_mean[i]) / state_std[i];
-  const Eigen::MatrixXf& a = actor.forward(z);
-  return ActuatorCommand{a(0, 0) * action_scale[0], a(1, 0) * action_scale[1],
-                         a(2, 0) * action_scale[2]};
+  return actor.forward(z).col(0);
+}
+
+ActuatorCommand Policy::command(const Measurement& m) {
+  const Eigen::VectorXf a = act(features(m));
+  return ActuatorCommand{a[0] * action_scale[0], a[1] * action_scale[1], a[2] * action_scale[2]};
 }
 
 void save_policy(const Policy& policy, const std::filesystem::path& file) {

@@ -43,7 +43,8 @@ TEST(Ga, TinyPresetRunsEveryPhaseAndWritesItsFiles) {
         EXPECT_LT(p, 4);  // parents come from generation 0
     }
   }
-  for (const char* f : {"individuals.csv", "best_rsf.yaml", "best_policy.json"})
+  for (const char* f : {"individuals.csv", "best_rsf.yaml", "best_policy.json",
+                        "generation_best/generation-0.yaml", "generation_best/generation-1.yaml"})
     EXPECT_TRUE(std::filesystem::exists(dir / "search" / f)) << f;
   // The best RSF file is a valid individual with the best one's genes.
   const RewardShaping best = load_reward_shaping(dir / "search" / "best_rsf.yaml");

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# The GA's acceptance check: the best individual of the first and of the
+# last generation of a hydestoc-ga run (DIR/generation_best/), each
+# retrained on fresh seeds and flown on held-out reference episodes; prints
+# the mean fitness, landings and miss with their spread over the seeds.
+#   launch/ga_check.sh GA_DIR --out DIR [--seeds 101,102,103] [--episodes 400] [--landings 100]
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+ga=""; out=""; seeds="101,102,103"; episodes=400; landings=100
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) out="$2"; shift 2 ;;
+    --seeds) seeds="$2"; shift 2 ;;
+    --episodes) episodes="$2"; shift 2 ;;
+    --landings) landings="$2"; shift 2 ;;
+    -*) die "unknown option '$1'" ;;
+    *) ga="$1"; shift ;;
+  esac
+done
+[ -n "$ga" ] && [ -n "$out" ] || die "usage: launch/ga_check.sh GA_DIR --out DIR [--seeds S,S] [--episodes E]"
+best="$ga/generation_best"
+[ -d "$best" ] || die "$best: not there; is $ga a finished hydestoc-ga run?"
+first="$best/generation-0.yaml"
+last="$(ls "$best"/generation-*.yaml | sort -t- -k2 -n | tail -n 1)"
+[ -e "$out" ] && die "$out: exists already; choose another folder"
+mkdir -p "$out"
+tb="$root/build/tuning/hydestoc-train"; mc="$root/build/components/hydestoc-mc"
+for which in first last; do
+  rsf=$([ $which = first ] && echo "$first" || echo "$last")
+  for seed in ${seeds//,/ }; do
+    # Two trainings at a time on two cores; each is deterministic on its own.
+    ( "$tb" --rsf "$rsf" --episodes "$episodes" --tau 0.005 --seed "$seed" \
+        --out "$out/$which-seed-$seed" --log-level warn > /dev/null &&
+      "$mc" --controller ddpg --policy "$out/$which-seed-$seed/policy.json" --scenario reference \
+        --episodes "$landings" --seed 1 --out "$out/$which-seed-$seed/mc" --log-level warn > /dev/null ) &
+    [ "$(jobs -r | wc -l)" -ge 2 ] && wait -n
+  done
+done
+wait
+printf '%-6s %-28s %-12s %-10s %s\n' best rsf seed landed "mean fitness / miss (m)"
+for which in first last; do
+  for seed in ${seeds//,/ }; do
+    s="$out/$which-seed-$seed/mc/summary.txt"
+    printf '%-6s %-28s %-12s %-10s %s\n' "$which" "$(basename "$([ $which = first ] && echo "$first" || echo "$last")")" "$seed" \
+      "$(grep -o 'landed [0-9]*' "$s" | head -n 1 | cut -d' ' -f2)" \
+      "$(grep -o 'mean fitness [0-9.]*' "$s" | cut -d' ' -f3) / $(awk '/miss_m/ {print $3}' "$s")"
+  done
+done | tee "$out/check.txt"
