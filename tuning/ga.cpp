@@ -441,6 +441,7 @@ GaResult run_ga(const GaJob& job) {
     add(random_genes(seeding), 0, "random", {});
   std::vector<int> current(all.size());
   std::iota(current.begin(), current.end(), 0);
+  std::vector<std::vector<int>> populations;  ///< the ids of each generation
 
   for (int gen = 0;; ++gen) {
     std::vector<Individual*> todo;
@@ -451,6 +452,7 @@ GaResult run_ga(const GaJob& job) {
     spdlog::info("generation {} of {}: evaluating {} individuals", gen + 1, s.generations,
                  todo.size());
     evaluate_all(job, out.path(), todo, log);
+    populations.push_back(current);
     if (gen + 1 == s.generations)
       break;
     // Ids, not pointers: adding offspring grows `all`.
@@ -487,16 +489,17 @@ GaResult run_ga(const GaJob& job) {
   const Individual& best = all[std::size_t(result.best)];
   write_file_atomically(out.path() / "individuals.csv", individuals_csv(all));
   write_file_atomically(out.path() / "best_rsf.yaml", rsf_yaml(best.rsf));
-  // Each generation's best, for retraining them side by side on fresh seeds.
+  // The best of each generation's population (elites included), for
+  // retraining them side by side on fresh seeds (launch/ga_check.sh).
   fs::create_directories(out.path() / "generation_best");
-  for (int gen = 0; gen < s.generations; ++gen) {
-    const Individual* top = nullptr;
-    for (const Individual& i : all) {
-      if (i.generation == gen && (top == nullptr || i.fitness_mean > top->fitness_mean))
-        top = &i;
+  for (std::size_t gen = 0; gen < populations.size(); ++gen) {
+    int top = populations[gen].front();
+    for (int id : populations[gen]) {
+      if (all[std::size_t(id)].fitness_mean > all[std::size_t(top)].fitness_mean)
+        top = id;
     }
     write_file_atomically(out.path() / "generation_best" / fmt::format("generation-{}.yaml", gen),
-                          rsf_yaml(top->rsf));
+                          rsf_yaml(all[std::size_t(top)].rsf));
   }
   fs::copy_file(
       out.path() / "trainings" / fmt::format("individual-{}-training-0", best.id) / "policy.json",
