@@ -3,10 +3,10 @@
 # last generation of a hydestoc-ga run (DIR/generation_best/), each
 # retrained on fresh seeds and flown on held-out reference episodes; prints
 # the mean fitness, landings and miss with their spread over the seeds.
-#   launch/ga_check.sh GA_DIR --out DIR [--seeds 101,102,103] [--episodes 400] [--landings 100]
+#   launch/ga_check.sh GA_DIR --out DIR [--seeds 101,102,103] [--episodes 600] [--landings 100]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
-ga=""; out=""; seeds="101,102,103"; episodes=400; landings=100
+ga=""; out=""; seeds="101,102,103"; episodes=600; landings=100
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="$2"; shift 2 ;;
@@ -37,6 +37,7 @@ for which in first last; do
   done
 done
 wait
+{
 printf '%-6s %-28s %-12s %-10s %s\n' best rsf seed landed "mean fitness / miss (m)"
 for which in first last; do
   for seed in ${seeds//,/ }; do
@@ -45,4 +46,11 @@ for which in first last; do
       "$(grep -o 'landed [0-9]*' "$s" | head -n 1 | cut -d' ' -f2)" \
       "$(grep -o 'mean fitness [0-9.]*' "$s" | cut -d' ' -f3) / $(awk '/miss_m/ {print $3}' "$s")"
   done
-done | tee "$out/check.txt"
+done
+for which in first last; do  # mean and spread (population std) of the fitness over the seeds
+  for seed in ${seeds//,/ }; do
+    grep -o 'mean fitness [0-9.]*' "$out/$which-seed-$seed/mc/summary.txt" | cut -d' ' -f3
+  done | awk -v w="$which" '{s += $1; q += $1 * $1; n++}
+    END {m = s / n; v = q / n - m * m; printf "%-6s mean fitness %.3f +- %.3f over %d seeds\n", w, m, sqrt(v > 0 ? v : 0), n}'
+done
+} | tee "$out/check.txt"

@@ -372,7 +372,9 @@ GaSettings ga_preset(const std::string& name) {
     return s;
   }
   if (name == "small") {
-    s.training.episodes = 400;
+    s.population = 12;
+    s.generations = 4;
+    s.training.episodes = 600;
     s.training.agent.tau = 0.005;
     s.training.validation_episodes = 10;
     return s;
