@@ -343,6 +343,7 @@ set output "fitness_by_generation.png"
 set datafile separator ","
 set title "PbGA: fitness of every individual by generation"
 set xlabel "generation"
+set xtics 1
 set ylabel "mean potential-based fitness (0..5)"
 set yrange [0:5.2]
 set grid
