@@ -5,10 +5,11 @@
 # same seeds, and prints the comparison. Run folders land under
 # runs/demo-<time>/.
 #   launch/demo.sh [--episodes N] [--seed S] [--scenario SET] [--policy FILE] [--h-switch M]
+#                  [--gains FILE]   (e.g. config/pid_gains_fitted.yaml; default: the reference PID)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 episodes=30; seed=1; scenario=reference; h_switch=8
-policy="$root/config/policies/ddpg-reference.json"
+policy="$root/config/policies/ddpg-reference.json"; gains=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --episodes) episodes="$2"; shift 2 ;;
@@ -16,6 +17,7 @@ while [ $# -gt 0 ]; do
     --scenario) scenario="$2"; shift 2 ;;
     --policy) policy="$2"; shift 2 ;;
     --h-switch) h_switch="$2"; shift 2 ;;
+    --gains) gains=(--gains "$2"); shift 2 ;;
     *) echo "demo.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
@@ -31,7 +33,7 @@ for law in "${laws[@]}"; do
     *) members=(hydestoc --policy "$policy" --h-switch "$h_switch") ;;
   esac
   "$root/launch/montecarlo.sh" "${members[@]}" --controller "$law" --scenario "$scenario" \
-    --episodes "$episodes" --seed "$seed" --out "$out/$law" --log-level warn
+    --episodes "$episodes" --seed "$seed" "${gains[@]}" --out "$out/$law" --log-level warn
 done
 echo
 dirs=()
