@@ -7,17 +7,9 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "components/rig/results.h"
+
 namespace hydestoc {
-
-double mean_of(const std::vector<double>& v) {
-  return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
-}
-
-double median_of(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 TestResult one_way_anova(const std::vector<std::vector<double>>& groups) {
   std::size_t n = 0;
@@ -34,7 +26,7 @@ TestResult one_way_anova(const std::vector<std::vector<double>>& groups) {
   const double grand = total / static_cast<double>(n);
   double between = 0.0, within = 0.0;
   for (const auto& g : groups) {
-    const double m = mean_of(g);
+    const double m = stat_of(g).mean;
     between += static_cast<double>(g.size()) * (m - grand) * (m - grand);
     for (double x : g)
       within += (x - m) * (x - m);
@@ -58,7 +50,7 @@ TestResult brown_forsythe(const std::vector<std::vector<double>>& groups) {
   for (const auto& g : groups) {
     if (g.empty())
       throw std::invalid_argument("Brown-Forsythe: an empty group");
-    const double m = median_of(g);
+    const double m = stat_of(g).median;
     std::vector<double> d;
     for (double x : g)
       d.push_back(std::abs(x - m));
@@ -71,7 +63,7 @@ TestResult dagostino_pearson(const std::vector<double>& x) {
   const double n = static_cast<double>(x.size());
   if (x.size() < 20)
     throw std::invalid_argument("D'Agostino-Pearson: needs at least 20 values");
-  const double m = mean_of(x);
+  const double m = stat_of(x).mean;
   double m2 = 0.0, m3 = 0.0, m4 = 0.0;
   for (double v : x) {
     const double d = v - m;

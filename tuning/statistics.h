@@ -26,7 +26,4 @@ TestResult brown_forsythe(const std::vector<std::vector<double>>& groups);
 /// std::invalid_argument otherwise.
 TestResult dagostino_pearson(const std::vector<double>& sample);
 
-double mean_of(const std::vector<double>& v);
-double median_of(std::vector<double> v);
-
 }  // namespace hydestoc

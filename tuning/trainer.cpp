@@ -25,13 +25,6 @@ constexpr std::uint64_t kValidationSeedSalt = 0x5eed0fa11da7e5ULL;
 constexpr std::uint64_t kStandardisationSeedSalt = 77;
 constexpr std::size_t kSuccessWindow = 100;
 
-Eigen::VectorXf standardised(const Eigen::VectorXf& f, const Policy& p) {
-  Eigen::VectorXf z(f.size());
-  for (Eigen::Index i = 0; i < f.size(); ++i)
-    z[i] = (f[i] - p.state_mean[i]) / p.state_std[i];
-  return z;
-}
-
 /// Mean and spread of the features under uniformly random actions.
 void fit_standardisation(TrainingEnvironment& env, const TrainerSettings& s, Policy& policy) {
   Rng rng(stream_seed(s.seed, "standardisation"));
@@ -75,7 +68,7 @@ Validation validate(TrainingEnvironment& env, DdpgAgent& agent, const Policy& po
   for (int e = 0; e < s.validation_episodes; ++e) {
     Eigen::VectorXf f = env.reset(mix_seed(s.seed, kValidationSeedSalt), std::uint64_t(e));
     for (;;) {
-      z.col(0) = standardised(f, policy);
+      z.col(0) = policy.standardised(f);
       const EnvStep step = env.step(agent.act(z).col(0));
       if (step.done)
         break;
@@ -309,7 +302,7 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
     std::int64_t k = 0;
     bool finished = false;
     for (; k < s.max_steps && !finished; ++k) {
-      z.col(0) = standardised(f, run.policy);
+      z.col(0) = run.policy.standardised(f);
       Eigen::VectorXf a = run.agent.act(z).col(0);
       if (s.exploration == TrainerSettings::Exploration::kShrink)
         shrink_and_perturb(a, s.shrink, run.explore);
@@ -317,7 +310,7 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
         a += run.noise.sample(run.explore);
       a = a.cwiseMax(-1.0f).cwiseMin(1.0f);
       const EnvStep step = env.step(a);
-      const Eigen::VectorXf next = standardised(step.features, run.policy);
+      const Eigen::VectorXf next = run.policy.standardised(step.features);
       run.replay.add(z.col(0), a, float(step.reward), next, step.terminal);
       ret += step.reward;
       if (run.replay.size() >= s.agent.batch) {

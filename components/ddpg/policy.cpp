@@ -70,10 +70,15 @@ Eigen::VectorXf Policy::features(const Measurement& m) {
   return f;
 }
 
+Eigen::VectorXf Policy::standardised(const Eigen::VectorXf& f) const {
+  Eigen::VectorXf z(f.size());
+  for (Eigen::Index i = 0; i < f.size(); ++i)
+    z[i] = (f[i] - state_mean[i]) / state_std[i];
+  return z;
+}
+
 Eigen::VectorXf Policy::act(const Eigen::VectorXf& f) {
-  Eigen::MatrixXf z = f;
-  for (int i = 0; i < kPolicyStateSize; ++i)
-    z(i, 0) = (z(i, 0) - state_mean[i]) / state_std[i];
+  const Eigen::MatrixXf z = standardised(f);
   return actor.forward(z).col(0);
 }
 

@@ -39,6 +39,8 @@ struct Policy {
 
   /// The state vector the actor sees for a measurement (before standardising).
   static Eigen::VectorXf features(const Measurement& m);
+  /// z = (features - state_mean) / state_std: what the actor sees.
+  Eigen::VectorXf standardised(const Eigen::VectorXf& features) const;
   /// The actor's tanh-range actions for features(m) (before action_scale).
   Eigen::VectorXf act(const Eigen::VectorXf& features);
   /// The command for one measurement.

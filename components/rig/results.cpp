@@ -23,25 +23,6 @@ double quantile(const std::vector<double>& sorted, double q) {
   return sorted[lo] + (pos - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
 }
 
-Stat stat_of(std::vector<double> values) {
-  Stat s;
-  s.n = values.size();
-  if (values.empty())
-    return s;
-  double sum = 0.0;
-  for (double v : values)
-    sum += v;
-  s.mean = sum / static_cast<double>(s.n);
-  double sq = 0.0;
-  for (double v : values)
-    sq += (v - s.mean) * (v - s.mean);
-  s.std = s.n > 1 ? std::sqrt(sq / static_cast<double>(s.n - 1)) : 0.0;
-  std::sort(values.begin(), values.end());
-  s.median = quantile(values, 0.5);
-  s.p95 = quantile(values, 0.95);
-  return s;
-}
-
 nlohmann::json stat_json(const Stat& s) {
   return {{"mean", s.mean}, {"std", s.std}, {"median", s.median}, {"p95", s.p95}, {"n", s.n}};
 }
@@ -71,6 +52,25 @@ const std::vector<NamedStat>& named_stats() {
 }
 
 }  // namespace
+
+Stat stat_of(std::vector<double> values) {
+  Stat s;
+  s.n = values.size();
+  if (values.empty())
+    return s;
+  double sum = 0.0;
+  for (double v : values)
+    sum += v;
+  s.mean = sum / static_cast<double>(s.n);
+  double sq = 0.0;
+  for (double v : values)
+    sq += (v - s.mean) * (v - s.mean);
+  s.std = s.n > 1 ? std::sqrt(sq / static_cast<double>(s.n - 1)) : 0.0;
+  std::sort(values.begin(), values.end());
+  s.median = quantile(values, 0.5);
+  s.p95 = quantile(values, 0.95);
+  return s;
+}
 
 std::string episodes_csv_header() {
   return "episode,seed,scenario,controller,h_switch_m,tvc,wind,outcome,miss_m,td_vx,td_vy,"

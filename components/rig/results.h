@@ -40,6 +40,9 @@ struct Stat {
   std::size_t n = 0;
 };
 
+/// The Stat of any values (std with n - 1; quantiles interpolated).
+Stat stat_of(std::vector<double> values);
+
 struct Summary {
   std::size_t episodes = 0;
   std::array<std::size_t, 6> outcome_counts{};  ///< in kAllOutcomes order
