@@ -16,11 +16,19 @@ winds:                   # each a sum of named parts
   none: {}
   gusts:                 # the original's random one-step gusts while airborne
     gusts: {model: gusts, probability: 0.005, horizontal_n: 2000.0, downward_n: 2000.0}
-  eps50:                 # the HYDESTOC work's 50 N epsilon-greedy wind alone
+  eps50:                 # the HYDESTOC work's 50 N epsilon-greedy wind alone (+-x, airborne)
     wind: {model: epsilon_greedy, force_n: 50.0, epsilon: 0.05, magnitude_scale: [0.8, 1.2]}
-  gusts_eps50:
+  gusts_eps50:           # every disturbance blows only while airborne (the original's)
     gusts: {model: gusts, probability: 0.005, horizontal_n: 2000.0, downward_n: 2000.0}
     wind: {model: epsilon_greedy, force_n: 50.0, epsilon: 0.05, magnitude_scale: [0.8, 1.2]}
+  gusts_eps50_dir:       # the study's wind: its direction re-drawn over [0, 2 pi) in x-y
+    gusts: {model: gusts, probability: 0.005, horizontal_n: 2000.0, downward_n: 2000.0}
+    wind: {model: epsilon_greedy, force_n: 50.0, epsilon: 0.05, magnitude_scale: [0.8, 1.2],
+           direction: random}
+  gusts_eps50_ground:    # a stress test of the legs: the wind goes on after touchdown
+    gusts: {model: gusts, probability: 0.005, horizontal_n: 2000.0, downward_n: 2000.0}
+    wind: {model: epsilon_greedy, force_n: 50.0, epsilon: 0.05, magnitude_scale: [0.8, 1.2],
+           on_ground: true}
 
 sensors:
   perfect:
@@ -58,4 +66,18 @@ sets:
     initial_kick: {fx_n: [-6000.0, 6000.0], fy_n: [-26000.0, -20000.0]}
     actuator_noise: reference
     wind: gusts_eps50
+    sensor: reference
+  wind50_dir:      # the same with the study's random-direction wind
+    start: {feet_height_m: 20.0, x_m: [-0.1, 0.1], vx_mps: [0.0, 0.0], vy_mps: [0.0, 0.0],
+            theta_deg: [0.0, 0.0], omega_dps: [0.0, 0.0]}
+    initial_kick: {fx_n: [-6000.0, 6000.0], fy_n: [-26000.0, -20000.0]}
+    actuator_noise: reference
+    wind: gusts_eps50_dir
+    sensor: reference
+  wind50_ground:   # the same with the wind blowing on the ground too
+    start: {feet_height_m: 20.0, x_m: [-0.1, 0.1], vx_mps: [0.0, 0.0], vy_mps: [0.0, 0.0],
+            theta_deg: [0.0, 0.0], omega_dps: [0.0, 0.0]}
+    initial_kick: {fx_n: [-6000.0, 6000.0], fy_n: [-26000.0, -20000.0]}
+    actuator_noise: reference
+    wind: gusts_eps50_ground
     sensor: reference

@@ -43,12 +43,16 @@ WindComponentSpec parse_wind_component(const ConfigNode& node) {
     w.force_n = node.number("force_n", 0.0, 1e6);
     w.epsilon = node.number("epsilon", 0.0, 1.0);
     w.magnitude_scale = range(node, "magnitude_scale", 100.0);
+    if (node.has("direction") && node.choice("direction", {"horizontal", "random"}) == "random")
+      w.direction = WindComponentSpec::Direction::kRandom;
   } else {
     w.model = WindComponentSpec::Model::kGusts;
     w.probability = node.number("probability", 0.0, 1.0);
     w.horizontal_n = node.number("horizontal_n", 0.0, 1e7);
     w.downward_n = node.number("downward_n", 0.0, 1e7);
   }
+  if (w.model != WindComponentSpec::Model::kGusts && node.has("on_ground"))
+    w.on_ground = node.boolean("on_ground");
   return w;
 }
 

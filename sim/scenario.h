@@ -29,10 +29,18 @@ struct WindComponentSpec {
   Model model = Model::kConstant;
   // constant
   double fx_n = 0.0, fy_n = 0.0;
-  // epsilon-greedy: a horizontal force of force_n * U(scale), its sign and
-  // magnitude re-drawn with probability epsilon each step
+  // epsilon-greedy: a force of force_n * U(scale), its direction and
+  // magnitude re-drawn with probability epsilon each step; the direction is
+  // +-x (horizontal) or an angle uniform over [0, 2 pi) in the x-y plane
+  // (random: the study's, with vertical components)
+  enum class Direction { kHorizontal, kRandom };
   double force_n = 0.0, epsilon = 0.0;
   Range magnitude_scale{1.0, 1.0};
+  Direction direction = Direction::kHorizontal;
+  // constant and epsilon-greedy: blow only while airborne (the original's
+  // disturbances, the default), or on the ground too (a stress test of the
+  // legs: the vehicle stands in the wind with its engines off)
+  bool on_ground = false;
   // gusts (the original's): while airborne, with probability p each step a
   // one-step horizontal force U(-h, h), and independently a downward U(0, d)
   double probability = 0.0, horizontal_n = 0.0, downward_n = 0.0;

@@ -29,3 +29,9 @@ target_link_libraries(hydestoc-ga PRIVATE hydestoc_training hydestoc_tool)
 target_sources(hydestoc_training PRIVATE crossval.cpp)
 add_executable(hydestoc-crossval crossval_main.cpp)
 target_link_libraries(hydestoc-crossval PRIVATE hydestoc_training hydestoc_tool)
+
+# The trainer's pass rate over seeds on the point mass (the learning test's
+# measurements).
+target_sources(hydestoc_training PRIVATE learning_check.cpp point_mass_env.cpp)
+add_executable(hydestoc-learncheck learncheck_main.cpp)
+target_link_libraries(hydestoc-learncheck PRIVATE hydestoc_training hydestoc_tool)

@@ -27,7 +27,8 @@ int main(int argc, char** argv) {
   int validation_episodes = defaults.validation_episodes;
   bool resume = false;
   // Overrides of the profile's settings; unset means the profile's value.
-  std::optional<double> actor_lr, critic_lr, tau, noise_sigma, noise_theta;
+  std::optional<double> actor_lr, critic_lr, tau, gamma, huber, reward_scale, state_clip,
+      noise_sigma, noise_theta;
   std::optional<int> batch;
   app.add_option("--rsf", rsf_file, "reward-shaping individual")->capture_default_str();
   app.add_option("--profile", profile, "small or paper")->capture_default_str();
@@ -44,6 +45,11 @@ int main(int argc, char** argv) {
   app.add_option("--actor-lr", actor_lr, "actor learning rate (default: the profile's)");
   app.add_option("--critic-lr", critic_lr, "critic learning rate (default: the profile's)");
   app.add_option("--tau", tau, "soft-update rate of the targets (default: the profile's)");
+  app.add_option("--gamma", gamma, "discount (default: the profile's)");
+  app.add_option("--huber", huber, "critic Huber delta; 0: squared loss (default: the profile's)");
+  app.add_option("--reward-scale", reward_scale, "stored rewards times this (default: 1)");
+  app.add_option("--state-clip", state_clip,
+                 "standardised state clipped to +-this; 0: none (default: the profile's)");
   app.add_option("--batch", batch, "minibatch size (default: the profile's)");
   app.add_option("--noise-sigma", noise_sigma, "OU exploration sigma (default: the profile's)");
   app.add_option("--noise-theta", noise_theta, "OU exploration theta (default: the profile's)");
@@ -72,6 +78,10 @@ int main(int argc, char** argv) {
     s.agent.critic_learning_rate = critic_lr.value_or(s.agent.critic_learning_rate);
     s.agent.tau = tau.value_or(s.agent.tau);
     s.agent.batch = batch.value_or(s.agent.batch);
+    s.agent.gamma = gamma.value_or(s.agent.gamma);
+    s.agent.huber_delta = huber.value_or(s.agent.huber_delta);
+    s.reward_scale = reward_scale.value_or(s.reward_scale);
+    s.state_clip = state_clip.value_or(s.state_clip);
     s.noise.sigma = noise_sigma.value_or(s.noise.sigma);
     s.noise.theta = noise_theta.value_or(s.noise.theta);
     if (exploration == "original")
@@ -86,9 +96,14 @@ int main(int argc, char** argv) {
     job.dir = campaign.out;
     job.resume = resume;
     job.trained_by = "hydestoc-train";
+    // The command as it bears on the policy's bits: --resume and where the
+    // run is written (--out) do not, so two runs of it give the same file.
     for (int i = 1; i < argc; ++i) {
-      if (std::string(argv[i]) != "--resume")
-        job.trained_by += std::string(" ") + argv[i];
+      const std::string arg = argv[i];
+      if (arg == "--out")
+        ++i;
+      else if (arg != "--resume" && !arg.starts_with("--out="))
+        job.trained_by += " " + arg;
     }
     const TrainingOutcome o = train(job);
     fmt::print("best validation fitness {:.3f} ({}/{} landed) after {} episodes; policy in {}\n",

@@ -224,6 +224,17 @@ void validate_settings(const TrainerSettings& s) {
   check(s.agent.actor_learning_rate, 0.0, 1.0, "--actor-lr");
   check(s.agent.critic_learning_rate, 0.0, 1.0, "--critic-lr");
   check(s.agent.tau, 0.0, 1.0, "--tau");
+  if (!(s.agent.gamma >= 0.0 && s.agent.gamma < 1.0))
+    throw InputError(fmt::format("--gamma: expected a value in [0, 1), got {}", s.agent.gamma));
+  if (!(s.agent.huber_delta >= 0.0))
+    throw InputError(fmt::format("--huber: expected 0 (squared loss) or a positive value, got {}",
+                                 s.agent.huber_delta));
+  if (!(s.reward_scale > 0.0))
+    throw InputError(
+        fmt::format("--reward-scale: expected a positive value, got {}", s.reward_scale));
+  if (!(s.state_clip >= 0.0))
+    throw InputError(
+        fmt::format("--state-clip: expected 0 (none) or a positive value, got {}", s.state_clip));
   check(s.noise.theta, 0.0, 1.0, "--noise-theta");
   if (!(s.noise.sigma >= 0.0 && s.noise.sigma <= 10.0)) {
     throw InputError(
@@ -243,14 +254,15 @@ std::uint64_t training_fingerprint(const TrainingJob& job) {
   std::string text = fmt::format(
       "actor {} {} critic {} {} lr {:a} {:a} gamma {:a} tau {:a} batch {} init {:a} "
       "noise {} {:a} {:a} {:a} {:a} {:a} {:a} episodes {} steps {} seed {} replay {} "
-      "standardisation {} "
+      "standardisation {} huber {:a} reward-scale {:a} clip {:a} "
       "validation {} {} tvc {} set {} wind {} files {:016x} rsf {}",
       fmt::join(a.actor_hidden, ","), a.actor_activations.size(), fmt::join(a.critic_hidden, ","),
       a.critic_activations.size(), a.actor_learning_rate, a.critic_learning_rate, a.gamma, a.tau,
       a.batch, a.final_init, static_cast<int>(s.exploration), s.noise.theta, s.noise.sigma,
       s.noise.dt, s.noise.mu, s.shrink.keep, s.shrink.sigma, s.episodes, s.max_steps, s.seed,
-      s.replay_capacity, s.standardisation_episodes, s.validate_every, s.validation_episodes, s.tvc,
-      job.setup.scenario_set, job.setup.wind.value_or("-"), job.config_digest, job.rsf.name);
+      s.replay_capacity, s.standardisation_episodes, a.huber_delta, s.reward_scale, s.state_clip,
+      s.validate_every, s.validation_episodes, s.tvc, job.setup.scenario_set,
+      job.setup.wind.value_or("-"), job.config_digest, job.rsf.name);
   for (const Activation act : a.actor_activations)
     text += activation_name(act);
   for (const Activation act : a.critic_activations)
@@ -283,6 +295,7 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
   run.policy.rsf = job.rsf.name;
   run.policy.seed = s.seed;
   run.policy.trained_by = job.trained_by;
+  run.policy.state_clip = static_cast<float>(s.state_clip);
   if (job.resume && std::filesystem::exists(checkpoint)) {
     load_checkpoint(run, checkpoint, fingerprint);
     spdlog::info("{}: resuming after episode {} of {}", checkpoint.string(), run.next_episode,
@@ -311,7 +324,7 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
       a = a.cwiseMax(-1.0f).cwiseMin(1.0f);
       const EnvStep step = env.step(a);
       const Eigen::VectorXf next = run.policy.standardised(step.features);
-      run.replay.add(z.col(0), a, float(step.reward), next, step.terminal);
+      run.replay.add(z.col(0), a, float(step.reward * s.reward_scale), next, step.terminal);
       ret += step.reward;
       if (run.replay.size() >= s.agent.batch) {
         run.replay.sample(run.sampling, batch);

@@ -33,6 +33,11 @@ struct TrainerSettings {
   std::uint64_t seed = 1;
   std::uint64_t replay_capacity = 1000000;
   int standardisation_episodes = 20;
+  /// Rewards are stored times this.
+  double reward_scale = 1.0;
+  /// The policy's standardised state is clipped to +-state_clip (0: none):
+  /// a run-away state then cannot saturate the actor for good.
+  double state_clip = 5.0;
   std::uint64_t validate_every = 20;
   int validation_episodes = 20;
   bool tvc = true;

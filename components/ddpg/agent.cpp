@@ -54,6 +54,10 @@ DdpgUpdate DdpgAgent::update(const ReplayBuffer::Batch& b) {
   out.mean_q = q.mean();
   dl_dq_ = q - target_q_;
   out.critic_loss = dl_dq_.squaredNorm() / batch;
+  if (settings_.huber_delta > 0.0) {
+    const float delta = static_cast<float>(settings_.huber_delta);
+    dl_dq_ = dl_dq_.cwiseMax(-delta).cwiseMin(delta);
+  }
   dl_dq_ *= 2.0f / batch;
   critic_.zero_gradients();
   critic_.backward(dl_dq_);

@@ -30,12 +30,15 @@ struct DdpgSettings {
   double tau = 0.001;
   int batch = 64;
   double final_init = 3e-3;
+  /// The critic's TD errors beyond +-huber_delta count linearly (a Huber
+  /// loss, so one large error cannot throw the critic); 0 is the squared loss.
+  double huber_delta = 1.0;
 };
 
 struct DdpgUpdate {
-  float critic_loss = 0.0f;
-  float actor_loss = 0.0f;  ///< -mean Q(s, mu(s))
-  float mean_q = 0.0f;      ///< mean Q(s, a) of the batch
+  float critic_loss = 0.0f;  ///< mean squared TD error (whatever the loss trained)
+  float actor_loss = 0.0f;   ///< -mean Q(s, mu(s))
+  float mean_q = 0.0f;       ///< mean Q(s, a) of the batch
 };
 
 /// Copyable (a copy is an independent agent).

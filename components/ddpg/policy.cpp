@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "sim/base/fnv.h"
@@ -37,6 +38,7 @@ Json body_of(const Policy& p) {
               {"action", "fe, fs, psi_rad = tanh output * action_scale"},
               {"state_mean", p.state_mean},
               {"state_std", p.state_std},
+              {"state_clip", p.state_clip},
               {"action_scale", p.action_scale},
               {"rsf", p.rsf},
               {"seed", p.seed},
@@ -74,6 +76,8 @@ Eigen::VectorXf Policy::standardised(const Eigen::VectorXf& f) const {
   Eigen::VectorXf z(f.size());
   for (Eigen::Index i = 0; i < f.size(); ++i)
     z[i] = (f[i] - state_mean[i]) / state_std[i];
+  if (state_clip > 0.0f)
+    z = z.cwiseMax(-state_clip).cwiseMin(state_clip);
   return z;
 }
 
@@ -104,9 +108,9 @@ Policy load_policy(const std::filesystem::path& file) {
   try {
     if (j.value("format", "") != "hydestoc-policy")
       refuse(file, "not a hydestoc policy file");
-    if (j.at("version").get<int>() != Policy::kVersion) {
-      refuse(file, fmt::format("version {} (this build reads {})", j.at("version").get<int>(),
-                               Policy::kVersion));
+    const int version = j.at("version").get<int>();
+    if (version < 1 || version > Policy::kVersion) {
+      refuse(file, fmt::format("version {} (this build reads 1 to {})", version, Policy::kVersion));
     }
     const std::string stored = j.at("checksum_fnv1a64").get<std::string>();
     j.erase("checksum_fnv1a64");
@@ -117,6 +121,11 @@ Policy load_policy(const std::filesystem::path& file) {
     p.state_mean = float_array<kPolicyStateSize>(j, "state_mean", file);
     p.state_std = float_array<kPolicyStateSize>(j, "state_std", file);
     p.action_scale = float_array<kPolicyActionSize>(j, "action_scale", file);
+    if (version >= 2) {
+      p.state_clip = j.at("state_clip").get<float>();
+      if (!(p.state_clip >= 0.0f))
+        refuse(file, "state_clip must be 0 (none) or positive");
+    }
     for (float s : p.state_std) {
       if (!(s > 0.0f))
         refuse(file, "state_std must be positive");

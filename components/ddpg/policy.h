@@ -10,7 +10,9 @@
 // Floats are written in the shortest form that reads back to the same bits.
 //
 // The policy's input is the normalised state (sim/normalised_state.h) plus
-// the two foot contacts, standardised: z = (s - mean) / std.
+// the two foot contacts, standardised: z = (s - mean) / std, clipped to
+// +-state_clip (version 2; a version-1 file has no clip), so a state far
+// outside what training saw cannot drive the actor's units to extremes.
 
 #include <array>
 #include <cstdint>
@@ -26,11 +28,12 @@ inline constexpr int kPolicyStateSize = 8;   ///< dx, dy, vx, vy, theta, omega, 
 inline constexpr int kPolicyActionSize = 3;  ///< fe, fs, psi
 
 struct Policy {
-  static constexpr int kVersion = 1;
+  static constexpr int kVersion = 2;
 
   Mlp<float> actor;
   std::array<float, kPolicyStateSize> state_mean{};
   std::array<float, kPolicyStateSize> state_std{};
+  float state_clip = 0.0f;  ///< |z| at most this; 0: no clip
   /// tanh outputs times these: fe, fs, psi (rad).
   std::array<float, kPolicyActionSize> action_scale{1.0f, 1.0f, 0.2617994f};
   std::string rsf;         ///< name of the reward-shaping individual
@@ -39,7 +42,8 @@ struct Policy {
 
   /// The state vector the actor sees for a measurement (before standardising).
   static Eigen::VectorXf features(const Measurement& m);
-  /// z = (features - state_mean) / state_std: what the actor sees.
+  /// z = (features - state_mean) / state_std within +-state_clip: what the
+  /// actor sees.
   Eigen::VectorXf standardised(const Eigen::VectorXf& features) const;
   /// The actor's tanh-range actions for features(m) (before action_scale).
   Eigen::VectorXf act(const Eigen::VectorXf& features);
@@ -48,7 +52,8 @@ struct Policy {
 };
 
 void save_policy(const Policy& policy, const std::filesystem::path& file);
-/// Refuses (InputError) a missing, truncated, corrupted or mismatched file.
+/// Reads versions 1 and 2; refuses (InputError) a missing, truncated,
+/// corrupted or mismatched file.
 Policy load_policy(const std::filesystem::path& file);
 
 }  // namespace hydestoc

@@ -1,13 +1,18 @@
 #pragma once
 
 // The wind component: the sum of a wind's parts (scenario.h), each step.
-//   constant:       (fx, fy) always;
-//   epsilon_greedy: a horizontal force of sign S and magnitude M, both drawn
-//                   at the start and re-drawn together with probability
-//                   epsilon each step, M = force * U(scale);
-//   gusts:          while airborne, with probability p a one-step horizontal
-//                   force U(-h, h), and independently a downward U(0, d).
-// Draws come from the stream "wind" of the episode's seed.
+//   constant:       (fx, fy);
+//   epsilon_greedy: a force of magnitude M = force * U(scale) along +-x (a
+//                   fair sign) or along an angle U(0, 2 pi) in the x-y
+//                   plane, drawn at the start and re-drawn with probability
+//                   epsilon each step;
+//   gusts:          with probability p a one-step horizontal force
+//                   U(-h, h), and independently a downward U(0, d).
+// Every part blows only while no foot touches, as the original's
+// disturbances do, unless it is marked on_ground (constant, epsilon_greedy).
+// Draws come from the stream "wind" of the episode's seed; the
+// epsilon-greedy re-draw is decided every step, airborne or not, so the
+// stream does not depend on when the feet touch.
 
 #include <cstdint>
 #include <vector>
@@ -26,10 +31,13 @@ class Wind {
   const std::string& name() const { return spec_.name; }
 
  private:
-  double draw_greedy(const WindComponentSpec& part);
+  struct Force2 {
+    double fx_n = 0.0, fy_n = 0.0;
+  };
+  Force2 draw_greedy(const WindComponentSpec& part);
 
   WindSpec spec_;
-  std::vector<double> greedy_fx_n_;  ///< the epsilon-greedy parts' current force
+  std::vector<Force2> greedy_;  ///< the epsilon-greedy parts' current force
   Rng rng_{0};
 };
 

@@ -1,5 +1,6 @@
-// The policy file: a round trip keeps every bit; a truncated, corrupted or
-// mismatched file is refused with its name and the fault.
+// The policy file: a round trip keeps every bit; version 1 (no state clip)
+// is still read; a truncated, corrupted or mismatched file is refused with
+// its name and the fault.
 
 #include "components/ddpg/policy.h"
 
@@ -26,6 +27,7 @@ Policy random_policy(int inputs = kPolicyStateSize) {
   p.rsf = "reference";
   p.seed = 42;
   p.trained_by = "test";
+  p.state_clip = 2.5f;
   return p;
 }
 
@@ -56,6 +58,7 @@ TEST(PolicyFile, RoundTripKeepsEveryBit) {
   Policy q = load_policy(dir / "p.json");
   EXPECT_EQ(q.rsf, "reference");
   EXPECT_EQ(q.seed, 42u);
+  EXPECT_EQ(q.state_clip, 2.5f);
   Rng rng(4);
   for (int i = 0; i < 50; ++i) {
     Measurement m;
@@ -72,6 +75,26 @@ TEST(PolicyFile, RoundTripKeepsEveryBit) {
     EXPECT_LE(std::abs(a.psi_rad), 0.2618);
   }
   std::filesystem::remove_all(dir);
+}
+
+TEST(PolicyFile, StandardisedStateIsClippedToStateClip) {
+  Policy p = random_policy();
+  Eigen::VectorXf far = Eigen::VectorXf::Constant(kPolicyStateSize, 100.0f);
+  far[1] = -100.0f;
+  far[2] = p.state_mean[2] + p.state_std[2];  // one standard deviation: inside
+  const Eigen::VectorXf z = p.standardised(far);
+  EXPECT_EQ(z[0], 2.5f);
+  EXPECT_EQ(z[1], -2.5f);
+  EXPECT_NEAR(z[2], 1.0f, 1e-6f);
+  p.state_clip = 0.0f;  // none
+  EXPECT_GT(p.standardised(far)[0], 40.0f);
+}
+
+TEST(PolicyFile, VersionOneFileIsReadWithoutAStateClip) {
+  // The shipped reference policy was written as version 1.
+  const Policy p = load_policy(shipped_config_dir() / "policies" / "ddpg-reference.json");
+  EXPECT_EQ(p.state_clip, 0.0f);
+  EXPECT_EQ(p.actor.input_size(), kPolicyStateSize);
 }
 
 TEST(PolicyFile, TruncatedCorruptedAndMismatchedFilesAreRefused) {
@@ -94,7 +117,7 @@ TEST(PolicyFile, TruncatedCorruptedAndMismatchedFilesAreRefused) {
             std::string::npos);
 
   std::string versioned = good;
-  versioned.replace(versioned.find("\"version\": 1"), 12, "\"version\": 9");
+  versioned.replace(versioned.find("\"version\": 2"), 12, "\"version\": 9");
   write(dir / "versioned.json", versioned);
   EXPECT_NE(refusal(dir / "versioned.json").find("version 9"), std::string::npos);
 

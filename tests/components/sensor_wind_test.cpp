@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 #include "components/sensor/sensor.h"
@@ -74,6 +75,54 @@ TEST(Wind, GustsBlowOnlyWhileAirborne) {
     EXPECT_LE(f.fy_n, 0.0);
   }
   EXPECT_NEAR(gusts / 20000.0, 0.005, 0.0015);
+}
+
+TEST(Wind, EpsilonGreedyWindBlowsOnlyWhileAirborneUnlessMarkedOnGround) {
+  const ScenarioFile file = testing::shipped_scenarios();
+  Wind airborne_only, on_ground;
+  airborne_only.reset(file.wind("gusts_eps50"), 5);
+  on_ground.reset(file.wind("gusts_eps50_ground"), 5);
+  VehicleState s;
+  s.foot_contact = {false, true};  // one foot down: on the ground
+  for (int k = 0; k < 2000; ++k) {
+    s.step = k;
+    const WindForce f = airborne_only.force(s);
+    EXPECT_EQ(f.fx_n, 0.0);
+    EXPECT_EQ(f.fy_n, 0.0);
+    EXPECT_GE(std::abs(on_ground.force(s).fx_n), 40.0);
+  }
+  // Airborne again, both blow the same wind: the re-draws went on meanwhile.
+  s.foot_contact = {false, false};
+  s.step = 2000;
+  const WindForce a = airborne_only.force(s);
+  EXPECT_GE(std::abs(a.fx_n), 40.0);
+  EXPECT_EQ(a.fx_n, on_ground.force(s).fx_n);
+}
+
+TEST(Wind, RandomDirectionWindKeepsItsMagnitudeAndCoversEveryDirection) {
+  // The shipped random-direction wind without its gusts.
+  WindSpec spec = testing::shipped_scenarios().wind("gusts_eps50_dir");
+  std::erase_if(spec.components, [](const WindComponentSpec& part) {
+    return part.model != WindComponentSpec::Model::kEpsilonGreedy;
+  });
+  ASSERT_EQ(spec.components.size(), 1u);
+  Wind wind;
+  wind.reset(spec, 9);
+  VehicleState s;
+  std::array<int, 4> quadrant{};  // of the wind's angle
+  const int n = 20000;
+  for (int k = 0; k < n; ++k) {
+    s.step = k;
+    const WindForce f = wind.force(s);
+    const double magnitude = std::hypot(f.fx_n, f.fy_n);
+    EXPECT_GE(magnitude, 40.0 - 1e-9);
+    EXPECT_LE(magnitude, 60.0 + 1e-9);
+    quadrant[(f.fx_n < 0.0 ? 1 : 0) + (f.fy_n < 0.0 ? 2 : 0)]++;
+  }
+  // About 1000 re-draws at epsilon 0.05: each quadrant holds the wind for
+  // about a quarter of the steps.
+  for (int q : quadrant)
+    EXPECT_NEAR(q, n / 4, n / 10);
 }
 
 }  // namespace

@@ -1,16 +1,17 @@
-// The trainer: it learns a small control task; the same seed gives the same
-// policy, bit for bit; its files are written.
+// The trainer: it learns a small control task on most seeds (and a broken
+// agent does not); the same seed gives the same policy, bit for bit; its
+// files are written.
 
 #include "tuning/trainer.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 
 #include "components/ddpg/policy.h"
 #include "components/ddpg/reward_shaping.h"
 #include "tests/test_support.h"
+#include "tuning/learning_check.h"
 
 namespace hydestoc {
 namespace {
@@ -28,71 +29,41 @@ TrainerSettings tiny() {
   return s;
 }
 
-/// A 1-D point mass x'' = 2u (|u| <= 1, 20 steps per second) to bring to
-/// rest at the origin from x0 in [-1, 1] within 5 s; the reward is minus
-/// the squared distance and speed. Success: |x| and |v| under 0.1 at the end.
-class PointMass final : public TrainingEnvironment {
- public:
-  Eigen::VectorXf reset(std::uint64_t base_seed, std::uint64_t index) override {
-    Rng rng(episode_seed(base_seed, index));
-    x_ = rng.uniform(-1.0, 1.0);
-    v_ = 0.0;
-    k_ = 0;
-    return features();
-  }
-  EnvStep step(const Eigen::VectorXf& action) override {
-    const double u = std::clamp(static_cast<double>(action[0]), -1.0, 1.0);
-    v_ += 2.0 * u * kDt;
-    x_ += v_ * kDt;
-    ++k_;
-    EnvStep out;
-    out.features = features();
-    out.reward = -(x_ * x_ + 0.3 * v_ * v_);
-    out.done = k_ == 100;  // a timeout: not terminal
-    return out;
-  }
-  Score score() const override {
-    const bool rest = std::abs(x_) < 0.1 && std::abs(v_) < 0.1;
-    return {1.0 - std::min(1.0, std::abs(x_) + std::abs(v_)), rest, rest ? "rest" : "moving"};
-  }
+/// A training run's bits differ between builds and machines (README, "What
+/// is bit-identical"), and a healthy trainer passes the learning bar on
+/// most seeds but not all, so one seed proves nothing elsewhere: the test
+/// trains kSeeds seeds and needs kPass of them to pass. Per-seed pass rates
+/// measured with `hydestoc-learncheck --seeds 60` (seeds 1-60) on the
+/// default, x86-64-v3 and x86-64-v4 builds: 56, 56 and 55 of 60, pooled
+/// 167/180 = 0.93 (95 % lower bound 0.88). Fewer than 6 of 10 pass with
+/// probability 3.5e-4 at p = 0.93 and 3.7e-3 at p = 0.88: the test's chance
+/// of failing a healthy trainer on any build. The check does tell broken
+/// agents: with gamma = 0 (a critic of the next reward only) 5 of 30 seeds
+/// pass (a 10-seed check passes with probability 0.003), with the
+/// critic frozen none do (the second test).
+constexpr int kSeeds = 10;
+constexpr int kPass = 6;
 
- private:
-  static constexpr double kDt = 0.05;
-  Eigen::VectorXf features() const {
-    Eigen::VectorXf f = Eigen::VectorXf::Zero(kPolicyStateSize);
-    f[0] = static_cast<float>(x_);
-    f[1] = static_cast<float>(v_);
-    return f;
-  }
-  double x_ = 0.0, v_ = 0.0;
-  int k_ = 0;
-};
-
-TEST(Trainer, LearnsToBringAPointMassToRest) {
-  const auto dir = testing::temp_dir("point-mass");
-  TrainingJob job;
-  job.settings = trainer_profile("small");
-  TrainerSettings& s = job.settings;
-  s.agent.actor_hidden = {32, 32};
-  s.agent.critic_hidden = {32, 32};
-  s.agent.actor_learning_rate = 1e-3;
-  s.agent.tau = 0.01;
-  s.episodes = 400;
-  s.max_steps = 100;
-  s.standardisation_episodes = 5;
-  s.validate_every = 20;
-  s.validation_episodes = 20;
-  s.seed = 11;
-  job.rsf = load_reward_shaping(shipped_config_dir() / "rsf" / "reference.yaml");
-  job.dir = dir / "run";
-  PointMass env;
-  const TrainingOutcome o = train(job, env);
-  // Doing nothing (u = 0) rests only the starts within 0.1 of the origin:
-  // about 2 of 20, mean fitness about 0.5. The run is exact for its seed
-  // (DDPG's curve here swings; the best validation is what is kept).
-  EXPECT_GE(o.best_validation_landed, 18);
-  EXPECT_GE(o.best_validation_fitness, 0.9);
+int passes(const TrainerSettings& s, const std::string& name) {
+  const auto dir = testing::temp_dir(name);
+  const std::vector<SeedResult> results =
+      check_point_mass_learning(s, 1001, kSeeds, 2, dir, LearningBar{}, false);
   std::filesystem::remove_all(dir);
+  return static_cast<int>(
+      std::count_if(results.begin(), results.end(), [](const SeedResult& r) { return r.passed; }));
+}
+
+TEST(Trainer, LearnsToBringAPointMassToRestOnMostSeeds) {
+  // Doing nothing (u = 0) rests about 2 of 20 validation starts, fitness
+  // about 0.5: a seed passes at 18 of 20 and fitness 0.9.
+  EXPECT_GE(passes(point_mass_settings(), "learn"), kPass);
+}
+
+TEST(Trainer, AgentWithAFrozenCriticFailsTheLearningCheck) {
+  // The actor then climbs a random critic: the check must not pass it.
+  TrainerSettings frozen = point_mass_settings();
+  frozen.agent.critic_learning_rate = 1e-12;
+  EXPECT_LT(passes(frozen, "frozen"), kPass);
 }
 
 TEST(Trainer, SameSeedGivesTheSamePolicyBitForBit) {

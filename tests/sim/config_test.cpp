@@ -97,11 +97,30 @@ TEST(Config, WrongTypeIsRefused) {
 TEST(Config, UnknownScenarioSetAndWindAreRefusedListingTheKnown) {
   const ScenarioFile file = testing::shipped_scenarios();
   std::string m = refusal([&] { file.set("windy"); });
-  EXPECT_NE(m.find("--scenario: expected one of calm, dispersed, reference, wind50, got 'windy'"),
+  EXPECT_NE(m.find("--scenario: expected one of calm, dispersed, reference, wind50, wind50_dir, "
+                   "wind50_ground, got 'windy'"),
             std::string::npos)
       << m;
   m = refusal([&] { file.wind("hurricane"); });
   EXPECT_NE(m.find("got 'hurricane'"), std::string::npos) << m;
+}
+
+TEST(Config, UnknownWindDirectionAndNonBooleanOnGroundAreRefusedByName) {
+  std::string m = refusal([] {
+    parse_scenario_file(ConfigNode::load_string(
+        replaced(shipped_text("scenarios.yaml"), "direction: random", "direction: sideways"),
+        "scenarios.yaml"));
+  });
+  EXPECT_NE(m.find("winds.gusts_eps50_dir.wind.direction"), std::string::npos) << m;
+  EXPECT_NE(m.find("sideways"), std::string::npos) << m;
+  m = refusal([] {
+    parse_scenario_file(ConfigNode::load_string(
+        replaced(shipped_text("scenarios.yaml"), "on_ground: true", "on_ground: 3"),
+        "scenarios.yaml"));
+  });
+  EXPECT_NE(m.find("winds.gusts_eps50_ground.wind.on_ground: expected true or false"),
+            std::string::npos)
+      << m;
 }
 
 TEST(Config, ScenarioNamingAnUnknownWindIsRefused) {
