@@ -8,8 +8,8 @@ target_include_directories(hydestoc_base PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hydestoc_base PUBLIC yaml-cpp spdlog::spdlog)
 
 # The frame of every executable (command line, logging, exit codes).
-add_library(hydestoc_tool STATIC base/tool_main.cpp)
-target_link_libraries(hydestoc_tool PUBLIC hydestoc_base CLI11::CLI11)
+add_library(hydestoc_tool STATIC base/tool_main.cpp base/eigen_blocking.cpp)
+target_link_libraries(hydestoc_tool PUBLIC hydestoc_base CLI11::CLI11 Eigen3::Eigen)
 
 add_library(hydestoc_vehicle STATIC
   actuators.cpp
@@ -24,7 +24,7 @@ target_link_libraries(hydestoc_simbody_model PUBLIC hydestoc_vehicle PRIVATE sim
 
 add_library(hydestoc_sim STATIC
   episode_monitor.cpp
-  episode_rules.cpp
+  episode_rules.cpp episode_result.cpp
   fitness.cpp
   scenario.cpp)
 target_link_libraries(hydestoc_sim PUBLIC hydestoc_simbody_model)

@@ -51,6 +51,7 @@ bool EpisodeMonitor::observe(const StepReport& r) {
 
   if (r.touchdown && !result_.touched_down) {
     result_.touched_down = true;
+    result_.td_time_s = s.t_s;
     result_.td_vx_mps = r.touchdown->vx_mps;
     result_.td_vy_mps = r.touchdown->vy_mps;
     result_.td_tilt_rad = r.touchdown->tilt_rad;

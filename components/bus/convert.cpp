@@ -83,6 +83,7 @@ hydestoc_msg_EpisodeResult to_msg(const EpisodeResult& r) {
   m.td_vx_mps = r.td_vx_mps;
   m.td_vy_mps = r.td_vy_mps;
   m.td_tilt_rad = r.td_tilt_rad;
+  m.td_time_s = r.td_time_s;
   m.max_tilt_rad = r.max_tilt_rad;
   m.fuel_kg = r.fuel_kg;
   m.fitness = r.fitness;
@@ -100,6 +101,7 @@ EpisodeResult from_msg(const hydestoc_msg_EpisodeResult& m) {
   r.td_vx_mps = m.td_vx_mps;
   r.td_vy_mps = m.td_vy_mps;
   r.td_tilt_rad = m.td_tilt_rad;
+  r.td_time_s = m.td_time_s;
   r.max_tilt_rad = m.max_tilt_rad;
   r.fuel_kg = m.fuel_kg;
   r.fitness = m.fitness;

@@ -1,8 +1,10 @@
-// hydestoc-compare: one table of several campaigns' summaries, side by side.
+// hydestoc-compare: one table of several campaigns' summaries, side by side,
+// each row named by its run folder and scenario set.
 //   hydestoc-compare RUN_DIR...   (each holding a summary.json)
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -14,8 +16,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> dirs;
   app.add_option("run_dirs", dirs, "run folders with a summary.json")->required();
   return hydestoc::run_tool(app, argc, argv, [&] {
-    fmt::print("{:<28} {:>8} {:>8} {:>7} {:>9} {:>9} {:>9} {:>8} {:>8}\n", "run", "episodes",
-               "landed", "failed", "miss_m", "td_speed", "fuel_kg", "time_s", "fitness");
+    // The failures by phase: in flight, at touchdown, after touchdown.
+    fmt::print("{:<32} {:>8} {:>8} {:>7} {:>14} {:>9} {:>9} {:>9} {:>8} {:>8}\n", "run", "episodes",
+               "landed", "failed", "flight/td/after", "miss_m", "td_speed", "fuel_kg", "time_s",
+               "fitness");
     for (const std::string& dir : dirs) {
       const std::string file = dir + "/summary.json";
       std::ifstream in(file);
@@ -28,10 +32,14 @@ int main(int argc, char** argv) {
         const auto& l = s.at("landed");
         const int episodes = s.at("episodes").get<int>();
         const int landed = o.at("landed").get<int>();
-        fmt::print("{:<28} {:>8} {:>8} {:>7} {:>9.3f} {:>9.3f} {:>9.3f} {:>8.2f} {:>8.3f}\n",
-                   fmt::format("{} ({})", s.at("controller").get<std::string>(),
+        const auto& p = s.at("failure_phases");
+        fmt::print("{:<32} {:>8} {:>8} {:>7} {:>14} {:>9.3f} {:>9.3f} {:>9.3f} {:>8.2f} {:>8.3f}\n",
+                   fmt::format("{} ({})", std::filesystem::path(dir).filename().string(),
                                s.at("scenario").get<std::string>()),
-                   episodes, landed, episodes - landed, l.at("miss_m").at("mean").get<double>(),
+                   episodes, landed, episodes - landed,
+                   fmt::format("{}/{}/{}", p.at("in_flight").get<int>(),
+                               p.at("at_touchdown").get<int>(), p.at("after_touchdown").get<int>()),
+                   l.at("miss_m").at("mean").get<double>(),
                    l.at("td_speed_mps").at("mean").get<double>(),
                    l.at("fuel_kg").at("mean").get<double>(),
                    l.at("time_s").at("mean").get<double>(), s.at("mean_fitness").get<double>());

@@ -74,16 +74,18 @@ Stat stat_of(std::vector<double> values) {
 
 std::string episodes_csv_header() {
   return "episode,seed,scenario,controller,h_switch_m,tvc,wind,outcome,miss_m,td_vx,td_vy,"
-         "td_tilt_deg,max_tilt_deg,fuel_kg,time_s,fitness,steps,fallbacks\n";
+         "td_tilt_deg,max_tilt_deg,fuel_kg,time_s,fitness,steps,fallbacks,td_time_s,"
+         "failure_phase\n";
 }
 
 std::string episodes_csv_row(const CampaignColumns& c, const EpisodeRow& row) {
   const EpisodeResult& r = row.result;
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", row.episode,
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", row.episode,
                      row.seed, row.scenario, c.controller, c.h_switch_m, c.tvc ? "on" : "off",
                      c.wind, outcome_name(r.outcome), r.miss_m, r.td_vx_mps, r.td_vy_mps,
                      r.td_tilt_rad * kDeg, r.max_tilt_rad * kDeg, r.fuel_kg, r.time_s, r.fitness,
-                     r.steps, row.fallbacks);
+                     r.steps, row.fallbacks, r.touched_down ? fmt::format("{}", r.td_time_s) : "",
+                     failure_phase_name(failure_phase(r)));
 }
 
 Summary summarise(const std::vector<EpisodeRow>& rows) {
@@ -93,6 +95,11 @@ Summary summarise(const std::vector<EpisodeRow>& rows) {
   for (const EpisodeRow& row : rows) {
     const auto at = std::find(kAllOutcomes.begin(), kAllOutcomes.end(), row.result.outcome);
     ++s.outcome_counts[static_cast<std::size_t>(at - kAllOutcomes.begin())];
+    const FailurePhase phase = failure_phase(row.result);
+    if (phase != FailurePhase::kNone) {
+      const auto p = std::find(kFailurePhases.begin(), kFailurePhases.end(), phase);
+      ++s.failure_phase_counts[static_cast<std::size_t>(p - kFailurePhases.begin())];
+    }
     fitness += row.result.fitness;
     s.fallbacks += row.fallbacks;
   }
@@ -123,6 +130,10 @@ std::string summary_json(const CampaignColumns& c, const std::string& scenario, 
   }
   for (const NamedStat& stat : named_stats())
     j["landed"][stat.name] = stat_json(s.*stat.member);
+  for (std::size_t i = 0; i < kFailurePhases.size(); ++i) {
+    j["failure_phases"][std::string(failure_phase_name(kFailurePhases[i]))] =
+        s.failure_phase_counts[i];
+  }
   j["mean_fitness"] = s.mean_fitness;
   j["fallbacks"] = s.fallbacks;
   return j.dump(2) + "\n";
@@ -133,6 +144,9 @@ std::string summary_table(const Summary& s) {
   for (std::size_t i = 0; i < kAllOutcomes.size(); ++i) {
     out += fmt::format(" {} {}", outcome_name(kAllOutcomes[i]), s.outcome_counts[i]);
   }
+  out += "\nfailed:";
+  for (std::size_t i = 0; i < kFailurePhases.size(); ++i)
+    out += fmt::format(" {} {}", failure_phase_name(kFailurePhases[i]), s.failure_phase_counts[i]);
   out += fmt::format("\nmean fitness {:.3f} (of 5); guidance fallbacks {}\n", s.mean_fitness,
                      s.fallbacks);
   out += fmt::format("over {} landed episodes:\n", s.miss_m.n);

@@ -45,7 +45,8 @@ Stat stat_of(std::vector<double> values);
 
 struct Summary {
   std::size_t episodes = 0;
-  std::array<std::size_t, 6> outcome_counts{};  ///< in kAllOutcomes order
+  std::array<std::size_t, 6> outcome_counts{};        ///< in kAllOutcomes order
+  std::array<std::size_t, 3> failure_phase_counts{};  ///< in kFailurePhases order
   Stat miss_m, td_speed_mps, td_vx_abs_mps, td_tilt_abs_deg, max_tilt_deg, fuel_kg, time_s;
   double mean_fitness = 0.0;
   std::int64_t fallbacks = 0;

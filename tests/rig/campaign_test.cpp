@@ -143,5 +143,43 @@ TEST(Campaign, RefusedInputLeavesNoFolderAndAnExistingOneIsKept) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(EpisodeResult, FailuresAreClassifiedByPhase) {
+  EpisodeResult r;
+  r.outcome = Outcome::kLanded;
+  EXPECT_EQ(failure_phase(r), FailurePhase::kNone);
+  r.outcome = Outcome::kOutOfBounds;
+  EXPECT_EQ(failure_phase(r), FailurePhase::kInFlight);
+  r.outcome = Outcome::kCrashed;
+  r.touched_down = true;
+  r.td_time_s = 7.0;
+  r.time_s = 7.05;  // the legs' speed limit, at the contact
+  EXPECT_EQ(failure_phase(r), FailurePhase::kAtTouchdown);
+  r.time_s = 12.0;  // a tip-over seconds later
+  EXPECT_EQ(failure_phase(r), FailurePhase::kAfterTouchdown);
+  r.outcome = Outcome::kLandedOffPad;
+  EXPECT_EQ(failure_phase(r), FailurePhase::kAtTouchdown);
+}
+
+TEST(Campaign, EpisodesCarryTheTouchdownTimeAndSummaryCountsFailurePhases) {
+  const std::filesystem::path dir = testing::temp_dir("phases");
+  run_local_campaign(small_campaign(dir / "c", 3));
+  const std::vector<std::string> rows = lines(read(dir / "c" / "episodes.csv"));
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_NE(rows[0].find(",td_time_s,failure_phase"), std::string::npos);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    // landed: a touchdown time before the time of rest, no failure phase
+    ASSERT_NE(rows[i].find(",landed,"), std::string::npos) << rows[i];
+    EXPECT_EQ(rows[i].substr(rows[i].size() - 2), ",-");
+    const std::string head = rows[i].substr(0, rows[i].size() - 2);
+    const double td = std::stod(head.substr(head.rfind(',') + 1));
+    EXPECT_GT(td, 1.0);
+    EXPECT_LT(td, 30.0);
+  }
+  const std::string summary = read(dir / "c" / "summary.json");
+  EXPECT_NE(summary.find("\"failure_phases\""), std::string::npos);
+  EXPECT_NE(summary.find("\"after_touchdown\": 0"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace hydestoc

@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Regenerates the README's result tables on the local rig: every guidance
+# law on the same seeded episodes of each set (reference, the airborne wind
+# along x, the study's random-direction wind, and the wind that goes on
+# blowing on the ground), two campaigns at a time, then one table per set.
+#   launch/tables.sh --out DIR [--episodes 1000] [--seed 9001] [--policy FILE]
+#                    [--sets "reference wind50 wind50_dir wind50_ground"]
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+episodes=1000; seed=9001; out=""; sets="reference wind50 wind50_dir wind50_ground"
+policy="$root/config/policies/ddpg-reference.json"
+fitted="$root/config/pid_gains_fitted.yaml"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) out="$2"; shift 2 ;;
+    --episodes) episodes="$2"; shift 2 ;;
+    --seed) seed="$2"; shift 2 ;;
+    --policy) policy="$2"; shift 2 ;;
+    --sets) sets="$2"; shift 2 ;;
+    *) die "unknown argument '$1'" ;;
+  esac
+done
+[ -n "$out" ] || die "--out DIR is required"
+[ -e "$out" ] && die "$out: exists already; choose another folder"
+[ -f "$policy" ] || die "--policy: $policy: no such file"
+"$root/launch/build.sh" > /dev/null
+mkdir -p "$out"
+
+# law name, then its hydestoc-mc flags
+laws=(
+  "pid|--controller pid"
+  "pid-fitted|--controller pid --gains $fitted"
+  "ddpg|--controller ddpg --policy $policy"
+  "hydestoc|--controller hydestoc --h-switch 8 --policy $policy"
+  "hydestoc-fitted|--controller hydestoc --h-switch 8 --policy $policy --gains $fitted"
+)
+
+pids=()
+stop() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; }
+trap stop EXIT
+run() {  # set law flags...
+  local set="$1" law="$2"; shift 2
+  # shellcheck disable=SC2068
+  "$bin/hydestoc-mc" $@ --scenario "$set" --episodes "$episodes" --seed "$seed" \
+    --out "$out/$set/$law" --log-level warn > "$out/$set/$law.txt"
+}
+started=$(date +%s); total=0; done_runs=0
+for set in $sets; do total=$((total + ${#laws[@]})); done
+for set in $sets; do
+  mkdir -p "$out/$set"
+  for entry in "${laws[@]}"; do
+    run "$set" "${entry%%|*}" ${entry#*|} &
+    pids+=($!)
+    if [ ${#pids[@]} -ge 2 ]; then
+      wait "${pids[0]}"; pids=("${pids[@]:1}"); done_runs=$((done_runs + 1))
+      echo "tables: $done_runs of $total campaigns, $(( $(date +%s) - started )) s" >&2
+    fi
+  done
+done
+for p in "${pids[@]}"; do wait "$p"; done
+pids=()
+for set in $sets; do
+  {
+    echo "== $set: $episodes episodes from seed $seed (local rig)"
+    dirs=()
+    for entry in "${laws[@]}"; do dirs+=("$out/$set/${entry%%|*}"); done
+    "$bin/hydestoc-compare" "${dirs[@]}"
+    echo
+  } | tee -a "$out/tables.txt"
+done
+echo "tables: $out/tables.txt" >&2
