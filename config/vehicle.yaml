@@ -51,9 +51,9 @@ scene:
   tilt_limit_deg: 35.0
   max_touchdown_vy_mps: 5.0     # a faster touchdown breaks the legs: a crash
 
-contact:                        # each foot against the surface
-  stiffness_n_per_m1_5: 2.0e5   # Hunt-Crossley: ~8 mm static sink per foot at full tank
-  dissipation_s_per_m: 2.0
+contact:                        # each foot against the surface, through its leg's shock absorber
+  stiffness_n_per_m1_5: 1.0e4   # Hunt-Crossley: ~6 cm static stroke per leg at full tank
+  dissipation_s_per_m: 8.0      # restitution e ~ 1 - (2/3)(8 s/m) v: no rebound above 0.19 m/s
   friction: 0.8
   slip_speed_mps: 0.05
 

@@ -2,6 +2,7 @@
 // thrust, the rocket equation, side thrusters and the gimbal, propellant
 // flow, and the ways a landing ends.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -183,6 +184,27 @@ TEST_F(VehiclePhysics, LandingTiltedPastTheTipOverAngleFallsOverAndIsACrash) {
   const EpisodeResult r = drop(tilted_start(25.0 * kDeg, 0.05), v);
   EXPECT_EQ(r.outcome, Outcome::kCrashed) << r.reason;
   EXPECT_LT(-r.td_vy_mps, 1.5);  // a gentle touchdown: it is the tilt that fails
+}
+
+TEST_F(VehiclePhysics, TiltedAndSidewaysTouchdownsComeToRestWithinTwoSeconds) {
+  // Touchdowns at 2 m/s down with up to 5 deg of tilt and 1 m/s sideways,
+  // either way: the legs' damping brings the vehicle to rest (speed under
+  // 0.1 m/s and rate under 2 deg/s, held 0.5 s) within 2 s of the first
+  // contact, as a damped lander leg does, rather than rocking on one foot.
+  for (const double tilt_deg : {-5.0, 0.0, 5.0}) {
+    for (const double vx : {-1.0, 0.0, 1.0}) {
+      Scenario s = tilted_start(tilt_deg * kDeg, 0.02);
+      s.start.vx_mps = vx;
+      s.start.vy_mps = -2.0;
+      const EpisodeResult r = drop(s, v);
+      const std::string what = fmt::format("tilt {} deg, vx {} m/s", tilt_deg, vx);
+      ASSERT_EQ(r.outcome, Outcome::kLanded) << what << ": " << r.reason;
+      ASSERT_TRUE(r.touched_down) << what;
+      // 2 m/s, and 2 cm of fall to the first contact
+      EXPECT_NEAR(r.td_vy_mps, -std::sqrt(4.0 + 2.0 * v.gravity_mps2 * 0.02), 0.01) << what;
+      EXPECT_LE(r.time_s - r.td_time_s, 2.0) << what;
+    }
+  }
 }
 
 TEST_F(VehiclePhysics, LandingTiltedInsideTheTipOverAngleRightsItself) {
