@@ -5,6 +5,9 @@ target_link_libraries(hydestoc-policy PRIVATE hydestoc_ddpg hydestoc_tool)
 
 add_library(hydestoc_training STATIC checkpoint.cpp landing_env.cpp trainer.cpp)
 target_link_libraries(hydestoc_training PUBLIC hydestoc_rig hydestoc_ddpg)
+# Recorded in every policy it trains: a policy's bits depend on the build.
+target_compile_definitions(hydestoc_training PRIVATE
+  HYDESTOC_BUILD="g++ ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} isa=${HYDESTOC_ISA}")
 add_executable(hydestoc-train train_main.cpp)
 target_link_libraries(hydestoc-train PRIVATE hydestoc_training)
 

@@ -296,6 +296,8 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
   run.policy.seed = s.seed;
   run.policy.trained_by = job.trained_by;
   run.policy.state_clip = static_cast<float>(s.state_clip);
+  run.policy.config_digest = job.config_digest;
+  run.policy.build = HYDESTOC_BUILD;
   if (job.resume && std::filesystem::exists(checkpoint)) {
     load_checkpoint(run, checkpoint, fingerprint);
     spdlog::info("{}: resuming after episode {} of {}", checkpoint.string(), run.next_episode,

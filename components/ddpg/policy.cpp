@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "sim/base/fnv.h"
 #include "sim/base/input_error.h"
@@ -43,6 +45,8 @@ Json body_of(const Policy& p) {
               {"rsf", p.rsf},
               {"seed", p.seed},
               {"trained_by", p.trained_by},
+              {"config_digest", fmt::format("{:016x}", p.config_digest)},
+              {"build", p.build},
               {"actor", layers}};
 }
 
@@ -125,6 +129,12 @@ Policy load_policy(const std::filesystem::path& file) {
       p.state_clip = j.at("state_clip").get<float>();
       if (!(p.state_clip >= 0.0f))
         refuse(file, "state_clip must be 0 (none) or positive");
+      const std::string digest = j.at("config_digest").get<std::string>();
+      const auto [end, error] =
+          std::from_chars(digest.data(), digest.data() + digest.size(), p.config_digest, 16);
+      if (error != std::errc() || end != digest.data() + digest.size() || digest.size() != 16)
+        refuse(file, "config_digest must be 16 hexadecimal digits");
+      p.build = j.at("build").get<std::string>();
     }
     for (float s : p.state_std) {
       if (!(s > 0.0f))

@@ -38,7 +38,11 @@ struct Policy {
   std::array<float, kPolicyActionSize> action_scale{1.0f, 1.0f, 0.2617994f};
   std::string rsf;         ///< name of the reward-shaping individual
   std::uint64_t seed = 0;  ///< training seed
-  std::string trained_by;  ///< the command, the build configuration
+  std::string trained_by;  ///< the command (without where it wrote)
+  /// What else its bits depend on (version 2): the digest of the vehicle
+  /// and scenario files trained on, and the build (compiler, type, ISA).
+  std::uint64_t config_digest = 0;
+  std::string build;
 
   /// The state vector the actor sees for a measurement (before standardising).
   static Eigen::VectorXf features(const Measurement& m);

@@ -28,6 +28,8 @@ Policy random_policy(int inputs = kPolicyStateSize) {
   p.seed = 42;
   p.trained_by = "test";
   p.state_clip = 2.5f;
+  p.config_digest = 0xfedcba9876543210ULL;
+  p.build = "g++ test";
   return p;
 }
 
@@ -59,6 +61,8 @@ TEST(PolicyFile, RoundTripKeepsEveryBit) {
   EXPECT_EQ(q.rsf, "reference");
   EXPECT_EQ(q.seed, 42u);
   EXPECT_EQ(q.state_clip, 2.5f);
+  EXPECT_EQ(q.config_digest, 0xfedcba9876543210ULL);
+  EXPECT_EQ(q.build, "g++ test");
   Rng rng(4);
   for (int i = 0; i < 50; ++i) {
     Measurement m;

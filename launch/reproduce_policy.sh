@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Whether this machine and build reproduce a policy file bit for bit: re-runs
+# the hydestoc-train command recorded in its trained_by (in a temporary
+# folder) and compares the actor, the standardisation and every other field.
+# A version-1 file was written by the trainer before the critic's Huber loss
+# and the state clip: its command is re-run with --huber 0 --state-clip 0
+# (and without the --out it recorded). Exit 0: the same bits; 1: they differ
+# (the first differing field is named); 2: refused.
+#   launch/reproduce_policy.sh POLICY.json
+set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+[ $# -eq 1 ] || die "usage: reproduce_policy.sh POLICY.json"
+policy="$1"
+[ -f "$policy" ] || die "$policy: no such file"
+"$root/build/tuning/hydestoc-policy" show "$policy" > /dev/null 2>&1 ||
+  die "$policy: not a usable policy file (hydestoc-policy show refuses it)"
+recorded=$(grep -o '"trained_by": *"[^"]*"' "$policy" | sed 's/^"trained_by": *"//; s/"$//')
+read -r -a words <<< "$recorded"
+[ "${words[0]:-}" = hydestoc-train ] ||
+  die "$policy: trained_by is '$recorded', not a hydestoc-train command"
+version=$(grep -o '"version": *[0-9]*' "$policy" | grep -o '[0-9]*$')
+args=()
+[ "$version" = 1 ] && args+=(--huber 0 --state-clip 0)
+for ((i = 1; i < ${#words[@]}; i++)); do
+  case "${words[i]}" in
+    --out) i=$((i + 1)) ;;  # a version-1 file recorded where it was written
+    --out=*|--resume) ;;
+    *) args+=("${words[i]}") ;;
+  esac
+done
+work=$(mktemp -d /tmp/hydestoc-reproduce-XXXXXX)
+trap 'rm -rf "$work"' EXIT
+echo "reproduce: hydestoc-train ${args[*]}" >&2
+"$root/build/tuning/hydestoc-train" "${args[@]}" --log-level warn --out "$work/run" > /dev/null
+# The fields in order, one per line, the recorded command set aside; the
+# configuration digest and the build are compared first, by name.
+fields() {
+  tr -d ' \n' < "$1" | sed 's/,"/\n"/g' |
+    grep -Ev '^"(trained_by|checksum_fnv1a64|version|config_digest|build)"|^"state_clip":0(\.0)?$'
+}
+field() { tr -d '\n' < "$1" | grep -o "\"$2\": *\"[^\"]*\"" | sed 's/.*: *"//; s/"$//'; }
+fresh="$work/run/policy.json"
+status=0
+if [ "$version" != 1 ]; then
+  if [ "$(field "$policy" config_digest)" != "$(field "$fresh" config_digest)" ]; then
+    echo "reproduce: the vehicle or scenarios file differs from the one $policy was trained on" \
+      "(config_digest $(field "$policy" config_digest), here $(field "$fresh" config_digest))"
+    status=1
+  fi
+  if [ "$(field "$policy" build)" != "$(field "$fresh" build)" ]; then
+    echo "reproduce: another build (trained: $(field "$policy" build); here: $(field "$fresh" build))"
+    status=1
+  fi
+fi
+if diff <(fields "$policy") <(fields "$fresh") > "$work/diff"; then
+  echo "reproduce: $policy: the same bits on this machine and build"
+  exit "$status"
+fi
+first=$(grep -m 1 '^[<>]' "$work/diff" | cut -c3- | cut -c1-80 || true)
+echo "reproduce: $policy: differs on this machine and build; first differing field: $first..."
+exit 1
