@@ -64,7 +64,7 @@ set title "validation mean fitness over $seeds seeds: median, lowest to highest"
 set xlabel "training episodes"
 set ylabel "validation mean fitness (0..5)"
 set yrange [0:5]
-set key bottom right
+set key top left
 plot "curve.csv" using 1:3:4 with filledcurves lc rgb "#c6dbef" title "lowest to highest", \
      "" using 1:2 with linespoints lw 2 lc rgb "#08519c" title "median", \
      4.5 with lines dt 2 lc rgb "#d62728" title "bar (4.5)"
