@@ -61,6 +61,19 @@ expect_refused "--tvc: expected on or off" "$train" --tvc sometimes
 expect_refused "--exploration: expected ou or original, got 'gauss'" "$train" --exploration gauss
 printf 'name: x\nweights: {pos: 1}\n' > "$work/rsf.yaml"
 expect_refused "rsf.yaml: weights.x: expected a number" "$train" --rsf "$work/rsf.yaml"
+expect_refused "--gamma: expected a value in [0, 1), got 1" "$train" --gamma 1
+expect_refused "--huber: expected 0 (squared loss) or a positive value" "$train" --huber -1
+expect_refused "--state-clip: expected 0 (none) or a positive value" "$train" --state-clip -2
+learncheck="$1/tuning/hydestoc-learncheck"
+expect_refused "--seeds: expected at least 1, got 0" "$learncheck" --seeds 0
+expect_refused "--jobs: expected at least 1, got 0" "$learncheck" --jobs 0
+expect_refused "--gamma: expected a value in [0, 1), got 2" "$learncheck" --gamma 2
+launch="$(dirname "$0")/../../launch"
+expect_refused "--out DIR is required" "$launch/tables.sh"
+expect_refused "unknown argument '--episodez'" "$launch/tables.sh" --episodez 3
+expect_refused "--seeds: expected a positive whole number, got 'x'" "$launch/train_seeds.sh" --out "$work/seeds" --seeds x
+expect_refused "usage: reproduce_policy.sh POLICY.json" "$launch/reproduce_policy.sh"
+expect_refused "cut.json: not a usable policy file" "$launch/reproduce_policy.sh" "$work/cut.json"
 pidfit="$1/tuning/hydestoc-pidfit"
 expect_refused "--ensemble: expected SET:EPISODES" "$pidfit" --ensemble reference
 expect_refused "--ensemble: expected one of" "$pidfit" --ensemble windy:3
