@@ -1,5 +1,6 @@
 add_library(hydestoc_components STATIC
   arbiter/arbiter.cpp
+  arbiter/handover_blend.cpp
   dynamics/dynamics.cpp
   pid/pid.cpp
   sensor/sensor.cpp

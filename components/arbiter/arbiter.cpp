@@ -81,11 +81,13 @@ Arbiter::Arbiter(const ArbiterSettings& settings, const VehicleConfig& vehicle)
     : configured_(settings),
       settings_(settings),
       foot_m_(vehicle.leg_foot_m),
-      nozzle_max_rad_(vehicle.nozzle_max_angle_rad) {}
+      nozzle_max_rad_(vehicle.nozzle_max_angle_rad),
+      blend_(settings.blend_steps) {}
 
 void Arbiter::reset() {
   settings_ = configured_;
   latched_ = false;
+  blend_.reset();
   fallbacks_ = 0;
 }
 
@@ -142,7 +144,12 @@ Selection Arbiter::select(const Measurement& m, const GuidanceCommands& commands
   } else {
     return s;
   }
-  s.command = clamp(commands.at(s.source));
+  // Blended in range: a source's raw command may lie far outside it.
+  const std::string from = blend_.blend_from(s.source);
+  const bool has_old = !from.empty() && usable(commands, from);
+  const ActuatorCommand old_command = has_old ? clamp(commands.at(from)) : ActuatorCommand{};
+  s.command =
+      blend_.blend(s.source, clamp(commands.at(s.source)), has_old ? &old_command : nullptr);
   return s;
 }
 

@@ -11,13 +11,15 @@
 // or non-finite command from the selected source falls back to the other
 // source and is counted; with no usable source the step is a rig fault.
 // Every command is clamped to its range, and with TVC off the nozzle is held
-// at zero.
+// at zero. With blend_steps > 0 a change of source is blended over that many
+// steps (handover_blend.h).
 
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
 
+#include "components/arbiter/handover_blend.h"
 #include "sim/signals.h"
 #include "sim/vehicle_config.h"
 
@@ -35,6 +37,7 @@ struct ArbiterSettings {
   double h_switch_m = 8.0;
   bool tvc = true;
   bool latch = false;
+  int blend_steps = 0;  ///< bumpless handover over this many steps (handover_blend.h)
 };
 
 /// A live change: any of mode, h_switch and TVC.
@@ -86,6 +89,7 @@ class Arbiter {
   std::array<double, 2> foot_m_;
   double nozzle_max_rad_;
   bool latched_ = false;
+  HandoverBlend blend_;
   std::int64_t fallbacks_ = 0;
 };
 

@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
           if (bad_mode)
             spdlog::error("episode {}: unknown guidance mode {}", e.episode, e.mode);
           arbiter = Arbiter(ArbiterSettings{static_cast<GuidanceMode>(bad_mode ? 0 : e.mode),
-                                            e.h_switch_m, e.tvc, e.latch},
+                                            e.h_switch_m, e.tvc, e.latch, e.blend_steps},
                             config.vehicle);
           changed_at = -1;
         };

@@ -24,6 +24,8 @@ void apply_campaign_file(const std::filesystem::path& file, const CLI::App& app,
   take("h_switch_m", "--h-switch", [&] { o.h_switch_m = root.number("h_switch_m", 0.0, 1e4); });
   take("tvc", "--tvc", [&] { o.tvc = root.choice("tvc", {"on", "off"}); });
   take("latch", "--latch", [&] { o.latch = root.boolean("latch"); });
+  take("blend_steps", "--blend-steps",
+       [&] { o.blend_steps = static_cast<int>(root.integer("blend_steps", 0, 600)); });
   take("wind", "--wind", [&] { o.wind = root.text("wind"); });
   if (root.has("switch_at") && !given("--switch-at")) {
     const ConfigNode changes = root.child("switch_at");

@@ -402,6 +402,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
   start.h_switch_m = setup_.arbiter.h_switch_m;
   start.tvc = setup_.arbiter.tvc;
   start.latch = setup_.arbiter.latch;
+  start.blend_steps = setup_.arbiter.blend_steps;
   start_writer_.write(start);
 
   const Clock::time_point paced_from = Clock::now();

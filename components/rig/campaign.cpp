@@ -38,6 +38,10 @@ void add_campaign_options(CLI::App& app, CampaignOptions& o) {
       ->capture_default_str();
   app.add_option("--tvc", o.tvc, "thrust vector control: on or off")->capture_default_str();
   app.add_flag("--latch", o.latch, "HYDESTOC: once PID takes over it keeps the vehicle");
+  app.add_option("--blend-steps", o.blend_steps,
+                 "bumpless handover: blend a change of guidance source over N steps (0: none)")
+      ->check(CLI::Range(0, 600))
+      ->capture_default_str();
   app.add_option("--wind", o.wind, "a wind of the scenarios file, replacing the set's own");
   app.add_option("--vehicle", o.vehicle_file, "vehicle file (default: the shipped one)");
   app.add_option("--scenarios", o.scenarios_file, "scenarios file (default: the shipped one)");
@@ -89,6 +93,7 @@ RigSetup make_rig_setup(const CampaignOptions& o, bool policy_here) {
   }
   setup.arbiter.tvc = o.tvc == "on";
   setup.arbiter.latch = o.latch;
+  setup.arbiter.blend_steps = o.blend_steps;
   for (const std::string& text : o.switch_at) {
     setup.schedule.push_back(parse_scheduled_change(text, "--switch-at"));
   }
@@ -172,6 +177,7 @@ CampaignOutcome run_local_campaign(const CampaignOptions& o) {
                                   {"h_switch_m", o.h_switch_m},
                                   {"tvc", o.tvc},
                                   {"latch", o.latch},
+                                  {"blend_steps", o.blend_steps},
                                   {"wind", rig.wind_name()},
                                   {"switch_at", o.switch_at}};
   write_file_atomically(out.path() / "campaign.json", campaign.dump(2) + "\n");

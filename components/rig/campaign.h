@@ -27,6 +27,7 @@ struct CampaignOptions {
   double h_switch_m = 8.0;
   std::string tvc = "on";
   bool latch = false;
+  int blend_steps = 0;
   std::string wind;  ///< empty: the set's own
   std::filesystem::path vehicle_file;
   std::filesystem::path scenarios_file;

@@ -32,6 +32,7 @@ expect_refused "--controller: expected pid, ddpg or hydestoc, got 'lqr'" "$mc" -
 expect_refused "--scenario: expected one of" "$mc" --scenario windy --episodes 1
 expect_refused "--wind: expected one of" "$mc" --wind gale --episodes 1
 expect_refused "--tvc: expected on or off" "$mc" --tvc maybe --episodes 1
+expect_refused "--blend-steps" "$mc" --blend-steps 700 --episodes 1
 expect_refused "--episodes: expected at least 1" "$mc" --episodes 0
 expect_refused "--switch-at: expected STEP:CHANGE" "$mc" --switch-at soon --episodes 1
 expect_refused "/no/such/vehicle.yaml: cannot open the file" "$mc" --vehicle /no/such/vehicle.yaml --episodes 1

@@ -102,6 +102,29 @@ TEST(Arbiter, HydestocRetestsEveryStepUnlessLatched) {
   }
 }
 
+TEST(Arbiter, BumplessHandoverBlendsFromTheOldSourceOverItsSteps) {
+  const VehicleConfig v = testing::shipped_vehicle();
+  GuidanceCommands both{{kPidSource, ActuatorCommand{1.0, 0.2, 0.0}},
+                        {kDdpgSource, ActuatorCommand{0.6, -0.2, 0.0}}};
+  Arbiter arbiter(ArbiterSettings{GuidanceMode::kHydestoc, 8.0, true, false, 4}, v);
+  EXPECT_DOUBLE_EQ(arbiter.select(at_feet_height(v, 9.0), both).command->fe, 0.6);  // DDPG
+  // Below h_switch PID takes over: a quarter of the way each step.
+  for (const double fe : {0.7, 0.8, 0.9, 1.0, 1.0}) {
+    const Selection s = arbiter.select(at_feet_height(v, 7.0), both);
+    EXPECT_EQ(s.source, kPidSource);
+    EXPECT_NEAR(s.command->fe, fe, 1e-12);
+  }
+  // Without a blend the handover jumps (the study's).
+  Arbiter jump(ArbiterSettings{GuidanceMode::kHydestoc, 8.0, true, false, 0}, v);
+  jump.select(at_feet_height(v, 9.0), both);
+  EXPECT_DOUBLE_EQ(jump.select(at_feet_height(v, 7.0), both).command->fe, 1.0);
+  // A lost old source is not blended from.
+  arbiter.reset();
+  arbiter.select(at_feet_height(v, 9.0), both);
+  GuidanceCommands pid_only{{kPidSource, both.at(kPidSource)}};
+  EXPECT_DOUBLE_EQ(arbiter.select(at_feet_height(v, 7.0), pid_only).command->fe, 1.0);
+}
+
 TEST(Arbiter, AltitudeIsTheLowerFootFromTheMeasurement) {
   const VehicleConfig v = testing::shipped_vehicle();
   Arbiter arbiter(ArbiterSettings{}, v);

@@ -16,11 +16,12 @@ local_twin "$work/local2" "${flags[@]}" "${change[@]}"
 cmp "$work/dds2/episodes.csv" "$work/local2/episodes.csv" || fail "with a scheduled change: differ"
 cmp -s "$work/dds/episodes.csv" "$work/dds2/episodes.csv" && fail "the change changed nothing"
 # HYDESTOC with a DDPG source (an untrained policy stands in for a trained
-# one: the pipeline is what is tested), handing over to PID at step 40.
+# one: the pipeline is what is tested), handing over to PID at step 40,
+# blended over 20 steps.
 "$root/build/tuning/hydestoc-policy" init --seed 3 --hidden 16,16 --out "$work/policy.json" ||
   fail "hydestoc-policy init exited $?"
 hy=(--controller hydestoc --h-switch 8 --scenario reference --episodes 2 --seed 22
-    --policy "$work/policy.json" --switch-at 40:mode=pid)
+    --policy "$work/policy.json" --switch-at 40:mode=pid --blend-steps 20)
 "$root/launch/montecarlo.sh" hydestoc "${hy[@]}" --out "$work/dds3" --log-level warn > /dev/null ||
   fail "montecarlo.sh hydestoc exited $?"
 local_twin "$work/local3" "${hy[@]}"
