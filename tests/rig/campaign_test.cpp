@@ -162,7 +162,9 @@ TEST(EpisodeResult, FailuresAreClassifiedByPhase) {
 
 TEST(Campaign, EpisodesCarryTheTouchdownTimeAndSummaryCountsFailurePhases) {
   const std::filesystem::path dir = testing::temp_dir("phases");
-  run_local_campaign(small_campaign(dir / "c", 3));
+  CampaignOptions o = small_campaign(dir / "c", 3);
+  o.gains_file = shipped_config_dir() / "pid_gains_fitted.yaml";  // 1000 of 1000 land (README)
+  run_local_campaign(o);
   const std::vector<std::string> rows = lines(read(dir / "c" / "episodes.csv"));
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_NE(rows[0].find(",td_time_s,failure_phase"), std::string::npos);
