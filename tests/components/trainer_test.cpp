@@ -39,7 +39,7 @@ TrainerSettings tiny() {
 /// probability 3.5e-4 at p = 0.93 and 3.7e-3 at p = 0.88: the test's chance
 /// of failing a healthy trainer on any build. The check does tell broken
 /// agents: with gamma = 0 (a critic of the next reward only) 5 of 30 seeds
-/// pass (a 10-seed check passes with probability 0.003), with the
+/// pass (a 10-seed check passes with probability 0.002), with the
 /// critic frozen none do (the second test).
 constexpr int kSeeds = 10;
 constexpr int kPass = 6;
