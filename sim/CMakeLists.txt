@@ -1,15 +1,16 @@
 add_library(hydestoc_base STATIC
   base/config_reader.cpp
+  base/eigen_blocking.cpp
   base/gnuplot.cpp
   base/logging.cpp
   base/rng.cpp
   base/staged_dir.cpp)
 target_include_directories(hydestoc_base PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(hydestoc_base PUBLIC yaml-cpp spdlog::spdlog)
+target_link_libraries(hydestoc_base PUBLIC yaml-cpp spdlog::spdlog Eigen3::Eigen)
 
 # The frame of every executable (command line, logging, exit codes).
-add_library(hydestoc_tool STATIC base/tool_main.cpp base/eigen_blocking.cpp)
-target_link_libraries(hydestoc_tool PUBLIC hydestoc_base CLI11::CLI11 Eigen3::Eigen)
+add_library(hydestoc_tool STATIC base/tool_main.cpp)
+target_link_libraries(hydestoc_tool PUBLIC hydestoc_base CLI11::CLI11)
 
 add_library(hydestoc_vehicle STATIC
   actuators.cpp

@@ -8,8 +8,11 @@ target_link_libraries(hydestoc_training PUBLIC hydestoc_rig hydestoc_ddpg)
 # Recorded in every policy it trains: a policy's bits depend on the build.
 target_compile_definitions(hydestoc_training PRIVATE
   HYDESTOC_BUILD="g++ ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} isa=${HYDESTOC_ISA}")
+# The hyper-parameter flags of every tool that trains.
+add_library(hydestoc_trainer_options STATIC trainer_options.cpp)
+target_link_libraries(hydestoc_trainer_options PUBLIC hydestoc_training hydestoc_tool)
 add_executable(hydestoc-train train_main.cpp)
-target_link_libraries(hydestoc-train PRIVATE hydestoc_training)
+target_link_libraries(hydestoc-train PRIVATE hydestoc_trainer_options)
 
 add_library(hydestoc_pidfit STATIC pid_fit.cpp)
 target_link_libraries(hydestoc_pidfit PUBLIC hydestoc_rig Ceres::ceres)
@@ -37,4 +40,4 @@ target_link_libraries(hydestoc-crossval PRIVATE hydestoc_training hydestoc_tool)
 # measurements).
 target_sources(hydestoc_training PRIVATE learning_check.cpp point_mass_env.cpp)
 add_executable(hydestoc-learncheck learncheck_main.cpp)
-target_link_libraries(hydestoc-learncheck PRIVATE hydestoc_training hydestoc_tool)
+target_link_libraries(hydestoc-learncheck PRIVATE hydestoc_trainer_options)

@@ -1,6 +1,6 @@
 // hydestoc-learncheck: the trainer's pass rate on the point mass over seeds.
-//   hydestoc-learncheck --seeds 40 --first-seed 1 --jobs 2 [--csv FILE]
-//                       [--gamma G] [--tau T] [--actor-lr A] [--critic-lr C] [--episodes N]
+//   hydestoc-learncheck --seeds 40 --first-seed 1 --jobs 2 [--csv FILE] [--episodes N]
+//                       [the trainer overrides: --gamma G --tau T --actor-lr A ...]
 // Each seed trains the point-mass settings (tuning/learning_check.h) and
 // passes if its best validation reaches the bar. `--tau 1` makes the target
 // networks copies of the online ones (no target network); `--gamma 0` a
@@ -16,6 +16,7 @@
 #include "sim/base/staged_dir.h"
 #include "sim/base/tool_main.h"
 #include "tuning/learning_check.h"
+#include "tuning/trainer_options.h"
 
 using namespace hydestoc;  // NOLINT: a tool's main
 
@@ -25,7 +26,7 @@ int main(int argc, char** argv) {
   int seeds = 20, jobs = 2;
   std::uint64_t first_seed = 1;
   LearningBar bar;
-  std::optional<double> gamma, tau, actor_lr, critic_lr, huber, reward_scale;
+  TrainerOverrides overrides;
   std::optional<std::uint64_t> episodes;
   std::filesystem::path csv, keep_runs;
   app.add_option("--seeds", seeds, "how many seeds to train")->capture_default_str();
@@ -35,25 +36,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--need-fitness", bar.fitness, "bar: mean validation fitness")
       ->capture_default_str();
-  app.add_option("--gamma", gamma, "discount (default: the check's)");
-  app.add_option("--tau", tau, "target soft-update rate (default: the check's)");
-  app.add_option("--actor-lr", actor_lr, "actor learning rate (default: the check's)");
-  app.add_option("--critic-lr", critic_lr, "critic learning rate (default: the check's)");
-  app.add_option("--huber", huber, "critic Huber delta, 0 = squared loss (default: the check's)");
-  app.add_option("--reward-scale", reward_scale, "reward scale (default: the check's)");
+  add_trainer_overrides(app, overrides);  // defaults: point_mass_settings()
   app.add_option("--episodes", episodes, "training episodes per seed (default: the check's)");
   app.add_option("--csv", csv, "write seed,landed,fitness,best_episode,passed here");
   app.add_option("--keep-runs", keep_runs,
                  "keep each seed's run folder (seed-N: curves, policy) under this folder");
   return run_tool(app, argc, argv, [&] {
     TrainerSettings s = point_mass_settings();
-    s.agent.gamma = gamma.value_or(s.agent.gamma);
-    s.agent.tau = tau.value_or(s.agent.tau);
-    s.agent.actor_learning_rate = actor_lr.value_or(s.agent.actor_learning_rate);
-    s.agent.critic_learning_rate = critic_lr.value_or(s.agent.critic_learning_rate);
+    apply_trainer_overrides(overrides, s);
     s.episodes = episodes.value_or(s.episodes);
-    s.agent.huber_delta = huber.value_or(s.agent.huber_delta);
-    s.reward_scale = reward_scale.value_or(s.reward_scale);
     const bool keep = !keep_runs.empty();
     const std::filesystem::path work = keep ? keep_runs
                                             : std::filesystem::temp_directory_path() /

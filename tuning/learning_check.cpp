@@ -4,7 +4,6 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
-#include <cmath>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -84,18 +83,6 @@ std::vector<SeedResult> check_point_mass_learning(const TrainerSettings& s,
   if (failure)
     std::rethrow_exception(failure);
   return results;
-}
-
-double binomial_below(int m, int k, double p) {
-  if (p <= 0.0 || p >= 1.0)
-    return (p >= 1.0 ? k : 0) < m ? 1.0 : 0.0;
-  double sum = 0.0;
-  for (int i = 0; i < m && i <= k; ++i) {
-    const double log_choose =
-        std::lgamma(k + 1.0) - std::lgamma(i + 1.0) - std::lgamma(k - i + 1.0);
-    sum += std::exp(log_choose + i * std::log(p) + (k - i) * std::log1p(-p));
-  }
-  return sum;
 }
 
 }  // namespace hydestoc

@@ -41,9 +41,4 @@ std::vector<SeedResult> check_point_mass_learning(const TrainerSettings& s,
                                                   const std::filesystem::path& dir,
                                                   const LearningBar& bar, bool keep_runs);
 
-/// P(fewer than `m` of `k` pass) when each passes independently with
-/// probability `p`: the chance that a check with threshold m fails on a
-/// healthy trainer whose per-seed pass rate is p.
-double binomial_below(int m, int k, double p);
-
 }  // namespace hydestoc

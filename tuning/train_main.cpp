@@ -5,13 +5,12 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include <optional>
-
 #include "components/ddpg/reward_shaping.h"
 #include "components/rig/campaign.h"
 #include "sim/base/input_error.h"
 #include "sim/base/tool_main.h"
 #include "tuning/trainer.h"
+#include "tuning/trainer_options.h"
 
 using namespace hydestoc;  // NOLINT: a tool's main
 
@@ -26,10 +25,7 @@ int main(int argc, char** argv) {
   std::int64_t max_steps = defaults.max_steps;
   int validation_episodes = defaults.validation_episodes;
   bool resume = false;
-  // Overrides of the profile's settings; unset means the profile's value.
-  std::optional<double> actor_lr, critic_lr, tau, gamma, huber, reward_scale, state_clip,
-      noise_sigma, noise_theta;
-  std::optional<int> batch;
+  TrainerOverrides overrides;
   app.add_option("--rsf", rsf_file, "reward-shaping individual")->capture_default_str();
   app.add_option("--profile", profile, "small or paper")->capture_default_str();
   app.add_option("--episodes", episodes, "training episodes")->capture_default_str();
@@ -42,17 +38,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--validation-episodes", validation_episodes, "episodes per validation")
       ->capture_default_str();
-  app.add_option("--actor-lr", actor_lr, "actor learning rate (default: the profile's)");
-  app.add_option("--critic-lr", critic_lr, "critic learning rate (default: the profile's)");
-  app.add_option("--tau", tau, "soft-update rate of the targets (default: the profile's)");
-  app.add_option("--gamma", gamma, "discount (default: the profile's)");
-  app.add_option("--huber", huber, "critic Huber delta; 0: squared loss (default: the profile's)");
-  app.add_option("--reward-scale", reward_scale, "stored rewards times this (default: 1)");
-  app.add_option("--state-clip", state_clip,
-                 "standardised state clipped to +-this; 0: none (default: the profile's)");
-  app.add_option("--batch", batch, "minibatch size (default: the profile's)");
-  app.add_option("--noise-sigma", noise_sigma, "OU exploration sigma (default: the profile's)");
-  app.add_option("--noise-theta", noise_theta, "OU exploration theta (default: the profile's)");
+  add_trainer_overrides(app, overrides);
   std::string exploration = "ou";
   app.add_option("--exploration", exploration,
                  "ou (Ornstein-Uhlenbeck) or original (a' = 0.8 a + N(0, 0.4^2), the "
@@ -74,16 +60,7 @@ int main(int argc, char** argv) {
     s.validate_every = validate_every;
     s.validation_episodes = validation_episodes;
     s.tvc = tvc == "on";
-    s.agent.actor_learning_rate = actor_lr.value_or(s.agent.actor_learning_rate);
-    s.agent.critic_learning_rate = critic_lr.value_or(s.agent.critic_learning_rate);
-    s.agent.tau = tau.value_or(s.agent.tau);
-    s.agent.batch = batch.value_or(s.agent.batch);
-    s.agent.gamma = gamma.value_or(s.agent.gamma);
-    s.agent.huber_delta = huber.value_or(s.agent.huber_delta);
-    s.reward_scale = reward_scale.value_or(s.reward_scale);
-    s.state_clip = state_clip.value_or(s.state_clip);
-    s.noise.sigma = noise_sigma.value_or(s.noise.sigma);
-    s.noise.theta = noise_theta.value_or(s.noise.theta);
+    apply_trainer_overrides(overrides, s);
     if (exploration == "original")
       s.exploration = TrainerSettings::Exploration::kShrink;
     else if (exploration != "ou")

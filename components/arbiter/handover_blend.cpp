@@ -8,15 +8,19 @@ void HandoverBlend::reset() {
   since_ = -1;
 }
 
+bool HandoverBlend::switches_to(const std::string& source) const {
+  return steps_ > 0 && !flown_.empty() && source != flown_;
+}
+
 std::string HandoverBlend::blend_from(const std::string& source) const {
-  if (steps_ > 0 && !flown_.empty() && source != flown_)
+  if (switches_to(source))
     return flown_;
   return since_ >= 0 ? from_ : std::string();
 }
 
 ActuatorCommand HandoverBlend::blend(const std::string& source, const ActuatorCommand& chosen,
                                      const ActuatorCommand* old_command) {
-  if (steps_ > 0 && !flown_.empty() && source != flown_) {
+  if (switches_to(source)) {
     from_ = flown_;
     since_ = 0;
   }

@@ -28,6 +28,9 @@ class HandoverBlend {
                         const ActuatorCommand* old_command);
 
  private:
+  /// Whether choosing `source` now is a handover to blend.
+  bool switches_to(const std::string& source) const;
+
   int steps_;
   std::string flown_;  ///< the source of the last step
   std::string from_;   ///< the source of the handover in progress

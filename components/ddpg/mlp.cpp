@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "sim/base/eigen_blocking.h"
 #include "sim/base/input_error.h"
 
 namespace hydestoc {
@@ -76,6 +77,7 @@ void times_derivative(Activation a, const M& y, M& delta) {
 template <typename Scalar>
 Mlp<Scalar>::Mlp(const std::vector<int>& sizes, const std::vector<Activation>& activations,
                  Rng& rng, double final_init) {
+  pin_eigen_blocking();
   const std::size_t n = sizes.size() - 1;
   for (std::size_t l = 0; l < n; ++l) {
     Layer layer;

@@ -32,13 +32,18 @@ int main(int argc, char** argv) {
         const auto& l = s.at("landed");
         const int episodes = s.at("episodes").get<int>();
         const int landed = o.at("landed").get<int>();
-        const auto& p = s.at("failure_phases");
+        // Summaries written before the failure phases have none: "-".
+        const auto phase = [&](const char* name) {
+          return s.contains("failure_phases")
+                     ? std::to_string(s.at("failure_phases").at(name).get<int>())
+                     : std::string("-");
+        };
         fmt::print("{:<32} {:>8} {:>8} {:>7} {:>14} {:>9.3f} {:>9.3f} {:>9.3f} {:>8.2f} {:>8.3f}\n",
                    fmt::format("{} ({})", std::filesystem::path(dir).filename().string(),
                                s.at("scenario").get<std::string>()),
                    episodes, landed, episodes - landed,
-                   fmt::format("{}/{}/{}", p.at("in_flight").get<int>(),
-                               p.at("at_touchdown").get<int>(), p.at("after_touchdown").get<int>()),
+                   fmt::format("{}/{}/{}", phase("in_flight"), phase("at_touchdown"),
+                               phase("after_touchdown")),
                    l.at("miss_m").at("mean").get<double>(),
                    l.at("td_speed_mps").at("mean").get<double>(),
                    l.at("fuel_kg").at("mean").get<double>(),

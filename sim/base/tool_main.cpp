@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <optional>
 
-#include "sim/base/eigen_blocking.h"
 #include "sim/base/input_error.h"
 #include "sim/base/logging.h"
 
@@ -22,7 +21,6 @@ int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& b
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  pin_eigen_blocking();
   try {
     init_logging(app.get_name(), level,
                  log_file.empty() ? std::nullopt : std::optional<std::filesystem::path>(log_file));

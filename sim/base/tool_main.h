@@ -6,8 +6,7 @@
 
 namespace hydestoc {
 
-/// The frame of every executable: fixes Eigen's blocking (eigen_blocking.h),
-/// adds --log-level and --log-file, parses
+/// The frame of every executable: adds --log-level and --log-file, parses
 /// the command line, sets up the process's logger, runs `body` and turns a
 /// refused input (InputError) into one clear message and exit status 2, and
 /// any other failure into exit status 1. Returns the exit status.

@@ -12,6 +12,7 @@
 #include "components/ddpg/mlp.h"
 #include "components/ddpg/ou_noise.h"
 #include "components/ddpg/replay_buffer.h"
+#include "sim/base/eigen_blocking.h"
 
 namespace hydestoc {
 namespace {
@@ -78,6 +79,15 @@ TEST(Adam, TwoStepsMatchTheHandComputation) {
   const double v = b2 * (1 - b2) * 4.0 + (1 - b2) * 1.0;
   const double step = lr * (m / (1 - b1 * b1)) / (std::sqrt(v / (1 - b2 * b2)) + eps);
   EXPECT_NEAR(net.layers()[0].w(0, 0), 0.5 - lr * 2.0 / (2.0 + eps) - step, 1e-12);
+}
+
+TEST(Mlp, ANetworkPinsTheCacheSizesEigenBlocksItsProductsBy) {
+  // Not this processor's caches (cpuid): the same values on every machine.
+  Rng rng(1);
+  const Mlp<float> net({4, 8, 2}, {Activation::kRelu, Activation::kTanh}, rng, 0.1);
+  EXPECT_EQ(Eigen::l1CacheSize(), kPinnedL1);
+  EXPECT_EQ(Eigen::l2CacheSize(), kPinnedL2);
+  EXPECT_EQ(Eigen::l3CacheSize(), kPinnedL3);
 }
 
 TEST(Mlp, SoftUpdateBlendsEveryParameter) {

@@ -1,0 +1,33 @@
+#include "tuning/trainer_options.h"
+
+namespace hydestoc {
+
+void add_trainer_overrides(CLI::App& app, TrainerOverrides& o) {
+  app.add_option("--actor-lr", o.actor_lr, "actor learning rate (default: the profile's)");
+  app.add_option("--critic-lr", o.critic_lr, "critic learning rate (default: the profile's)");
+  app.add_option("--tau", o.tau, "soft-update rate of the targets (default: the profile's)");
+  app.add_option("--gamma", o.gamma, "discount (default: the profile's)");
+  app.add_option("--huber", o.huber,
+                 "critic Huber delta; 0: squared loss (default: the profile's)");
+  app.add_option("--reward-scale", o.reward_scale, "stored rewards times this (default: 1)");
+  app.add_option("--state-clip", o.state_clip,
+                 "standardised state clipped to +-this; 0: none (default: the profile's)");
+  app.add_option("--batch", o.batch, "minibatch size (default: the profile's)");
+  app.add_option("--noise-sigma", o.noise_sigma, "OU exploration sigma (default: the profile's)");
+  app.add_option("--noise-theta", o.noise_theta, "OU exploration theta (default: the profile's)");
+}
+
+void apply_trainer_overrides(const TrainerOverrides& o, TrainerSettings& s) {
+  s.agent.actor_learning_rate = o.actor_lr.value_or(s.agent.actor_learning_rate);
+  s.agent.critic_learning_rate = o.critic_lr.value_or(s.agent.critic_learning_rate);
+  s.agent.tau = o.tau.value_or(s.agent.tau);
+  s.agent.gamma = o.gamma.value_or(s.agent.gamma);
+  s.agent.huber_delta = o.huber.value_or(s.agent.huber_delta);
+  s.agent.batch = o.batch.value_or(s.agent.batch);
+  s.reward_scale = o.reward_scale.value_or(s.reward_scale);
+  s.state_clip = o.state_clip.value_or(s.state_clip);
+  s.noise.sigma = o.noise_sigma.value_or(s.noise.sigma);
+  s.noise.theta = o.noise_theta.value_or(s.noise.theta);
+}
+
+}  // namespace hydestoc
