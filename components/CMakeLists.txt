@@ -1,6 +1,7 @@
 add_library(hydestoc_components STATIC
   arbiter/arbiter.cpp
   arbiter/handover_blend.cpp
+  arbiter/side_modulation.cpp
   dynamics/dynamics.cpp
   pid/pid.cpp
   sensor/sensor.cpp

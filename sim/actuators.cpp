@@ -13,17 +13,25 @@ ActuatorNoise draw_actuator_noise(const ActuatorNoiseConfig& p, Rng& rng) {
   return n;
 }
 
+double main_throttle(const VehicleConfig& c, double fe) {
+  fe = std::clamp(fe, 0.0, 1.0);
+  return fe > 0.0 ? c.main_throttle_offset + c.main_throttle_gain * fe : 0.0;
+}
+
+double side_power(const VehicleConfig& c, double fs) {
+  fs = std::clamp(fs, -1.0, 1.0);
+  return std::abs(fs) > c.side_dead_band ? std::abs(fs) : 0.0;
+}
+
 VehicleInputs actuator_inputs(const VehicleConfig& c, const ActuatorCommand& command,
                               const ActuatorNoise& noise, double& nozzle_rad) {
   VehicleInputs in;
-  const double fe = std::clamp(command.fe, 0.0, 1.0);
-  const double throttle = fe > 0.0 ? c.main_throttle_offset + c.main_throttle_gain * fe : 0.0;
+  const double throttle = main_throttle(c, command.fe);
   in.main_thrust_n = throttle * c.main_thrust_per_throttle_n * noise.main_scale;
   in.main_lateral_n = noise.main_lateral * in.main_thrust_n;
 
-  const double fs = std::clamp(command.fs, -1.0, 1.0);
-  const double power = std::abs(fs) > c.side_dead_band ? std::abs(fs) : 0.0;
-  in.side_force_n = std::copysign(power * c.side_force_per_power_n * noise.side_scale, fs);
+  const double power = side_power(c, command.fs);
+  in.side_force_n = std::copysign(power * c.side_force_per_power_n * noise.side_scale, command.fs);
 
   const double target =
       std::clamp(command.psi_rad, -c.nozzle_max_angle_rad, c.nozzle_max_angle_rad);

@@ -26,6 +26,11 @@ struct ActuatorNoise {
 /// One step's draw of the reference noise profile.
 ActuatorNoise draw_actuator_noise(const ActuatorNoiseConfig& profile, Rng& rng);
 
+/// The main engine's throttle p for a command fe (0: off).
+double main_throttle(const VehicleConfig& config, double fe);
+/// The side thrusters' power s for a command fs (0 inside the dead band).
+double side_power(const VehicleConfig& config, double fs);
+
 /// Forces and flow for `command`; `nozzle_rad` is the nozzle's angle before
 /// the step and is moved toward the command (at once, or rate limited).
 VehicleInputs actuator_inputs(const VehicleConfig& config, const ActuatorCommand& command,

@@ -13,7 +13,8 @@ hydestoc_test(sim_tests
 hydestoc_test(component_tests
   components/arbiter_test.cpp
   components/pid_test.cpp
-  components/sensor_wind_test.cpp)
+  components/sensor_wind_test.cpp
+  components/side_modulation_test.cpp)
 hydestoc_test(rig_tests
   rig/campaign_test.cpp)
 hydestoc_test(ddpg_tests

@@ -4,14 +4,28 @@
 #include <cmath>
 
 #include "components/ddpg/policy.h"
+#include "sim/actuators.h"
 #include "sim/normalised_state.h"
 
 namespace hydestoc {
+namespace {
+
+/// The arbiter of a rig flown by the agent alone.
+ArbiterSettings agent_only(const ArbiterSettings& setup, bool tvc) {
+  ArbiterSettings s;
+  s.mode = GuidanceMode::kDdpg;
+  s.tvc = tvc;
+  s.side_modulation = setup.side_modulation;
+  return s;
+}
+
+}  // namespace
+
 LandingEnv::LandingEnv(const RigSetup& setup, const RewardShaping& rsf, bool tvc)
     : setup_(setup),
       rsf_(rsf),
-      tvc_(tvc),
       set_(&setup_.scenarios.set(setup_.scenario_set)),
+      arbiter_(agent_only(setup_.arbiter, tvc), setup_.vehicle),
       dynamics_(setup_.vehicle, setup_.scenarios.rules) {}
 
 double LandingEnv::potential() const {
@@ -26,6 +40,7 @@ Eigen::VectorXf LandingEnv::reset(std::uint64_t base_seed, std::uint64_t index) 
   state_ = dynamics_.reset(sc);
   sensor_.reset(sc.sensor, sc.seed);
   wind_.reset(sc.wind, sc.seed);
+  arbiter_.reset();
   measurement_ = sensor_.measure(state_);
   return Policy::features(measurement_);
 }
@@ -37,13 +52,14 @@ TrainingEnvironment::Score LandingEnv::score() const {
 
 EnvStep LandingEnv::step(const Eigen::VectorXf& action) {
   const VehicleConfig& v = setup_.vehicle;
-  ActuatorCommand c;
-  c.fe = std::clamp(static_cast<double>(action[0]), 0.0, 1.0);
-  c.fs = std::clamp(static_cast<double>(action[1]), -1.0, 1.0);
-  c.psi_rad =
-      tvc_ ? std::clamp(static_cast<double>(action[2]), -1.0, 1.0) * v.nozzle_max_angle_rad : 0.0;
-  const double throttle = c.fe > 0.0 ? v.main_throttle_offset + v.main_throttle_gain * c.fe : 0.0;
-  const double side = std::abs(c.fs) > v.side_dead_band ? std::abs(c.fs) : 0.0;
+  const ActuatorCommand wanted{
+      static_cast<double>(action[0]), static_cast<double>(action[1]),
+      std::clamp(static_cast<double>(action[2]), -1.0, 1.0) * v.nozzle_max_angle_rad};
+  // A non-finite action (a diverged network) flies nothing.
+  const ActuatorCommand c =
+      arbiter_.select(measurement_, {{kDdpgSource, wanted}}).command.value_or(ActuatorCommand{});
+  const double throttle = main_throttle(v, c.fe);
+  const double side = side_power(v, c.fs);
 
   const double before = potential();
   const WindForce wind = wind_.force(state_);

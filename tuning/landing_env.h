@@ -2,8 +2,9 @@
 
 // The landing as a reinforcement-learning environment, on the local rig's
 // components in lockstep order: wind and sensor on the state, the agent's
-// command (clamped like the arbiter's; nozzle held at zero with TVC off),
-// then dynamics. The agent sees the measurement (Policy::features); the
+// command through the arbiter as the source "ddpg" (clamped, the nozzle held
+// at zero with TVC off, the side thrusters modulated as the setup's arbiter
+// says), then dynamics. The agent sees the measurement (Policy::features); the
 // reward is the reward-shaping function on the true state, with -10 for a
 // failed ending and +10 for coming to rest on the pad; a timeout truncates
 // (not terminal).
@@ -12,6 +13,7 @@
 #include <cstdint>
 #include <string_view>
 
+#include "components/arbiter/arbiter.h"
 #include "components/ddpg/reward_shaping.h"
 #include "components/dynamics/dynamics.h"
 #include "components/rig/local_rig.h"
@@ -59,8 +61,8 @@ class LandingEnv final : public TrainingEnvironment {
 
   RigSetup setup_;
   RewardShaping rsf_;
-  bool tvc_;
   const ScenarioSet* set_;
+  Arbiter arbiter_;
   Dynamics dynamics_;
   Sensor sensor_;
   Wind wind_;

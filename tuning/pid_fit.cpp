@@ -44,19 +44,14 @@ const std::array<GainParameter, 14> kParameters{{
   {"side_thrusters.kp",      [](PidGains& g) -> double& { return g.side.kp; }, 0.5, 30.0},
   {"side_thrusters.ki",      [](PidGains& g) -> double& { return g.side.ki; }, -0.5, 0.5},
   {"side_thrusters.kd",      [](PidGains& g) -> double& { return g.side.kd; }, 0.5, 30.0},
-  {"side_thrusters.x_coupling", [](PidGains& g) -> double& { return g.side.x_coupling; }, 0.0, 1.0},
+  {"side_thrusters.x_coupling", [](PidGains& g) -> double& { return g.side.x_coupling; }, 0.0, 4.0},
   {"nozzle.kp",              [](PidGains& g) -> double& { return g.nozzle.kp; }, 0.0, 1.0},
   {"nozzle.ki",              [](PidGains& g) -> double& { return g.nozzle.ki; }, -0.01, 0.01},
   {"nozzle.kd",              [](PidGains& g) -> double& { return g.nozzle.kd; }, 0.0, 30.0},
-  {"nozzle.x_coupling",      [](PidGains& g) -> double& { return g.nozzle.x_coupling; }, 0.0, 0.5},
+  {"nozzle.x_coupling",      [](PidGains& g) -> double& { return g.nozzle.x_coupling; }, 0.0, 2.0},
 }};
 // clang-format on
 
-/// Scales of the residuals: what counts as "one unit" of each error.
-struct ResidualScales {
-  double lateral_rms_m = 0.5, tilt_rms_rad = 0.05;
-  double miss_m = 0.1, td_vx_mps = 0.2, td_vy_mps = 0.5, td_tilt_rad = 0.035, fuel_kg = 1.0;
-};
 constexpr int kResidualsPerEpisode = 7;
 
 std::uint64_t ensemble_size(const PidFitOptions& o) {
@@ -82,8 +77,8 @@ std::uint64_t ensemble_seed(std::uint64_t seed) {
   return mix_seed(seed, 0x91df17ULL);
 }
 
-void episode_residuals(LocalRig& rig, std::uint64_t seed, std::uint64_t index, double* r) {
-  const ResidualScales k;
+void episode_residuals(LocalRig& rig, const ResidualScales& k, std::uint64_t seed,
+                       std::uint64_t index, double* r) {
   double sum_x2 = 0.0, sum_theta2 = 0.0, n = 0.0;
   const EpisodeRecord rec = rig.run_episode(seed, index, [&](const StepRecord& s) {
     sum_x2 += s.state.x_m * s.state.x_m;
@@ -129,6 +124,29 @@ std::vector<EnsemblePart> parse_ensemble(const std::string& text, const std::str
   return parts;
 }
 
+void set_residual_scale(ResidualScales& scales, const std::string& text, const std::string& what) {
+  const std::size_t eq = text.find('=');
+  const std::string name = text.substr(0, std::min(eq, text.size()));
+  const std::map<std::string, double*> by_name{{"lateral_rms", &scales.lateral_rms_m},
+                                               {"tilt_rms", &scales.tilt_rms_rad},
+                                               {"miss", &scales.miss_m},
+                                               {"td_vx", &scales.td_vx_mps},
+                                               {"td_vy", &scales.td_vy_mps},
+                                               {"td_tilt", &scales.td_tilt_rad},
+                                               {"fuel", &scales.fuel_kg}};
+  const auto it = by_name.find(name);
+  char* end = nullptr;
+  const std::string value = eq == std::string::npos ? "" : text.substr(eq + 1);
+  const double v = std::strtod(value.c_str(), &end);
+  if (it == by_name.end() || value.empty() || *end != '\0' || !(v > 0.0) || !std::isfinite(v)) {
+    throw InputError(fmt::format(
+        "{}: expected NAME=VALUE with VALUE > 0 and NAME one of lateral_rms, tilt_rms, miss, "
+        "td_vx, td_vy, td_tilt, fuel; got '{}'",
+        what, text));
+  }
+  *it->second = v;
+}
+
 std::vector<double> pid_fit_residuals(const RigSetup& base, const PidFitOptions& options,
                                       const PidGains& gains) {
   // Episode i of the ensemble, flat over the parts.
@@ -149,11 +167,10 @@ std::vector<double> pid_fit_residuals(const RigSetup& base, const PidFitOptions&
         RigSetup setup = base;
         setup.gains = gains;
         setup.scenario_set = part.scenario;
-        setup.arbiter.mode = GuidanceMode::kPid;
         rig = rigs.emplace(part.scenario, LocalRig(setup)).first;
       }
-      episode_residuals(rig->second, ensemble_seed(options.seed), episodes[i].second,
-                        &r[i * kResidualsPerEpisode]);
+      episode_residuals(rig->second, options.scales, ensemble_seed(options.seed),
+                        episodes[i].second, &r[i * kResidualsPerEpisode]);
     }
   };
   std::vector<std::thread> workers;

@@ -1,7 +1,10 @@
 #pragma once
 
 // Fitting the PID gains by nonlinear least squares (Ceres) over a fixed,
-// seeded ensemble of episodes flown on the local rig. Each episode gives
+// seeded ensemble of episodes flown on the local rig with the base setup's
+// guidance: PID alone, or HYDESTOC, where the PID is fitted on the states
+// the upper source hands over (with the arbiter's blend and side
+// modulation as set). Each episode gives
 // residuals Ceres can work with, finite for every input:
 //   per-step tracking: the RMS of the lateral offset and of the tilt;
 //   terminal: miss distance, touchdown vx and vy, tilt at touchdown and the
@@ -30,8 +33,19 @@ struct EnsemblePart {
 /// "reference:10,dispersed:10"; refused naming `what`.
 std::vector<EnsemblePart> parse_ensemble(const std::string& text, const std::string& what);
 
+/// The residuals' scales: what counts as one unit of each error (SI units,
+/// angles in radians).
+struct ResidualScales {
+  double lateral_rms_m = 0.5, tilt_rms_rad = 0.05;
+  double miss_m = 0.1, td_vx_mps = 0.2, td_vy_mps = 0.5, td_tilt_rad = 0.035, fuel_kg = 1.0;
+};
+
+/// Sets one scale from "NAME=VALUE" (miss=0.05); refused naming `what`.
+void set_residual_scale(ResidualScales& scales, const std::string& text, const std::string& what);
+
 struct PidFitOptions {
   std::vector<EnsemblePart> ensemble;
+  ResidualScales scales;
   std::uint64_t seed = 1;  ///< the ensemble's base seed
   int max_iterations = 20;
   double step = 0.1;             ///< forward-difference step in u (gain = mid + half tanh(u))

@@ -3,6 +3,9 @@
 // held-out campaigns (another base seed).
 //   hydestoc-pidfit --ensemble reference:10,dispersed:10 --seed 1 --out DIR
 //                   [--gains START.yaml] [--evaluate 100] [--eval-seed 1001]
+//                   [--controller hydestoc --policy FILE --h-switch 8 ...]
+// With --controller hydestoc the ensemble and the held-out campaigns fly
+// HYDESTOC, so the PID is fitted on the states it takes over at.
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -50,6 +53,10 @@ int main(int argc, char** argv) {
   app.add_option("--initial-radius", fit.initial_radius, "Ceres' initial trust-region radius")
       ->check(CLI::Range(1e-6, 1e6))
       ->capture_default_str();
+  std::vector<std::string> scales;
+  app.add_option("--scale", scales,
+                 "NAME=VALUE: one unit of a residual (lateral_rms 0.5 m, tilt_rms 0.05 rad, miss "
+                 "0.1 m, td_vx 0.2 m/s, td_vy 0.5 m/s, td_tilt 0.035 rad, fuel 1 kg)");
   app.add_option("--jobs", fit.jobs, "threads over the ensemble (same result for any)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
@@ -59,6 +66,7 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->capture_default_str();
   app.add_option("--eval-seed", eval_seed, "held-out campaigns' seed")->capture_default_str();
+  add_guidance_options(app, campaign);
   app.add_option("--gains", campaign.gains_file, "starting gains (default: the shipped ones)");
   app.add_option("--vehicle", campaign.vehicle_file, "vehicle file (default: the shipped one)");
   app.add_option("--scenarios", campaign.scenarios_file, "scenarios file (default: shipped)");
@@ -66,6 +74,8 @@ int main(int argc, char** argv) {
   app.add_flag("--replace", campaign.replace, "replace the run folder if it exists");
   return run_tool(app, argc, argv, [&] {
     fit.ensemble = parse_ensemble(ensemble, "--ensemble");
+    for (const std::string& scale : scales)
+      set_residual_scale(fit.scales, scale, "--scale");
     const std::vector<std::string> sets = evaluate > 0 ? eval_sets : std::vector<std::string>{};
     const RigSetup base = make_rig_setup(campaign);
     for (const std::string& set : sets)

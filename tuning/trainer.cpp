@@ -267,6 +267,9 @@ std::uint64_t training_fingerprint(const TrainingJob& job) {
     text += activation_name(act);
   for (const Activation act : a.critic_activations)
     text += activation_name(act);
+  // Only when on, so that fingerprints from before the modulation still hold.
+  if (job.setup.arbiter.side_modulation != SideModulation::kOff)
+    text += fmt::format(" side {}", side_modulation_name(job.setup.arbiter.side_modulation));
   for (double w : job.rsf.weights)
     text += fmt::format(" {:a}", w);
   for (TermForm f : job.rsf.forms)

@@ -82,12 +82,14 @@ Arbiter::Arbiter(const ArbiterSettings& settings, const VehicleConfig& vehicle)
       settings_(settings),
       foot_m_(vehicle.leg_foot_m),
       nozzle_max_rad_(vehicle.nozzle_max_angle_rad),
-      blend_(settings.blend_steps) {}
+      blend_(settings.blend_steps),
+      modulator_(settings.side_modulation, vehicle.side_dead_band) {}
 
 void Arbiter::reset() {
   settings_ = configured_;
   latched_ = false;
   blend_.reset();
+  modulator_.reset();
   fallbacks_ = 0;
 }
 
@@ -150,6 +152,8 @@ Selection Arbiter::select(const Measurement& m, const GuidanceCommands& commands
   const ActuatorCommand old_command = has_old ? clamp(commands.at(from)) : ActuatorCommand{};
   s.command =
       blend_.blend(s.source, clamp(commands.at(s.source)), has_old ? &old_command : nullptr);
+  s.fs_commanded = s.command->fs;
+  s.command->fs = modulator_.modulate(s.command->fs);
   return s;
 }
 

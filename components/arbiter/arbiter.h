@@ -12,7 +12,8 @@
 // source and is counted; with no usable source the step is a rig fault.
 // Every command is clamped to its range, and with TVC off the nozzle is held
 // at zero. With blend_steps > 0 a change of source is blended over that many
-// steps (handover_blend.h).
+// steps (handover_blend.h), and the side command is modulated through the
+// dead band (side_modulation.h) last of all.
 
 #include <cstdint>
 #include <map>
@@ -20,6 +21,7 @@
 #include <string>
 
 #include "components/arbiter/handover_blend.h"
+#include "components/arbiter/side_modulation.h"
 #include "sim/signals.h"
 #include "sim/vehicle_config.h"
 
@@ -38,6 +40,7 @@ struct ArbiterSettings {
   bool tvc = true;
   bool latch = false;
   int blend_steps = 0;  ///< bumpless handover over this many steps (handover_blend.h)
+  SideModulation side_modulation = SideModulation::kOff;
 };
 
 /// A live change: any of mode, h_switch and TVC.
@@ -60,6 +63,7 @@ struct Selection {
   std::optional<ActuatorCommand> command;  ///< none: a rig fault
   std::string source;                      ///< the source used
   bool fell_back = false;
+  double fs_commanded = 0.0;  ///< the side command before modulation
 };
 
 inline constexpr const char* kPidSource = "pid";
@@ -90,6 +94,7 @@ class Arbiter {
   double nozzle_max_rad_;
   bool latched_ = false;
   HandoverBlend blend_;
+  SideThrusterModulator modulator_;
   std::int64_t fallbacks_ = 0;
 };
 

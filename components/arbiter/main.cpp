@@ -57,12 +57,17 @@ int main(int argc, char** argv) {
         h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
           measurements.drop_before({e.campaign, e.episode, 0});
           commands.drop_before({e.campaign, e.episode, 0, ""});
-          bad_mode = e.mode > 2;
-          if (bad_mode)
-            spdlog::error("episode {}: unknown guidance mode {}", e.episode, e.mode);
-          arbiter = Arbiter(ArbiterSettings{static_cast<GuidanceMode>(bad_mode ? 0 : e.mode),
-                                            e.h_switch_m, e.tvc, e.latch, e.blend_steps},
-                            config.vehicle);
+          bad_mode = e.mode > 2 || e.side_modulation > 1;
+          if (bad_mode) {
+            spdlog::error("episode {}: unknown guidance mode {} or side modulation {}", e.episode,
+                          e.mode, e.side_modulation);
+          }
+          arbiter =
+              Arbiter(ArbiterSettings{static_cast<GuidanceMode>(bad_mode ? 0 : e.mode),
+                                      e.h_switch_m, e.tvc, e.latch, e.blend_steps,
+                                      bad_mode ? SideModulation::kOff
+                                               : static_cast<SideModulation>(e.side_modulation)},
+                      config.vehicle);
           changed_at = -1;
         };
         h.step = [&](const hydestoc_msg_Tick& t) {
@@ -89,6 +94,7 @@ int main(int argc, char** argv) {
           if (s.command) {
             out.fe = s.command->fe;
             out.fs = s.command->fs;
+            out.fs_commanded = s.fs_commanded;
             out.psi_rad = s.command->psi_rad;
           }
           out.fallbacks = arbiter.fallbacks();

@@ -26,6 +26,9 @@ void apply_campaign_file(const std::filesystem::path& file, const CLI::App& app,
   take("latch", "--latch", [&] { o.latch = root.boolean("latch"); });
   take("blend_steps", "--blend-steps",
        [&] { o.blend_steps = static_cast<int>(root.integer("blend_steps", 0, 600)); });
+  take("side_modulation", "--side-modulation", [&] {
+    o.side_modulation = root.choice("side_modulation", {"off", "sigma-delta"});
+  });
   take("wind", "--wind", [&] { o.wind = root.text("wind"); });
   if (root.has("switch_at") && !given("--switch-at")) {
     const ConfigNode changes = root.child("switch_at");

@@ -403,6 +403,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
   start.tvc = setup_.arbiter.tvc;
   start.latch = setup_.arbiter.latch;
   start.blend_steps = setup_.arbiter.blend_steps;
+  start.side_modulation = static_cast<std::uint8_t>(setup_.arbiter.side_modulation);
   start_writer_.write(start);
 
   const Clock::time_point paced_from = Clock::now();

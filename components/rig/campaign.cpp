@@ -23,17 +23,9 @@ fs::path shipped_config_dir() {
   return fs::path(HYDESTOC_CONFIG_DIR);
 }
 
-void add_campaign_options(CLI::App& app, CampaignOptions& o) {
+void add_guidance_options(CLI::App& app, CampaignOptions& o) {
   app.add_option("--controller", o.controller, "guidance law: pid, ddpg or hydestoc")
       ->capture_default_str();
-  app.add_option("--scenario", o.scenario, "scenario set of the scenarios file")
-      ->capture_default_str();
-  app.add_option("--episodes", o.episodes, "number of episodes")->capture_default_str();
-  app.add_option("--first-episode", o.first_episode,
-                 "index of the first episode (re-run episode K alone: --first-episode K "
-                 "--episodes 1)")
-      ->capture_default_str();
-  app.add_option("--seed", o.seed, "base seed of the campaign")->capture_default_str();
   app.add_option("--h-switch", o.h_switch_m, "HYDESTOC switching altitude, m (lower foot)")
       ->capture_default_str();
   app.add_option("--tvc", o.tvc, "thrust vector control: on or off")->capture_default_str();
@@ -42,11 +34,27 @@ void add_campaign_options(CLI::App& app, CampaignOptions& o) {
                  "bumpless handover: blend a change of guidance source over N steps (0: none)")
       ->check(CLI::Range(0, 600))
       ->capture_default_str();
+  app.add_option("--side-modulation", o.side_modulation,
+                 "side thrusters inside the dead band: off or sigma-delta (pulses whose mean is "
+                 "the command)")
+      ->capture_default_str();
+  app.add_option("--policy", o.policy_file, "DDPG policy file (for ddpg and hydestoc)");
+}
+
+void add_campaign_options(CLI::App& app, CampaignOptions& o) {
+  add_guidance_options(app, o);
+  app.add_option("--scenario", o.scenario, "scenario set of the scenarios file")
+      ->capture_default_str();
+  app.add_option("--episodes", o.episodes, "number of episodes")->capture_default_str();
+  app.add_option("--first-episode", o.first_episode,
+                 "index of the first episode (re-run episode K alone: --first-episode K "
+                 "--episodes 1)")
+      ->capture_default_str();
+  app.add_option("--seed", o.seed, "base seed of the campaign")->capture_default_str();
   app.add_option("--wind", o.wind, "a wind of the scenarios file, replacing the set's own");
   app.add_option("--vehicle", o.vehicle_file, "vehicle file (default: the shipped one)");
   app.add_option("--scenarios", o.scenarios_file, "scenarios file (default: the shipped one)");
   app.add_option("--gains", o.gains_file, "PID gains file (default: the shipped one)");
-  app.add_option("--policy", o.policy_file, "DDPG policy file (for ddpg and hydestoc)");
   app.add_option("--switch-at", o.switch_at,
                  "STEP:CHANGE, a live change at a step of every episode "
                  "(mode=pid|ddpg|hydestoc, h_switch=M, tvc=on|off, joined by '+')");
@@ -94,6 +102,7 @@ RigSetup make_rig_setup(const CampaignOptions& o, bool policy_here) {
   setup.arbiter.tvc = o.tvc == "on";
   setup.arbiter.latch = o.latch;
   setup.arbiter.blend_steps = o.blend_steps;
+  setup.arbiter.side_modulation = parse_side_modulation(o.side_modulation, "--side-modulation");
   for (const std::string& text : o.switch_at) {
     setup.schedule.push_back(parse_scheduled_change(text, "--switch-at"));
   }
@@ -178,6 +187,7 @@ CampaignOutcome run_local_campaign(const CampaignOptions& o) {
                                   {"tvc", o.tvc},
                                   {"latch", o.latch},
                                   {"blend_steps", o.blend_steps},
+                                  {"side_modulation", o.side_modulation},
                                   {"wind", rig.wind_name()},
                                   {"switch_at", o.switch_at}};
   write_file_atomically(out.path() / "campaign.json", campaign.dump(2) + "\n");

@@ -28,6 +28,7 @@ struct CampaignOptions {
   std::string tvc = "on";
   bool latch = false;
   int blend_steps = 0;
+  std::string side_modulation = "off";
   std::string wind;  ///< empty: the set's own
   std::filesystem::path vehicle_file;
   std::filesystem::path scenarios_file;
@@ -50,9 +51,12 @@ std::uint64_t config_digest(const std::filesystem::path& vehicle,
                             const std::filesystem::path& scenarios,
                             const std::filesystem::path& gains);
 
-/// Adds --controller, --scenario, --episodes, --first-episode, --seed,
-/// --h-switch, --tvc, --latch, --wind, --vehicle, --scenarios, --gains,
-/// --policy, --switch-at, --trajectories, --out and --replace.
+/// Adds how the vehicle is guided: --controller, --h-switch, --tvc, --latch,
+/// --blend-steps, --side-modulation and --policy.
+void add_guidance_options(CLI::App& app, CampaignOptions& options);
+/// Adds the guidance options and --scenario, --episodes, --first-episode,
+/// --seed, --wind, --vehicle, --scenarios, --gains, --switch-at,
+/// --trajectories, --out and --replace.
 void add_campaign_options(CLI::App& app, CampaignOptions& options);
 
 /// Loads and validates every file and argument; throws InputError. A rig

@@ -60,6 +60,7 @@ EpisodeRecord LocalRig::run_episode(std::uint64_t base_seed, std::uint64_t index
     if (setup_.open_loop) {
       selection.command = setup_.open_loop;
       selection.source = open_loop_source;
+      selection.fs_commanded = setup_.open_loop->fs;
     } else {
       selection = arbiter_.select(measurement, commands);
     }
@@ -68,7 +69,8 @@ EpisodeRecord LocalRig::run_episode(std::uint64_t base_seed, std::uint64_t index
       break;
     }
     if (observer)
-      observer(StepRecord{state, measurement, wind, *selection.command, selection.source});
+      observer(StepRecord{state, measurement, wind, *selection.command, selection.fs_commanded,
+                          selection.source});
     state = dynamics_.step(*selection.command, wind);
   }
   record.result = dynamics_.result();

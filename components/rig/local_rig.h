@@ -59,7 +59,8 @@ struct StepRecord {
   const VehicleState& state;
   const Measurement& measurement;
   const WindForce& wind;
-  const ActuatorCommand& command;
+  const ActuatorCommand& command;  ///< what the actuators fly
+  double fs_commanded;             ///< the side command before modulation
   const std::string& source;
 };
 using StepObserver = std::function<void(const StepRecord&)>;

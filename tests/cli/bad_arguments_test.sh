@@ -33,6 +33,7 @@ expect_refused "--scenario: expected one of" "$mc" --scenario windy --episodes 1
 expect_refused "--wind: expected one of" "$mc" --wind gale --episodes 1
 expect_refused "--tvc: expected on or off" "$mc" --tvc maybe --episodes 1
 expect_refused "--blend-steps" "$mc" --blend-steps 700 --episodes 1
+expect_refused "--side-modulation: expected off or sigma-delta, got 'pwm'" "$mc" --side-modulation pwm --episodes 1
 expect_refused "--episodes: expected at least 1" "$mc" --episodes 0
 expect_refused "--switch-at: expected STEP:CHANGE" "$mc" --switch-at soon --episodes 1
 expect_refused "/no/such/vehicle.yaml: cannot open the file" "$mc" --vehicle /no/such/vehicle.yaml --episodes 1
@@ -46,6 +47,8 @@ clock="$bin/hydestoc-clock"
 printf 'controller: pid\nepisodez: 3\n' > "$work/campaign.yaml"
 expect_refused "campaign.yaml: episodez: unknown field" "$clock" --campaign "$work/campaign.yaml"
 expect_refused "--trajectories: per-step trajectories are written by the local rig" "$clock" --trajectories 1
+printf 'side_modulation: pwm\n' > "$work/campaign.yaml"
+expect_refused "campaign.yaml: side_modulation: expected one of" "$clock" --campaign "$work/campaign.yaml"
 expect_refused "--change: expected mode=..." "$bin/hydestoc-ctl" --change speed=3
 
 expect_refused "need the DDPG source: give --policy FILE" "$mc" --controller hydestoc --episodes 1
@@ -80,6 +83,10 @@ expect_refused "--ensemble: expected SET:EPISODES" "$pidfit" --ensemble referenc
 expect_refused "--ensemble: expected one of" "$pidfit" --ensemble windy:3
 expect_refused "--eval-sets: expected one of" "$pidfit" --eval-sets reference,windy
 expect_refused "/no/such/gains.yaml: cannot open the file" "$pidfit" --gains /no/such/gains.yaml
+expect_refused "--scale: expected NAME=VALUE with VALUE > 0" "$pidfit" --scale miss=0
+expect_refused "--scale: expected NAME=VALUE with VALUE > 0" "$pidfit" --scale speed=1
+expect_refused "--side-modulation: expected off or sigma-delta" "$pidfit" --side-modulation on
+expect_refused "need the DDPG source: give --policy FILE" "$pidfit" --controller hydestoc
 ga="$1/tuning/hydestoc-ga"
 expect_refused "--preset: expected tiny, small or paper, got 'huge'" "$ga" --preset huge
 expect_refused "expected population >= 2" "$ga" --preset tiny --population 1

@@ -11,6 +11,7 @@
 #include "components/ddpg/policy.h"
 #include "components/ddpg/reward_shaping.h"
 #include "tests/test_support.h"
+#include "tuning/landing_env.h"
 #include "tuning/learning_check.h"
 
 namespace hydestoc {
@@ -95,6 +96,37 @@ TEST(Trainer, SameSeedGivesTheSamePolicyBitForBit) {
   train(job);
   EXPECT_NE(load_policy(dir / "c" / "policy.json").actor.layers()[0].w, a.actor.layers()[0].w);
   std::filesystem::remove_all(dir);
+}
+
+/// The features after 40 steps of one held action, from episode 0 of seed 3.
+Eigen::VectorXf after_held_action(const std::string& modulation, float fs) {
+  CampaignOptions o;
+  o.out = "unused";
+  o.side_modulation = modulation;
+  const RigSetup setup = make_rig_setup(o);
+  LandingEnv env(setup, load_reward_shaping(shipped_config_dir() / "rsf" / "reference.yaml"), true);
+  Eigen::VectorXf features = env.reset(3, 0);
+  Eigen::VectorXf action(3);
+  action << 0.6f, fs, 0.0f;
+  for (int k = 0; k < 40; ++k)
+    features = env.step(action).features;
+  return features;
+}
+
+TEST(Trainer, TheTrainingEnvironmentFliesTheArbitersSideModulation) {
+  // A side command inside the dead band does nothing unmodulated ...
+  EXPECT_EQ(after_held_action("off", 0.3f), after_held_action("off", 0.0f));
+  // ... and fires pulses modulated.
+  EXPECT_NE(after_held_action("sigma-delta", 0.3f), after_held_action("sigma-delta", 0.0f));
+  // The trainings differ, and so must their fingerprints (a checkpoint of
+  // one is not resumed as the other).
+  CampaignOptions o;
+  o.out = "unused";
+  TrainingJob job;
+  job.setup = make_rig_setup(o);
+  const std::uint64_t off = training_fingerprint(job);
+  job.setup.arbiter.side_modulation = SideModulation::kSigmaDelta;
+  EXPECT_NE(training_fingerprint(job), off);
 }
 
 }  // namespace

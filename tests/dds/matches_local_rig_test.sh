@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Over real processes, the DDS campaign's episodes.csv and summary.json are
-# byte-identical to the local rig's: plain, and with a scheduled live change.
+# byte-identical to the local rig's: plain, with a scheduled live change, with
+# the side thrusters modulated, and HYDESTOC with a blended handover.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 flags=(--controller pid --scenario reference --episodes 3 --seed 21)
 "$root/launch/montecarlo.sh" pid "${flags[@]}" --out "$work/dds" --log-level warn > /dev/null ||
@@ -15,6 +16,12 @@ change=(--switch-at 90:tvc=off+h_switch=3)
 local_twin "$work/local2" "${flags[@]}" "${change[@]}"
 cmp "$work/dds2/episodes.csv" "$work/local2/episodes.csv" || fail "with a scheduled change: differ"
 cmp -s "$work/dds/episodes.csv" "$work/dds2/episodes.csv" && fail "the change changed nothing"
+modulated=(--side-modulation sigma-delta)
+"$root/launch/montecarlo.sh" pid "${flags[@]}" "${modulated[@]}" --out "$work/dds4" \
+  --log-level warn > /dev/null || fail "montecarlo.sh with --side-modulation exited $?"
+local_twin "$work/local4" "${flags[@]}" "${modulated[@]}"
+cmp "$work/dds4/episodes.csv" "$work/local4/episodes.csv" || fail "with side modulation: differ"
+cmp -s "$work/dds/episodes.csv" "$work/dds4/episodes.csv" && fail "the modulation changed nothing"
 # HYDESTOC with a DDPG source (an untrained policy stands in for a trained
 # one: the pipeline is what is tested), handing over to PID at step 40,
 # blended over 20 steps.
@@ -26,4 +33,4 @@ hy=(--controller hydestoc --h-switch 8 --scenario reference --episodes 2 --seed 
   fail "montecarlo.sh hydestoc exited $?"
 local_twin "$work/local3" "${hy[@]}"
 cmp "$work/dds3/episodes.csv" "$work/local3/episodes.csv" || fail "hydestoc over DDS differs"
-echo "ok: DDS == local rig: pid, with a scheduled change, and hydestoc with a DDPG source"
+echo "ok: DDS == local rig: pid, with a scheduled change, modulated, and hydestoc with a DDPG source"
