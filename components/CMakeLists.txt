@@ -22,6 +22,7 @@ target_link_libraries(hydestoc_ddpg PUBLIC hydestoc_base Eigen3::Eigen nlohmann_
 add_library(hydestoc_rig STATIC
   rig/campaign.cpp
   rig/local_rig.cpp
+  rig/paired_comparison.cpp
   rig/progress.cpp
   rig/results.cpp
   rig/trajectory_csv.cpp)
@@ -55,4 +56,4 @@ add_executable(hydestoc-clock
   clock/main.cpp)
 target_link_libraries(hydestoc-clock PRIVATE hydestoc_bus)
 add_executable(hydestoc-compare rig/compare_main.cpp)
-target_link_libraries(hydestoc-compare PRIVATE hydestoc_tool nlohmann_json::nlohmann_json)
+target_link_libraries(hydestoc-compare PRIVATE hydestoc_rig)

@@ -1,5 +1,6 @@
 add_library(hydestoc_base STATIC
   base/config_reader.cpp
+  base/csv_table.cpp
   base/eigen_blocking.cpp
   base/gnuplot.cpp
   base/logging.cpp

@@ -83,9 +83,7 @@ int main(int argc, char** argv) {
     StagedDir out(campaign.out, campaign.replace);
 
     const PidFitResult r = fit_pid_gains(base, fit);
-    std::string command = "hydestoc-pidfit";
-    for (int i = 1; i < argc; ++i)
-      command += std::string(" ") + argv[i];
+    const std::string command = recorded_command("hydestoc-pidfit", argc, argv);
     const std::filesystem::path gains_file = out.path() / "pid_gains.yaml";
     write_file_atomically(
         gains_file, pid_gains_yaml(r.gains, fmt::format("PID gains fitted by: {}\nCeres cost "

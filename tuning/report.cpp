@@ -4,9 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <sstream>
 
+#include "sim/base/csv_table.h"
 #include "sim/base/gnuplot.h"
 #include "sim/base/input_error.h"
 #include "sim/base/staged_dir.h"
@@ -16,61 +15,6 @@ namespace hydestoc {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// A CSV file as rows of text fields, with its header's column names.
-struct Csv {
-  std::map<std::string, std::size_t> column;
-  std::vector<std::vector<std::string>> rows;
-
-  std::size_t at(const std::string& name, const fs::path& file) const {
-    const auto it = column.find(name);
-    if (it == column.end())
-      throw InputError(fmt::format("{}: expected a column '{}'", file.string(), name));
-    return it->second;
-  }
-};
-
-/// The fields of a line, empty ones (at the end too) included.
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::size_t at = 0;
-  for (std::size_t comma; (comma = line.find(',', at)) != std::string::npos; at = comma + 1)
-    fields.push_back(line.substr(at, comma - at));
-  fields.push_back(line.substr(at));
-  return fields;
-}
-
-Csv read_csv(const fs::path& file) {
-  std::stringstream in(read_file(file));
-  Csv csv;
-  std::string line;
-  if (!std::getline(in, line))
-    throw InputError(fmt::format("{}: empty, expected a header line", file.string()));
-  const std::vector<std::string> header = split(line);
-  for (std::size_t i = 0; i < header.size(); ++i)
-    csv.column[header[i]] = i;
-  for (std::size_t n = 2; std::getline(in, line); ++n) {
-    if (line.empty())
-      continue;
-    csv.rows.push_back(split(line));
-    if (csv.rows.back().size() != header.size()) {
-      throw InputError(fmt::format("{}: line {}: expected {} fields, got {}", file.string(), n,
-                                   header.size(), csv.rows.back().size()));
-    }
-  }
-  return csv;
-}
-
-double number(const std::string& text, const fs::path& file) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size())
-      return v;
-  } catch (const std::exception&) {
-  }
-  throw InputError(fmt::format("{}: expected a number, got '{}'", file.string(), text));
-}
 
 std::string html_escape(const std::string& text) {
   std::string out;
@@ -102,15 +46,15 @@ struct Campaign {
 Campaign load_campaign(const fs::path& dir) {
   Campaign c{dir, dir.filename().string(), {}, {}, {}};
   const fs::path file = dir / "episodes.csv";
-  const Csv csv = read_csv(file);
-  const std::size_t outcome = csv.at("outcome", file), miss = csv.at("miss_m", file),
-                    td_vy = csv.at("td_vy", file), controller = csv.at("controller", file);
+  const CsvTable csv = read_csv_table(file);
+  const std::size_t outcome = csv.at("outcome"), miss = csv.at("miss_m"), td_vy = csv.at("td_vy"),
+                    controller = csv.at("controller");
   if (!csv.rows.empty())
     c.label = fmt::format("{} ({})", c.label, csv.rows.front()[controller]);
   for (const auto& row : csv.rows) {
     if (row[outcome] == "landed" || row[outcome] == "landed_off_pad") {
-      c.miss_m.push_back(number(row[miss], file));
-      c.td_speed_mps.push_back(std::abs(number(row[td_vy], file)));
+      c.miss_m.push_back(csv.number(row[miss]));
+      c.td_speed_mps.push_back(std::abs(csv.number(row[td_vy])));
     }
   }
   if (fs::is_directory(dir / "trajectories")) {
@@ -197,12 +141,11 @@ unset multiplot
 /// The flight of a trajectory: t, x, y, vy, tilt, propellant, fe, V per
 /// step until the first foot contact; fills the figures.
 std::string trajectory_data(const fs::path& file, TrajectoryFigures& f) {
-  const Csv csv = read_csv(file);
-  const std::size_t t = csv.at("t_s", file), x = csv.at("x_m", file), y = csv.at("y_m", file),
-                    vx = csv.at("vx_mps", file), vy = csv.at("vy_mps", file),
-                    th = csv.at("theta_deg", file), om = csv.at("omega_dps", file),
-                    prop = csv.at("propellant_kg", file), fe = csv.at("fe", file),
-                    left = csv.at("foot_left", file), right = csv.at("foot_right", file);
+  const CsvTable csv = read_csv_table(file);
+  const std::size_t t = csv.at("t_s"), x = csv.at("x_m"), y = csv.at("y_m"), vx = csv.at("vx_mps"),
+                    vy = csv.at("vy_mps"), th = csv.at("theta_deg"), om = csv.at("omega_dps"),
+                    prop = csv.at("propellant_kg"), fe = csv.at("fe"), left = csv.at("foot_left"),
+                    right = csv.at("foot_right");
   std::string dat;
   double previous_v = NAN, previous_fe = NAN, variation = 0.0, t0 = NAN, t1 = 0.0;
   std::size_t steps = 0, decreasing = 0;
@@ -210,16 +153,16 @@ std::string trajectory_data(const fs::path& file, TrajectoryFigures& f) {
     if (row[left] == "1" || row[right] == "1")
       break;
     Measurement m;
-    m.x_m = number(row[x], file);
-    m.y_m = number(row[y], file);
-    m.vx_mps = number(row[vx], file);
-    m.vy_mps = number(row[vy], file);
-    m.theta_rad = number(row[th], file) * M_PI / 180.0;
-    m.omega_radps = number(row[om], file) * M_PI / 180.0;
+    m.x_m = csv.number(row[x]);
+    m.y_m = csv.number(row[y]);
+    m.vx_mps = csv.number(row[vx]);
+    m.vy_mps = csv.number(row[vy]);
+    m.theta_rad = csv.number(row[th]) * M_PI / 180.0;
+    m.omega_radps = csv.number(row[om]) * M_PI / 180.0;
     const NormalisedState s = normalise(m);
     const double v = s.dx * s.dx + s.dy * s.dy + s.vx * s.vx + s.vy * s.vy + s.theta * s.theta +
                      s.omega * s.omega;
-    const double time = number(row[t], file), engine = std::max(0.0, number(row[fe], file));
+    const double time = csv.number(row[t]), engine = std::max(0.0, csv.number(row[fe]));
     if (std::isnan(t0)) {
       t0 = time;
       f.lyapunov_start = v;

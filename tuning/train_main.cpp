@@ -75,16 +75,7 @@ int main(int argc, char** argv) {
     job.config_digest = config_digest(campaign.vehicle_file, campaign.scenarios_file, {});
     job.dir = campaign.out;
     job.resume = resume;
-    job.trained_by = "hydestoc-train";
-    // The command as it bears on the policy's bits: --resume and where the
-    // run is written (--out) do not, so two runs of it give the same file.
-    for (int i = 1; i < argc; ++i) {
-      const std::string arg = argv[i];
-      if (arg == "--out")
-        ++i;
-      else if (arg != "--resume" && !arg.starts_with("--out="))
-        job.trained_by += " " + arg;
-    }
+    job.trained_by = recorded_command("hydestoc-train", argc, argv);
     const TrainingOutcome o = train(job);
     fmt::print("best validation fitness {:.3f} ({}/{} landed) after {} episodes; policy in {}\n",
                o.best_validation_fitness, o.best_validation_landed, s.validation_episodes,

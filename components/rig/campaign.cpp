@@ -23,12 +23,7 @@ fs::path shipped_config_dir() {
   return fs::path(HYDESTOC_CONFIG_DIR);
 }
 
-void add_guidance_options(CLI::App& app, CampaignOptions& o) {
-  app.add_option("--controller", o.controller, "guidance law: pid, ddpg or hydestoc")
-      ->capture_default_str();
-  app.add_option("--h-switch", o.h_switch_m, "HYDESTOC switching altitude, m (lower foot)")
-      ->capture_default_str();
-  app.add_option("--tvc", o.tvc, "thrust vector control: on or off")->capture_default_str();
+void add_arbiter_options(CLI::App& app, CampaignOptions& o) {
   app.add_flag("--latch", o.latch, "HYDESTOC: once PID takes over it keeps the vehicle");
   app.add_option("--blend-steps", o.blend_steps,
                  "bumpless handover: blend a change of guidance source over N steps (0: none)")
@@ -38,6 +33,15 @@ void add_guidance_options(CLI::App& app, CampaignOptions& o) {
                  "side thrusters inside the dead band: off or sigma-delta (pulses whose mean is "
                  "the command)")
       ->capture_default_str();
+}
+
+void add_guidance_options(CLI::App& app, CampaignOptions& o) {
+  app.add_option("--controller", o.controller, "guidance law: pid, ddpg or hydestoc")
+      ->capture_default_str();
+  app.add_option("--h-switch", o.h_switch_m, "HYDESTOC switching altitude, m (lower foot)")
+      ->capture_default_str();
+  app.add_option("--tvc", o.tvc, "thrust vector control: on or off")->capture_default_str();
+  add_arbiter_options(app, o);
   app.add_option("--policy", o.policy_file, "DDPG policy file (for ddpg and hydestoc)");
 }
 

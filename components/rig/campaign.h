@@ -51,8 +51,11 @@ std::uint64_t config_digest(const std::filesystem::path& vehicle,
                             const std::filesystem::path& scenarios,
                             const std::filesystem::path& gains);
 
-/// Adds how the vehicle is guided: --controller, --h-switch, --tvc, --latch,
-/// --blend-steps, --side-modulation and --policy.
+/// Adds the arbiter's engineering switches: --latch, --blend-steps and
+/// --side-modulation.
+void add_arbiter_options(CLI::App& app, CampaignOptions& options);
+/// Adds how the vehicle is guided: --controller, --h-switch, --tvc, the
+/// arbiter's options and --policy.
 void add_guidance_options(CLI::App& app, CampaignOptions& options);
 /// Adds the guidance options and --scenario, --episodes, --first-episode,
 /// --seed, --wind, --vehicle, --scenarios, --gains, --switch-at,

@@ -1,6 +1,7 @@
 // hydestoc-compare: one table of several campaigns' summaries, side by side,
-// each row named by its run folder and scenario set.
-//   hydestoc-compare RUN_DIR...   (each holding a summary.json)
+// each row named by its run folder and scenario set; with --paired, each run
+// against the first episode by episode (paired_comparison.h).
+//   hydestoc-compare [--paired] RUN_DIR...   (each holding a summary.json)
 
 #include <fmt/format.h>
 
@@ -8,13 +9,17 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "components/rig/paired_comparison.h"
 #include "sim/base/input_error.h"
 #include "sim/base/tool_main.h"
 
 int main(int argc, char** argv) {
   CLI::App app("Prints the summaries of campaign run folders side by side.", "hydestoc-compare");
   std::vector<std::string> dirs;
+  bool paired = false;
   app.add_option("run_dirs", dirs, "run folders with a summary.json")->required();
+  app.add_flag("--paired", paired,
+               "also compare each run with the first on the same episodes (episodes.csv)");
   return hydestoc::run_tool(app, argc, argv, [&] {
     // The failures by phase: in flight, at touchdown, after touchdown.
     fmt::print("{:<32} {:>8} {:>8} {:>7} {:>14} {:>9} {:>9} {:>9} {:>8} {:>8}\n", "run", "episodes",
@@ -51,6 +56,20 @@ int main(int argc, char** argv) {
       } catch (const nlohmann::json::exception& e) {
         throw hydestoc::InputError(fmt::format("{}: not a campaign summary: {}", file, e.what()));
       }
+    }
+    if (!paired || dirs.size() < 2)
+      return 0;
+    const std::string base = std::filesystem::path(dirs.front()).filename().string();
+    fmt::print(
+        "\npaired with {}, on the episodes both landed: mean difference [95 % interval], "
+        "share of episodes better\n",
+        base);
+    for (std::size_t i = 1; i < dirs.size(); ++i) {
+      std::string line = fmt::format("{:<32}", std::filesystem::path(dirs[i]).filename().string());
+      for (const hydestoc::PairedDifference& d : hydestoc::paired_difference(dirs.front(), dirs[i]))
+        line += fmt::format(" {} {:+.3f} [{:+.3f}, {:+.3f}] {:3.0f} %", d.metric, d.mean,
+                            d.mean - d.half_width, d.mean + d.half_width, 100.0 * d.better);
+      fmt::print("{}\n", line);
     }
     return 0;
   });

@@ -34,4 +34,16 @@ int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& b
   }
 }
 
+std::string recorded_command(const std::string& tool, int argc, char** argv) {
+  std::string command = tool;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--out")
+      ++i;
+    else if (arg != "--resume" && arg != "--replace" && !arg.starts_with("--out="))
+      command += " " + arg;
+  }
+  return command;
+}
+
 }  // namespace hydestoc

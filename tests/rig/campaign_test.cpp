@@ -4,6 +4,8 @@
 
 #include "components/rig/campaign.h"
 
+#include "components/rig/paired_comparison.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -180,6 +182,36 @@ TEST(Campaign, EpisodesCarryTheTouchdownTimeAndSummaryCountsFailurePhases) {
   const std::string summary = read(dir / "c" / "summary.json");
   EXPECT_NE(summary.find("\"failure_phases\""), std::string::npos);
   EXPECT_NE(summary.find("\"after_touchdown\": 0"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Campaign, PairedComparisonDifferencesTheSameEpisodesAndRefusesOthers) {
+  const std::filesystem::path dir = testing::temp_dir("paired");
+  CampaignOptions reference = small_campaign(dir / "reference", 6);
+  const CampaignOutcome r = run_local_campaign(reference);
+  CampaignOptions fitted = reference;
+  fitted.gains_file = shipped_config_dir() / "pid_gains_fitted.yaml";
+  fitted.out = dir / "fitted";
+  const CampaignOutcome f = run_local_campaign(fitted);
+
+  const std::vector<PairedDifference> self =
+      paired_difference(dir / "reference", dir / "reference");
+  ASSERT_EQ(self.size(), 2u);
+  for (const PairedDifference& d : self) {
+    EXPECT_EQ(d.mean, 0.0);
+    EXPECT_EQ(d.better, 0.0);  // never strictly better than itself
+  }
+  const PairedDifference miss = paired_difference(dir / "reference", dir / "fitted")[0];
+  EXPECT_EQ(miss.metric, "miss_m");
+  EXPECT_EQ(miss.pairs, 6u);
+  // Both landed all six: the paired mean is the difference of the means.
+  EXPECT_NEAR(miss.mean, f.summary.miss_m.mean - r.summary.miss_m.mean, 1e-12);
+
+  CampaignOptions other = reference;
+  other.seed = 12;
+  other.out = dir / "other";
+  run_local_campaign(other);
+  EXPECT_THROW(paired_difference(dir / "reference", dir / "other"), InputError);
   std::filesystem::remove_all(dir);
 }
 
