@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
 # The main job: installs what is missing, builds, then runs a Monte Carlo
-# campaign over DDS for each guidance law — the reference PID, DDPG with the
-# shipped policy, and HYDESTOC (DDPG above h_switch, PID below) — on the
-# same seeds, and prints the comparison. Run folders land under
-# runs/demo-<time>/.
+# campaign over DDS for each guidance law on the same seeds and prints the
+# comparison, paired on the episodes: the best configuration the project
+# ships — HYDESTOC tuned (DDPG above h_switch, PID below with the HYDESTOC
+# gains, a blended handover, side-thruster modulation) — and beside it the
+# study's laws: the reference PID, DDPG with the shipped policy and the
+# study's HYDESTOC (the same switch, the reference PID, no blend, no
+# modulation). Run folders land under runs/demo-<time>/.
 #   launch/demo.sh [--episodes N] [--seed S] [--scenario SET] [--policy FILE] [--h-switch M]
-#                  [--gains FILE]   (e.g. config/pid_gains_fitted.yaml; default: the reference PID)
+#                  [--gains FILE]   (the study's laws' PID gains; default: the reference PID)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 episodes=30; seed=1; scenario=reference; h_switch=8
 policy="$root/config/policies/ddpg-reference.json"; gains=()
+tuned=(--gains "$root/config/pid_gains_hydestoc.yaml" --blend-steps 60 --side-modulation sigma-delta)
 while [ $# -gt 0 ]; do
   case "$1" in
     --episodes) episodes="$2"; shift 2 ;;
@@ -25,18 +29,20 @@ done
 "$root/launch/build.sh" > /dev/null
 out="$root/runs/demo-$(date +%Y%m%d-%H%M%S)"
 mkdir -p "$out"
-laws=(pid ddpg hydestoc)
+laws=(hydestoc-tuned pid ddpg hydestoc)
 for law in "${laws[@]}"; do
   echo "== $law over DDS: $episodes $scenario episodes from seed $seed"
   case "$law" in
-    pid) members=(pid) ;;
-    *) members=(hydestoc --policy "$policy" --h-switch "$h_switch") ;;
+    pid) members=(pid --controller pid "${gains[@]}") ;;
+    ddpg) members=(hydestoc --policy "$policy" --controller ddpg) ;;
+    hydestoc) members=(hydestoc --policy "$policy" --controller hydestoc --h-switch "$h_switch" "${gains[@]}") ;;
+    hydestoc-tuned) members=(hydestoc --policy "$policy" --controller hydestoc --h-switch "$h_switch" "${tuned[@]}") ;;
   esac
-  "$root/launch/montecarlo.sh" "${members[@]}" --controller "$law" --scenario "$scenario" \
-    --episodes "$episodes" --seed "$seed" "${gains[@]}" --out "$out/$law" --log-level warn
+  "$root/launch/montecarlo.sh" "${members[@]}" --scenario "$scenario" \
+    --episodes "$episodes" --seed "$seed" --out "$out/$law" --log-level warn
 done
 echo
 dirs=()
 for law in "${laws[@]}"; do dirs+=("$out/$law"); done
-"$root/build/components/hydestoc-compare" "${dirs[@]}"
+"$root/build/components/hydestoc-compare" --paired "${dirs[@]}"
 echo "run folders: $out"

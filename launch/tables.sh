@@ -2,7 +2,12 @@
 # Regenerates the README's result tables on the local rig: every guidance
 # law on the same seeded episodes of each set (reference, the airborne wind
 # along x, the study's random-direction wind, and the wind that goes on
-# blowing on the ground), two campaigns at a time, then one table per set.
+# blowing on the ground), two campaigns at a time, then one table per set
+# and the tuned HYDESTOC paired with each other law on the same episodes.
+# The laws: the study's (reference PID, DDPG, HYDESTOC-8), the fitted PID
+# alone and in HYDESTOC, and the tuned HYDESTOC (the HYDESTOC gains, a
+# 60-step blended handover, sigma-delta side modulation) beside each of its
+# parts flown alone with the same switches.
 #   launch/tables.sh --out DIR [--episodes 1000] [--seed 9001] [--policy FILE]
 #                    [--sets "reference wind50 wind50_dir wind50_ground"]
 set -euo pipefail
@@ -10,6 +15,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 episodes=1000; seed=9001; out=""; sets="reference wind50 wind50_dir wind50_ground"
 policy="$root/config/policies/ddpg-reference.json"
 fitted="$root/config/pid_gains_fitted.yaml"
+tuned="$root/config/pid_gains_hydestoc.yaml"
+engineered="--blend-steps 60 --side-modulation sigma-delta"
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="$2"; shift 2 ;;
@@ -28,6 +35,9 @@ mkdir -p "$out"
 
 # law name, then its hydestoc-mc flags
 laws=(
+  "hydestoc-tuned|--controller hydestoc --h-switch 8 --policy $policy --gains $tuned $engineered"
+  "pid-tuned|--controller pid --gains $tuned $engineered"
+  "ddpg-modulated|--controller ddpg --policy $policy $engineered"
   "pid|--controller pid"
   "pid-fitted|--controller pid --gains $fitted"
   "ddpg|--controller ddpg --policy $policy"
@@ -64,7 +74,7 @@ for set in $sets; do
     echo "== $set: $episodes episodes from seed $seed (local rig)"
     dirs=()
     for entry in "${laws[@]}"; do dirs+=("$out/$set/${entry%%|*}"); done
-    "$bin/hydestoc-compare" "${dirs[@]}"
+    "$bin/hydestoc-compare" --paired "${dirs[@]}"
     echo
   } | tee -a "$out/tables.txt"
 done

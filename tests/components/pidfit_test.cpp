@@ -56,6 +56,29 @@ TEST(PidFit, ResidualsAreFiniteForCrashingGainsAndTheSameForAnyJobs) {
   EXPECT_EQ(pid_fit_residuals(setup, one, setup.gains), pid_fit_residuals(setup, two, setup.gains));
 }
 
+TEST(PidFit, FliesTheSetupsGuidanceAndWeighsByItsScales) {
+  // With HYDESTOC the PID flies only below h_switch: other states, other
+  // residuals; without a DDPG source the residuals are PID's alone.
+  const RigSetup pid = shipped_setup();
+  CampaignOptions o;
+  o.out = "unused";
+  o.controller = "hydestoc";
+  o.policy_file = shipped_config_dir() / "policies" / "ddpg-reference.json";
+  const RigSetup hydestoc = make_rig_setup(o);
+  const std::vector<double> flown_pid = pid_fit_residuals(pid, tiny_fit(), pid.gains);
+  EXPECT_NE(pid_fit_residuals(hydestoc, tiny_fit(), pid.gains), flown_pid);
+  // Halving the miss scale doubles the miss residual (the third of each
+  // episode's seven) and leaves the others.
+  PidFitOptions halved = tiny_fit();
+  set_residual_scale(halved.scales, "miss=0.05", "--scale");
+  const std::vector<double> r = pid_fit_residuals(pid, halved, pid.gains);
+  ASSERT_EQ(r.size(), flown_pid.size());
+  for (std::size_t i = 0; i < r.size(); ++i)
+    EXPECT_DOUBLE_EQ(r[i], i % 7 == 2 ? 2.0 * flown_pid[i] : flown_pid[i]) << i;
+  EXPECT_THROW(set_residual_scale(halved.scales, "miss=-1", "--scale"), InputError);
+  EXPECT_THROW(set_residual_scale(halved.scales, "speed=1", "--scale"), InputError);
+}
+
 TEST(PidFit, RefusesABadEnsemble) {
   EXPECT_THROW(parse_ensemble("reference", "--ensemble"), InputError);
   EXPECT_THROW(parse_ensemble("reference:0", "--ensemble"), InputError);

@@ -80,6 +80,38 @@ TEST(LocalRig, ShippedPolicyLandsAndFittedGainsLandCloserThanTheReference) {
   EXPECT_LT(fitted_miss, flown(CampaignOptions{}).second);
 }
 
+TEST(LocalRig, TunedHydestocLandsAndMissesLessThanEitherOfItsPartsAlone) {
+  // The shipped best configuration (README, "The tuned HYDESTOC"): DDPG
+  // above 8 m, the HYDESTOC gains below, a blended handover and modulated
+  // side thrusters. On 40 fixed reference episodes it lands them all and
+  // misses less than DDPG or its PID flying alone with the same switches;
+  // at MC-1000 the margins are 0.07 against 0.10 and 0.14 m, wide enough
+  // for another build's last bits.
+  const auto flown = [](CampaignOptions o) {
+    o.out = "unused";
+    o.gains_file = shipped_config_dir() / "pid_gains_hydestoc.yaml";
+    o.policy_file = shipped_config_dir() / "policies" / "ddpg-reference.json";
+    o.blend_steps = 60;
+    o.side_modulation = "sigma-delta";
+    LocalRig rig(make_rig_setup(o));
+    int landed = 0;
+    double miss = 0.0;
+    for (std::uint64_t i = 0; i < 40; ++i) {
+      const EpisodeResult r = rig.run_episode(5, i).result;
+      landed += r.outcome == Outcome::kLanded ? 1 : 0;
+      miss += r.miss_m / 40.0;
+    }
+    return std::pair{landed, miss};
+  };
+  CampaignOptions hydestoc, pid, ddpg;
+  hydestoc.controller = "hydestoc";
+  ddpg.controller = "ddpg";
+  const auto [landed, miss] = flown(hydestoc);
+  EXPECT_EQ(landed, 40);
+  EXPECT_LT(miss, flown(pid).second);
+  EXPECT_LT(miss, flown(ddpg).second);
+}
+
 TEST(Campaign, TwoRunsOfTheSameCampaignWriteByteIdenticalEpisodes) {
   const std::filesystem::path dir = testing::temp_dir("repeat");
   run_local_campaign(small_campaign(dir / "a", 6));
