@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   app.add_option("--wind", c.wind, "replace the set's wind");
   app.add_option("--policy", c.policy_file, "the DDPG policy")->required();
   add_arbiter_options(app, c);
+  add_jobs_option(app, c);
   app.add_option("--gains", c.gains_file, "PID gains (default: the shipped ones)");
   app.add_option("--vehicle", c.vehicle_file, "vehicle file (default: the shipped one)");
   app.add_option("--scenarios", c.scenarios_file, "scenarios file (default: the shipped one)");

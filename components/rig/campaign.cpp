@@ -3,7 +3,11 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <exception>
+#include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <thread>
 
 #include "components/rig/progress.h"
 #include "components/rig/trajectory_csv.h"
@@ -67,6 +71,12 @@ void add_campaign_options(CLI::App& app, CampaignOptions& o) {
       ->delimiter(',');
   app.add_option("--out", o.out, "run folder to write")->required();
   app.add_flag("--replace", o.replace, "replace the run folder if it exists");
+}
+
+void add_jobs_option(CLI::App& app, CampaignOptions& o) {
+  app.add_option("--jobs", o.jobs, "worker threads over the episodes (the same files for any)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
 }
 
 fs::path or_shipped(const fs::path& file, const char* name) {
@@ -142,41 +152,79 @@ CampaignOutcome run_local_campaign(const CampaignOptions& o) {
                                    index, o.first_episode, o.first_episode + o.episodes - 1));
     }
   }
+  if (o.jobs < 1)
+    throw InputError(fmt::format("--jobs: expected at least 1, got {}", o.jobs));
   StagedDir out(o.out, o.replace);
-  LocalRig rig(setup);
-  const CampaignColumns columns = campaign_columns(o, rig.wind_name());
+  LocalRig first_rig(setup);
+  const std::string wind = first_rig.wind_name();
+  const CampaignColumns columns = campaign_columns(o, wind);
+  if (!o.trajectories.empty())
+    fs::create_directories(out.path() / "trajectories");
+
+  // Workers take the next episode, each on a rig of its own; a row lands in
+  // its episode's slot, and an episode depends only on its seed and index,
+  // so the files are the same bytes for any number of workers.
+  std::vector<std::optional<EpisodeRow>> slots(o.episodes);
+  Progress progress("episodes", o.episodes);
+  std::mutex mutex;
+  std::uint64_t next = 0, done = 0, landed = 0;
+  std::exception_ptr failure;
+  const auto work = [&](LocalRig& rig) {
+    for (;;) {
+      std::uint64_t i = 0;
+      {
+        const std::lock_guard lock(mutex);
+        if (next == o.episodes || failure)
+          return;
+        i = next++;
+      }
+      try {
+        const std::uint64_t index = o.first_episode + i;
+        const bool record =
+            std::find(o.trajectories.begin(), o.trajectories.end(), index) != o.trajectories.end();
+        TrajectoryCsv trajectory;
+        StepObserver observer;
+        if (record)
+          observer = [&trajectory](const StepRecord& r) { trajectory.add(r); };
+        const EpisodeRecord rec = rig.run_episode(o.seed, index, observer);
+        if (record) {
+          trajectory.add_final(rec.final_state);
+          write_file_atomically(
+              out.path() / "trajectories" / fmt::format("episode_{:06d}.csv", index),
+              trajectory.text());
+        }
+        spdlog::debug("episode {}: {} ({}), miss {:.3f} m, td_vy {:.2f} m/s", index,
+                      outcome_name(rec.result.outcome), rec.result.reason, rec.result.miss_m,
+                      rec.result.td_vy_mps);
+        const std::lock_guard lock(mutex);
+        slots[i] =
+            EpisodeRow{index, rec.scenario.seed, rec.scenario.set_name, rec.result, rec.fallbacks};
+        landed += rec.result.outcome == Outcome::kLanded ? 1 : 0;
+        progress.update(++done, fmt::format("{} landed", landed));
+      } catch (...) {
+        const std::lock_guard lock(mutex);
+        failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> workers;
+  for (std::uint64_t w = 1; w < std::min<std::uint64_t>(std::uint64_t(o.jobs), o.episodes); ++w)
+    workers.emplace_back([&] {
+      LocalRig rig(setup);
+      work(rig);
+    });
+  work(first_rig);
+  for (std::thread& t : workers)
+    t.join();
+  if (failure)
+    std::rethrow_exception(failure);
 
   std::string csv = episodes_csv_header();
   std::vector<EpisodeRow> rows;
-  Progress progress("episodes", o.episodes);
-  std::size_t landed = 0;
-  if (!o.trajectories.empty())
-    fs::create_directories(out.path() / "trajectories");
-  for (std::uint64_t i = 0; i < o.episodes; ++i) {
-    const std::uint64_t index = o.first_episode + i;
-    const bool record =
-        std::find(o.trajectories.begin(), o.trajectories.end(), index) != o.trajectories.end();
-    TrajectoryCsv trajectory;
-    StepObserver observer;
-    if (record)
-      observer = [&trajectory](const StepRecord& r) { trajectory.add(r); };
-    const EpisodeRecord rec = rig.run_episode(o.seed, index, observer);
-    if (record) {
-      trajectory.add_final(rec.final_state);
-      write_file_atomically(out.path() / "trajectories" / fmt::format("episode_{:06d}.csv", index),
-                            trajectory.text());
-    }
-    EpisodeRow row{index, rec.scenario.seed, rec.scenario.set_name, rec.result, rec.fallbacks};
-    spdlog::debug("episode {}: {} ({}), miss {:.3f} m, td_vy {:.2f} m/s", index,
-                  outcome_name(rec.result.outcome), rec.result.reason, rec.result.miss_m,
-                  rec.result.td_vy_mps);
-    csv += episodes_csv_row(columns, row);
-    if (rec.result.outcome == Outcome::kLanded)
-      ++landed;
-    rows.push_back(std::move(row));
-    progress.update(i + 1, fmt::format("{} landed", landed));
+  for (std::optional<EpisodeRow>& slot : slots) {
+    csv += episodes_csv_row(columns, *slot);
+    rows.push_back(std::move(*slot));
   }
-
   const Summary summary = summarise(rows);
   write_file_atomically(out.path() / "episodes.csv", csv);
   write_file_atomically(out.path() / "summary.json",
@@ -192,7 +240,7 @@ CampaignOutcome run_local_campaign(const CampaignOptions& o) {
                                   {"latch", o.latch},
                                   {"blend_steps", o.blend_steps},
                                   {"side_modulation", o.side_modulation},
-                                  {"wind", rig.wind_name()},
+                                  {"wind", wind},
                                   {"switch_at", o.switch_at}};
   write_file_atomically(out.path() / "campaign.json", campaign.dump(2) + "\n");
   out.commit();

@@ -38,6 +38,7 @@ struct CampaignOptions {
   std::vector<std::uint64_t> trajectories;
   std::filesystem::path out;
   bool replace = false;
+  int jobs = 1;  ///< local-rig worker threads; the same files for any count
 };
 
 /// The folder of the shipped configuration files.
@@ -76,7 +77,11 @@ struct CampaignOutcome {
   std::vector<EpisodeRow> rows;  ///< in episode order
 };
 
-/// Runs the campaign, writes the run folder and returns what it wrote.
+/// Adds --jobs (the local rig's worker threads).
+void add_jobs_option(CLI::App& app, CampaignOptions& options);
+
+/// Runs the campaign on `options.jobs` threads, writes the run folder and
+/// returns what it wrote (the same bytes for any number of threads).
 CampaignOutcome run_local_campaign(const CampaignOptions& options);
 
 }  // namespace hydestoc

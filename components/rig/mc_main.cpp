@@ -1,5 +1,5 @@
 // hydestoc-mc: a Monte Carlo campaign on the local rig.
-//   hydestoc-mc --controller pid --scenario reference --episodes 100 --seed 1 --out DIR
+//   hydestoc-mc --controller pid --scenario reference --episodes 100 --seed 1 --out DIR [--jobs 2]
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
       "hydestoc-mc");
   hydestoc::CampaignOptions options;
   hydestoc::add_campaign_options(app, options);
+  hydestoc::add_jobs_option(app, options);
   return hydestoc::run_tool(app, argc, argv, [&] {
     const hydestoc::Summary summary = hydestoc::run_local_campaign(options).summary;
     fmt::print("{} on {} ({} episodes from seed {}):\n{}", options.controller, options.scenario,

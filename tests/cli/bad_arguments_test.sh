@@ -35,6 +35,7 @@ expect_refused "--tvc: expected on or off" "$mc" --tvc maybe --episodes 1
 expect_refused "--blend-steps" "$mc" --blend-steps 700 --episodes 1
 expect_refused "--side-modulation: expected off or sigma-delta, got 'pwm'" "$mc" --side-modulation pwm --episodes 1
 expect_refused "--episodes: expected at least 1" "$mc" --episodes 0
+expect_refused "--jobs" "$mc" --jobs 0 --episodes 1
 expect_refused "--switch-at: expected STEP:CHANGE" "$mc" --switch-at soon --episodes 1
 expect_refused "/no/such/vehicle.yaml: cannot open the file" "$mc" --vehicle /no/such/vehicle.yaml --episodes 1
 expect_refused "--episodes" "$mc" --episodes many

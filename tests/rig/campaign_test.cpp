@@ -123,6 +123,22 @@ TEST(Campaign, TwoRunsOfTheSameCampaignWriteByteIdenticalEpisodes) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Campaign, AnyNumberOfJobsWritesTheSameBytes) {
+  const std::filesystem::path dir = testing::temp_dir("jobs");
+  CampaignOptions one = small_campaign(dir / "one", 7);
+  one.trajectories = {2, 5};
+  run_local_campaign(one);
+  CampaignOptions three = one;
+  three.jobs = 3;
+  three.out = dir / "three";
+  run_local_campaign(three);
+  for (const char* file : {"episodes.csv", "summary.json", "summary.txt", "campaign.json",
+                           "trajectories/episode_000002.csv", "trajectories/episode_000005.csv"})
+    EXPECT_EQ(read(dir / "one" / file), read(dir / "three" / file)) << file;
+  EXPECT_EQ(lines(read(dir / "three" / "episodes.csv")).size(), 8u);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Campaign, AnyEpisodeReplaysAloneToTheSameRowAndTrajectory) {
   const std::filesystem::path dir = testing::temp_dir("replay");
   CampaignOptions all = small_campaign(dir / "all", 5);
