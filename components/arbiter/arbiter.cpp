@@ -77,6 +77,38 @@ ArbiterChange parse_change(const std::string& text, const std::string& what) {
   return change;
 }
 
+std::string change_text(const ArbiterChange& c) {
+  std::string text;
+  const auto part = [&](const std::string& p) { text += (text.empty() ? "" : "+") + p; };
+  if (c.mode)
+    part(fmt::format("mode={}", mode_name(*c.mode)));
+  if (c.h_switch_m)
+    part(fmt::format("h_switch={}", *c.h_switch_m));
+  if (c.tvc)
+    part(fmt::format("tvc={}", *c.tvc ? "on" : "off"));
+  return text;
+}
+
+ArbiterChange merged(ArbiterChange earlier, const ArbiterChange& later) {
+  if (later.mode)
+    earlier.mode = later.mode;
+  if (later.h_switch_m)
+    earlier.h_switch_m = later.h_switch_m;
+  if (later.tvc)
+    earlier.tvc = later.tvc;
+  return earlier;
+}
+
+ArbiterSettings changed(ArbiterSettings s, const ArbiterChange& change) {
+  if (change.mode)
+    s.mode = *change.mode;
+  if (change.h_switch_m)
+    s.h_switch_m = *change.h_switch_m;
+  if (change.tvc)
+    s.tvc = *change.tvc;
+  return s;
+}
+
 Arbiter::Arbiter(const ArbiterSettings& settings, const VehicleConfig& vehicle)
     : configured_(settings),
       settings_(settings),
@@ -94,12 +126,7 @@ void Arbiter::reset() {
 }
 
 void Arbiter::apply(const ArbiterChange& change) {
-  if (change.mode)
-    settings_.mode = *change.mode;
-  if (change.h_switch_m)
-    settings_.h_switch_m = *change.h_switch_m;
-  if (change.tvc)
-    settings_.tvc = *change.tvc;
+  settings_ = changed(settings_, change);
 }
 
 double Arbiter::altitude_m(const Measurement& m) const {

@@ -54,6 +54,12 @@ struct ArbiterChange {
 /// ("mode=hydestoc+h_switch=5"); an unknown key or value is refused naming
 /// `what`.
 ArbiterChange parse_change(const std::string& text, const std::string& what);
+/// The change as parse_change() reads it back ("mode=pid+tvc=off").
+std::string change_text(const ArbiterChange& change);
+/// `earlier` then `later` as one change (what `later` sets wins).
+ArbiterChange merged(ArbiterChange earlier, const ArbiterChange& later);
+/// `settings` with `change` applied.
+ArbiterSettings changed(ArbiterSettings settings, const ArbiterChange& change);
 
 /// The guidance commands of one step, by source name; a source that sent
 /// nothing is absent.

@@ -12,23 +12,16 @@ void ChangeSchedule::add_from(std::uint32_t episode, std::int64_t step,
 }
 
 std::optional<ArbiterChange> ChangeSchedule::at(std::uint32_t episode, std::int64_t step) const {
-  std::optional<ArbiterChange> merged;
+  std::optional<ArbiterChange> merged_change;
   for (const Entry& e : entries_) {
     const bool applies = e.every_episode ? step == e.step
                                          : (episode == e.episode && step == e.step) ||
                                                (episode > e.episode && step == 0);
     if (!applies)
       continue;
-    if (!merged)
-      merged = ArbiterChange{};
-    if (e.change.mode)
-      merged->mode = e.change.mode;
-    if (e.change.h_switch_m)
-      merged->h_switch_m = e.change.h_switch_m;
-    if (e.change.tvc)
-      merged->tvc = e.change.tvc;
+    merged_change = merged(merged_change.value_or(ArbiterChange{}), e.change);
   }
-  return merged;
+  return merged_change;
 }
 
 }  // namespace hydestoc

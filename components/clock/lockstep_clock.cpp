@@ -288,13 +288,24 @@ void LockstepClock::publish_tick(std::int64_t step, std::uint32_t attempt) {
   if (const std::optional<ArbiterChange> change = schedule_.at(episode_, step)) {
     t.has_change = true;
     t.change = bus::to_msg(*change);
+    if (attempt == 0 && step == 0)
+      flown_ = changed(flown_, *change);
+    else if (attempt == 0)
+      add_change(changes_, step, change_text(*change));
   }
   tick_writer_.write(t);
 }
 
+CampaignColumns LockstepClock::flown_row_columns() const {
+  // A row that flew (partly) without its wind says so.
+  return flown_columns(flown_, wind_lost_ ? wind_name_ + "(lost)" : wind_name_);
+}
+
 EpisodeRow LockstepClock::rig_fault_row(std::uint64_t index, std::int64_t step,
                                         const std::string& why) const {
-  EpisodeRow row{index, episode_seed(options_.seed, index), options_.scenario, {}, 0};
+  EpisodeRow row{
+      index,   episode_seed(options_.seed, index), options_.scenario, {}, 0, flown_row_columns(),
+      changes_};
   row.result.outcome = Outcome::kRigFault;
   row.result.reason = why;
   row.result.steps = step;
@@ -385,6 +396,8 @@ bool LockstepClock::await_replacement(const std::string& role) {
 
 std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
   episode_ = static_cast<std::uint32_t>(index);
+  flown_ = setup_.arbiter;
+  changes_.clear();
   result_.reset();
   next_step_ = 0;
   admit(/*episode_boundary=*/true);
@@ -450,8 +463,13 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
     if (step >= 0 && episode_over())
       break;
   }
-  EpisodeRow row{index, episode_seed(options_.seed, index), options_.scenario,
-                 bus::from_msg(*result_), result_->fallbacks};
+  EpisodeRow row{index,
+                 episode_seed(options_.seed, index),
+                 options_.scenario,
+                 bus::from_msg(*result_),
+                 result_->fallbacks,
+                 flown_row_columns(),
+                 changes_};
   return row;
 }
 
@@ -524,10 +542,7 @@ int LockstepClock::run() {
       status = 1;
       break;
     }
-    CampaignColumns row_columns = columns;
-    if (wind_lost_)
-      row_columns.wind += "(lost)";  // this row flew (partly) without its wind
-    csv += episodes_csv_row(row_columns, *row);
+    csv += episodes_csv_row(*row);
     if (row->result.outcome == Outcome::kLanded)
       ++landed;
     const bool fault = row->result.outcome == Outcome::kRigFault;

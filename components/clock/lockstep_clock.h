@@ -89,6 +89,7 @@ class LockstepClock {
   /// Runs one episode; returns its result, or nullopt if the rig cannot go on.
   std::optional<EpisodeRow> run_episode(std::uint64_t index);
   EpisodeRow rig_fault_row(std::uint64_t index, std::int64_t step, const std::string& why) const;
+  CampaignColumns flown_row_columns() const;
   bool drop_lost(std::int64_t step, std::string& fault);
   bool await_replacement(const std::string& role);
   void report_rate(Clock::duration elapsed);
@@ -101,6 +102,10 @@ class LockstepClock {
   bool wind_needed_ = false;
   std::uint32_t campaign_ = 0;
   std::uint32_t episode_ = 0;
+  /// What flies this episode: the settings at its step 0 and the later
+  /// changes sent, as its row records them (results.h).
+  ArbiterSettings flown_;
+  std::string changes_;
   ChangeSchedule schedule_;
 
   bus::Writer<hydestoc_msg_Roster> roster_writer_;

@@ -144,6 +144,10 @@ CampaignColumns campaign_columns(const CampaignOptions& o, const std::string& wi
   return CampaignColumns{o.controller, o.h_switch_m, o.tvc == "on", wind};
 }
 
+CampaignColumns flown_columns(const ArbiterSettings& s, const std::string& wind) {
+  return CampaignColumns{std::string(mode_name(s.mode)), s.h_switch_m, s.tvc, wind};
+}
+
 CampaignOutcome run_local_campaign(const CampaignOptions& o) {
   const RigSetup setup = make_rig_setup(o);
   for (std::uint64_t index : o.trajectories) {
@@ -197,8 +201,9 @@ CampaignOutcome run_local_campaign(const CampaignOptions& o) {
                       outcome_name(rec.result.outcome), rec.result.reason, rec.result.miss_m,
                       rec.result.td_vy_mps);
         const std::lock_guard lock(mutex);
-        slots[i] =
-            EpisodeRow{index, rec.scenario.seed, rec.scenario.set_name, rec.result, rec.fallbacks};
+        slots[i] = EpisodeRow{index,      rec.scenario.seed, rec.scenario.set_name,
+                              rec.result, rec.fallbacks,     flown_columns(rec.flown, wind),
+                              rec.changes};
         landed += rec.result.outcome == Outcome::kLanded ? 1 : 0;
         progress.update(++done, fmt::format("{} landed", landed));
       } catch (...) {
@@ -222,7 +227,7 @@ CampaignOutcome run_local_campaign(const CampaignOptions& o) {
   std::string csv = episodes_csv_header();
   std::vector<EpisodeRow> rows;
   for (std::optional<EpisodeRow>& slot : slots) {
-    csv += episodes_csv_row(columns, *slot);
+    csv += episodes_csv_row(*slot);
     rows.push_back(std::move(*slot));
   }
   const Summary summary = summarise(rows);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "components/rig/results.h"
 #include "sim/base/input_error.h"
 
 namespace hydestoc {
@@ -45,10 +46,20 @@ EpisodeRecord LocalRig::run_episode(std::uint64_t base_seed, std::uint64_t index
 
   GuidanceCommands commands;
   const std::string open_loop_source = "open_loop";
+  record.flown = arbiter_.settings();
   while (!dynamics_.done()) {
+    // Merged like the DDS clock's schedule, so both record the same.
+    std::optional<ArbiterChange> now;
     for (const ScheduledChange& change : setup_.schedule) {
       if (change.step == state.step)
-        arbiter_.apply(change.change);
+        now = merged(now.value_or(ArbiterChange{}), change.change);
+    }
+    if (now) {
+      arbiter_.apply(*now);
+      if (state.step == 0)
+        record.flown = arbiter_.settings();
+      else
+        add_change(record.changes, state.step, change_text(*now));
     }
     const WindForce wind = wind_.force(state);
     const Measurement measurement = sensor_.measure(state);

@@ -70,6 +70,10 @@ struct EpisodeRecord {
   EpisodeResult result;
   std::int64_t fallbacks = 0;
   VehicleState final_state;
+  /// What flew it: the arbiter's settings at step 0 (scheduled changes
+  /// there included) and the later changes, "STEP:CHANGE;...".
+  ArbiterSettings flown;
+  std::string changes;
 };
 
 /// Move-only (it owns the Simbody model through Dynamics).

@@ -75,17 +75,23 @@ Stat stat_of(std::vector<double> values) {
 std::string episodes_csv_header() {
   return "episode,seed,scenario,controller,h_switch_m,tvc,wind,outcome,miss_m,td_vx,td_vy,"
          "td_tilt_deg,max_tilt_deg,fuel_kg,time_s,fitness,steps,fallbacks,td_time_s,"
-         "failure_phase\n";
+         "failure_phase,changes\n";
 }
 
-std::string episodes_csv_row(const CampaignColumns& c, const EpisodeRow& row) {
+void add_change(std::string& changes, std::int64_t step, const std::string& change) {
+  changes += fmt::format("{}{}:{}", changes.empty() ? "" : ";", step, change);
+}
+
+std::string episodes_csv_row(const EpisodeRow& row) {
   const EpisodeResult& r = row.result;
-  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", row.episode,
-                     row.seed, row.scenario, c.controller, c.h_switch_m, c.tvc ? "on" : "off",
-                     c.wind, outcome_name(r.outcome), r.miss_m, r.td_vx_mps, r.td_vy_mps,
-                     r.td_tilt_rad * kDeg, r.max_tilt_rad * kDeg, r.fuel_kg, r.time_s, r.fitness,
-                     r.steps, row.fallbacks, r.touched_down ? fmt::format("{}", r.td_time_s) : "",
-                     failure_phase_name(failure_phase(r)));
+  const CampaignColumns& c = row.flown;
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                     row.episode, row.seed, row.scenario, c.controller, c.h_switch_m,
+                     c.tvc ? "on" : "off", c.wind, outcome_name(r.outcome), r.miss_m, r.td_vx_mps,
+                     r.td_vy_mps, r.td_tilt_rad * kDeg, r.max_tilt_rad * kDeg, r.fuel_kg, r.time_s,
+                     r.fitness, r.steps, row.fallbacks,
+                     r.touched_down ? fmt::format("{}", r.td_time_s) : "",
+                     failure_phase_name(failure_phase(r)), row.changes);
 }
 
 Summary summarise(const std::vector<EpisodeRow>& rows) {

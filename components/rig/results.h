@@ -29,10 +29,17 @@ struct EpisodeRow {
   std::string scenario;
   EpisodeResult result;
   std::int64_t fallbacks = 0;
+  /// What flew it: the configuration at its step 0 (live changes there
+  /// included) and the later changes, "STEP:CHANGE;..." (empty: none).
+  CampaignColumns flown;
+  std::string changes;
 };
 
+/// Appends "STEP:CHANGE" to a row's `changes`.
+void add_change(std::string& changes, std::int64_t step, const std::string& change);
+
 std::string episodes_csv_header();
-std::string episodes_csv_row(const CampaignColumns& columns, const EpisodeRow& row);
+std::string episodes_csv_row(const EpisodeRow& row);
 
 /// Mean, spread and quantiles of one quantity over the landed episodes.
 struct Stat {

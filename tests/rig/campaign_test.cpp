@@ -5,6 +5,7 @@
 #include "components/rig/campaign.h"
 
 #include "components/rig/paired_comparison.h"
+#include "sim/base/csv_table.h"
 
 #include <gtest/gtest.h>
 
@@ -123,6 +124,26 @@ TEST(Campaign, TwoRunsOfTheSameCampaignWriteByteIdenticalEpisodes) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Campaign, EachRowSaysWhatFlewItAndTheChangesWithTheirSteps) {
+  const std::filesystem::path dir = testing::temp_dir("flown");
+  CampaignOptions o = small_campaign(dir / "c", 2);
+  o.switch_at = {"0:tvc=off", "0:h_switch=3", "100:mode=pid+tvc=on", "100:h_switch=5"};
+  run_local_campaign(o);
+  const CsvTable csv = read_csv_table(dir / "c" / "episodes.csv");
+  for (const auto& row : csv.rows) {
+    // Step 0's changes are the configuration that flew; later ones are
+    // listed, merged per step as the DDS clock sends them.
+    EXPECT_EQ(row[csv.at("controller")], "pid");
+    EXPECT_EQ(row[csv.at("tvc")], "off");
+    EXPECT_EQ(row[csv.at("h_switch_m")], "3");
+    EXPECT_EQ(row[csv.at("changes")], "100:mode=pid+h_switch=5+tvc=on");
+  }
+  // What is listed reads back as the change it was.
+  const ArbiterChange back = parse_change("mode=pid+h_switch=5+tvc=on", "test");
+  EXPECT_EQ(change_text(back), "mode=pid+h_switch=5+tvc=on");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Campaign, AnyNumberOfJobsWritesTheSameBytes) {
   const std::filesystem::path dir = testing::temp_dir("jobs");
   CampaignOptions one = small_campaign(dir / "one", 7);
@@ -215,17 +236,15 @@ TEST(Campaign, EpisodesCarryTheTouchdownTimeAndSummaryCountsFailurePhases) {
   CampaignOptions o = small_campaign(dir / "c", 3);
   o.gains_file = shipped_config_dir() / "pid_gains_fitted.yaml";  // 1000 of 1000 land (README)
   run_local_campaign(o);
-  const std::vector<std::string> rows = lines(read(dir / "c" / "episodes.csv"));
-  ASSERT_EQ(rows.size(), 4u);
-  EXPECT_NE(rows[0].find(",td_time_s,failure_phase"), std::string::npos);
-  for (std::size_t i = 1; i < rows.size(); ++i) {
+  const CsvTable csv = read_csv_table(dir / "c" / "episodes.csv");
+  ASSERT_EQ(csv.rows.size(), 3u);
+  for (const auto& row : csv.rows) {
     // landed: a touchdown time before the time of rest, no failure phase
-    ASSERT_NE(rows[i].find(",landed,"), std::string::npos) << rows[i];
-    EXPECT_EQ(rows[i].substr(rows[i].size() - 2), ",-");
-    const std::string head = rows[i].substr(0, rows[i].size() - 2);
-    const double td = std::stod(head.substr(head.rfind(',') + 1));
+    ASSERT_EQ(row[csv.at("outcome")], "landed");
+    EXPECT_EQ(row[csv.at("failure_phase")], "-");
+    const double td = csv.number(row[csv.at("td_time_s")]);
     EXPECT_GT(td, 1.0);
-    EXPECT_LT(td, 30.0);
+    EXPECT_LT(td, csv.number(row[csv.at("time_s")]));
   }
   const std::string summary = read(dir / "c" / "summary.json");
   EXPECT_NE(summary.find("\"failure_phases\""), std::string::npos);
