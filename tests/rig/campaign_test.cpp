@@ -54,22 +54,26 @@ TEST(LocalRig, ReferencePidLandsAtLeast23Of25FixedReferenceEpisodes) {
   EXPECT_GE(landed, 23);
 }
 
+/// Episodes 0..n-1 of `seed` flown with `o`: how many landed on the pad,
+/// and the mean miss.
+std::pair<int, double> landed_and_mean_miss(CampaignOptions o, std::uint64_t seed, int n) {
+  o.out = "unused";
+  LocalRig rig(make_rig_setup(o));
+  int landed = 0;
+  double miss = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const EpisodeResult r = rig.run_episode(seed, std::uint64_t(i)).result;
+    landed += r.outcome == Outcome::kLanded ? 1 : 0;
+    miss += r.miss_m / n;
+  }
+  return {landed, miss};
+}
+
 TEST(LocalRig, ShippedPolicyLandsAndFittedGainsLandCloserThanTheReference) {
   // The shipped files against the model they were made on: DDPG alone and
   // the fitted PID each land all of 25 fixed reference episodes, and the
   // fitted gains miss by less than the reference gains on the same seeds.
-  const auto flown = [](CampaignOptions o) {
-    o.out = "unused";
-    LocalRig rig(make_rig_setup(o));
-    int landed = 0;
-    double miss = 0.0;
-    for (std::uint64_t i = 0; i < 25; ++i) {
-      const EpisodeResult r = rig.run_episode(1, i).result;
-      landed += r.outcome == Outcome::kLanded ? 1 : 0;
-      miss += r.miss_m / 25.0;
-    }
-    return std::pair{landed, miss};
-  };
+  const auto flown = [](const CampaignOptions& o) { return landed_and_mean_miss(o, 1, 25); };
   CampaignOptions ddpg;
   ddpg.controller = "ddpg";
   ddpg.policy_file = shipped_config_dir() / "policies" / "ddpg-reference.json";
@@ -86,23 +90,14 @@ TEST(LocalRig, TunedHydestocLandsAndMissesLessThanEitherOfItsPartsAlone) {
   // above 8 m, the HYDESTOC gains below, a blended handover and modulated
   // side thrusters. On 40 fixed reference episodes it lands them all and
   // misses less than DDPG or its PID flying alone with the same switches;
-  // at MC-1000 the margins are 0.07 against 0.10 and 0.14 m, wide enough
-  // for another build's last bits.
+  // at MC-1000 (seed 9101) the misses are 0.080 against 0.110 and
+  // 0.129 m, margins wide enough for another build's last bits.
   const auto flown = [](CampaignOptions o) {
-    o.out = "unused";
     o.gains_file = shipped_config_dir() / "pid_gains_hydestoc.yaml";
     o.policy_file = shipped_config_dir() / "policies" / "ddpg-reference.json";
     o.blend_steps = 60;
     o.side_modulation = "sigma-delta";
-    LocalRig rig(make_rig_setup(o));
-    int landed = 0;
-    double miss = 0.0;
-    for (std::uint64_t i = 0; i < 40; ++i) {
-      const EpisodeResult r = rig.run_episode(5, i).result;
-      landed += r.outcome == Outcome::kLanded ? 1 : 0;
-      miss += r.miss_m / 40.0;
-    }
-    return std::pair{landed, miss};
+    return landed_and_mean_miss(o, 5, 40);
   };
   CampaignOptions hydestoc, pid, ddpg;
   hydestoc.controller = "hydestoc";
