@@ -21,15 +21,19 @@ done
 [[ "$rig" =~ ^[0-9]+$ ]] && [ "$rig" -le 230 ] || die "--rig: expected 0..230, got '$rig'"
 dir="${dir:-$root/runs/rig-$rig}"
 members=$(set_members "$set_name")
-mkdir -p "$dir/logs"
 [ -f "$dir/pids" ] && die "$dir/pids exists: the set seems up already (launch/down.sh --run-dir $dir)"
+# Every refusal before the first start: a refused set leaves nothing
+# running and no folder behind.
 for m in $members; do
   [ -x "$bin/hydestoc-$m" ] || die "no $bin/hydestoc-$m: build first (launch/build.sh)"
-  own=()
-  if [ "$m" = ddpg ]; then
-    [ -n "$policy" ] || die "set '$set_name' has a ddpg member: give --policy FILE"
-    own=(--policy "$policy")
+  if [ "$m" = ddpg ] && [ -z "$policy" ]; then
+    die "set '$set_name' has a ddpg member: give --policy FILE"
   fi
+done
+mkdir -p "$dir/logs"
+for m in $members; do
+  own=()
+  [ "$m" = ddpg ] && own=(--policy "$policy")
   "$bin/hydestoc-$m" --rig "$rig" --log-file "$dir/logs/$m.log" --log-level info ${own[@]+"${own[@]}"} ${extra[@]+"${extra[@]}"} \
     > /dev/null 2>> "$dir/logs/$m.stderr" &
   echo "$! $m" >> "$dir/pids"

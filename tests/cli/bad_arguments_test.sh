@@ -79,6 +79,13 @@ expect_refused "unknown argument '--episodez'" "$launch/tables.sh" --episodez 3
 expect_refused "--seeds: expected a positive whole number, got 'x'" "$launch/train_seeds.sh" --out "$work/seeds" --seeds x
 expect_refused "usage: reproduce_policy.sh POLICY.json" "$launch/reproduce_policy.sh"
 expect_refused "cut.json: not a usable policy file" "$launch/reproduce_policy.sh" "$work/cut.json"
+up="$(dirname "$0")/../../launch/up.sh"
+expect_refused "set 'hydestoc' has a ddpg member: give --policy FILE" "$up" hydestoc --rig 229 --run-dir "$work/run"
+if pgrep -f -- "--rig 229 " > /dev/null; then
+  echo "FAIL: a refused launch/up.sh left members running"; failures=$((failures + 1))
+  pkill -f -- "--rig 229 " || true
+fi
+
 pidfit="$1/tuning/hydestoc-pidfit"
 expect_refused "--ensemble: expected SET:EPISODES" "$pidfit" --ensemble reference
 expect_refused "--ensemble: expected one of" "$pidfit" --ensemble windy:3
