@@ -9,7 +9,8 @@ endfunction()
 
 hydestoc_test(sim_tests
   sim/config_test.cpp
-  sim/vehicle_physics_test.cpp)
+  sim/vehicle_physics_test.cpp
+  sim/staged_dir_test.cpp)
 hydestoc_test(component_tests
   components/arbiter_test.cpp
   components/pid_test.cpp

@@ -1,7 +1,10 @@
 #include "sim/base/staged_dir.h"
 
 #include <fmt/format.h>
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <fstream>
 #include <sstream>
@@ -11,6 +14,36 @@
 namespace hydestoc {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+/// Removes what an owner killed before commit() (SIGKILL) left beside
+/// `final_dir`: "<final>.tmp-<pid>" and "<final>.old-<pid>" of processes
+/// that are gone. A live process's (a run writing the same folder now, or
+/// an unrelated process that got the pid) is left alone.
+void remove_stale_staging(const fs::path& final_dir) {
+  const fs::path parent = final_dir.has_parent_path() ? final_dir.parent_path() : fs::path(".");
+  std::error_code error;
+  if (!fs::is_directory(parent, error))
+    return;
+  const std::string name = final_dir.filename().string();
+  for (const auto& entry : fs::directory_iterator(parent, error)) {
+    const std::string other = entry.path().filename().string();
+    for (const char* kind : {".tmp-", ".old-"}) {
+      const std::string prefix = name + kind;
+      if (!other.starts_with(prefix) || other.size() == prefix.size())
+        continue;
+      const std::string digits = other.substr(prefix.size());
+      if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9)
+        continue;
+      const pid_t pid = static_cast<pid_t>(std::stol(digits));
+      if (pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH)
+        fs::remove_all(entry.path(), error);
+    }
+  }
+}
+
+}  // namespace
 
 StagedDir::StagedDir(fs::path final_dir, bool replace, Staging staging)
     : final_(std::move(final_dir)), replace_(replace), keep_(staging == Staging::kResumable) {
@@ -25,6 +58,7 @@ StagedDir::StagedDir(fs::path final_dir, bool replace, Staging staging)
   }
   staging_ = final_;
   staging_ += keep_ ? std::string(".partial") : fmt::format(".tmp-{}", ::getpid());
+  remove_stale_staging(final_);
   std::error_code error;
   resumed_ = keep_ && fs::is_directory(staging_);
   if (!keep_)

@@ -11,7 +11,9 @@ namespace hydestoc {
 /// commit(). An existing <final> is refused unless `replace` is set, in which
 /// case it is swapped out only at commit. If the owner is destroyed without
 /// commit() (an error, an exception), the staging folder is removed and any
-/// earlier <final> is left as it was. Move-only.
+/// earlier <final> is left as it was. A staging folder left by an owner that
+/// was killed (SIGKILL: no destructor ran) is removed by the next owner of
+/// the same <final>, once its process is gone. Move-only.
 ///
 /// A resumable one is staged under "<final>.partial" instead, which is kept
 /// when its owner ends without commit() (so work can go on from it) and
