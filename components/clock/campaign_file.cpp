@@ -1,6 +1,13 @@
 #include "components/clock/campaign_file.h"
 
+#include <fmt/format.h>
+
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "sim/base/config_reader.h"
+#include "sim/base/input_error.h"
 
 namespace hydestoc {
 
@@ -8,9 +15,12 @@ void apply_campaign_file(const std::filesystem::path& file, const CLI::App& app,
                          CampaignOptions& o) {
   const ConfigNode root = ConfigNode::load_file(file);
   auto given = [&](const char* flag) { return app.count(flag) > 0; };
+  std::vector<std::pair<std::string, std::string>> taken;  // (field, the flag it stands for)
   auto take = [&](const char* key, const char* flag, auto read) {
-    if (root.has(key) && !given(flag))
+    if (root.has(key) && !given(flag)) {
       read();
+      taken.emplace_back(key, flag);
+    }
   };
   take("controller", "--controller", [&] { o.controller = root.text("controller"); });
   take("scenario", "--scenario", [&] { o.scenario = root.text("scenario"); });
@@ -35,8 +45,21 @@ void apply_campaign_file(const std::filesystem::path& file, const CLI::App& app,
     for (const std::string& step : changes.keys()) {
       o.switch_at.push_back(step + ":" + changes.text(step));
     }
+    taken.emplace_back("switch_at", "--switch-at");
   }
   root.check_no_unknown_keys();
+  // The file's values are checked here, so that a refusal names the file
+  // and its field rather than the flag the field stands for.
+  try {
+    make_rig_setup(o, /*policy_here=*/false);
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    for (const auto& [key, flag] : taken) {
+      if (message.starts_with(flag + ":") || message.starts_with(flag + " "))
+        throw InputError(fmt::format("{}: {}{}", file.string(), key, message.substr(flag.size())));
+    }
+    throw;
+  }
 }
 
 }  // namespace hydestoc

@@ -48,6 +48,12 @@ clock="$bin/hydestoc-clock"
 printf 'controller: pid\nepisodez: 3\n' > "$work/campaign.yaml"
 expect_refused "campaign.yaml: episodez: unknown field" "$clock" --campaign "$work/campaign.yaml"
 expect_refused "--trajectories: per-step trajectories are written by the local rig" "$clock" --trajectories 1
+printf 'controller: lqr\n' > "$work/campaign.yaml"
+expect_refused "campaign.yaml: controller: expected pid, ddpg or hydestoc, got 'lqr'" "$clock" --campaign "$work/campaign.yaml"
+printf 'scenario: windy\n' > "$work/campaign.yaml"
+expect_refused "campaign.yaml: scenario: expected one of" "$clock" --campaign "$work/campaign.yaml"
+printf 'switch_at: {10: "mode=lqr"}\n' > "$work/campaign.yaml"
+expect_refused "campaign.yaml: switch_at mode: expected pid, ddpg or hydestoc" "$clock" --campaign "$work/campaign.yaml"
 printf 'side_modulation: pwm\n' > "$work/campaign.yaml"
 expect_refused "campaign.yaml: side_modulation: expected one of" "$clock" --campaign "$work/campaign.yaml"
 expect_refused "--change: expected mode=..." "$bin/hydestoc-ctl" --change speed=3
