@@ -47,7 +47,8 @@ LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, Cl
       hello_reader_(node.participant()),
       done_reader_(node.participant()),
       result_reader_(node.participant()),
-      control_reader_(node.participant()) {
+      control_reader_(node.participant()),
+      rival_tick_reader_(node.participant()) {
   const WindSpec& wind = setup_.wind ? setup_.scenarios.wind(*setup_.wind)
                                      : setup_.scenarios.set(setup_.scenario_set).wind;
   wind_name_ = wind.name;
@@ -96,6 +97,16 @@ void LockstepClock::drain() {
       refused_.insert(name);
     } else {
       known_[name] = Member{role, h.sample.source};
+    }
+  }
+  // Two clocks on one rig would starve each other's members and blame them:
+  // the first Tick of another campaign here ends this one, saying why.
+  for (const auto& t : rival_tick_reader_.take_all()) {
+    if (t.valid && t.sample.rig == node_.rig() && t.sample.campaign != campaign_) {
+      throw std::runtime_error(fmt::format(
+          "another clock (campaign {:08x}) is running rig {}: one clock per rig; stop it, or give "
+          "this one another --rig",
+          t.sample.campaign, node_.rig()));
     }
   }
   for (const auto& d : done_reader_.take_all()) {

@@ -116,6 +116,8 @@ class LockstepClock {
   bus::Reader<hydestoc_msg_StepDone> done_reader_;
   bus::Reader<hydestoc_msg_EpisodeResult> result_reader_;
   bus::Reader<hydestoc_msg_Control> control_reader_;
+  /// Ticks on this rig of another campaign: a second clock, refused.
+  bus::Reader<hydestoc_msg_Tick> rival_tick_reader_;
 
   std::map<std::string, Member> known_;  ///< announced and not gone
   std::set<std::string> retired_;        ///< handed over or lost: never re-admitted
