@@ -5,12 +5,18 @@
 # A version-1 file was written by the trainer before the critic's Huber loss
 # and the state clip: its command is re-run with --huber 0 --state-clip 0
 # (and without the --out it recorded). Exit 0: the same bits; 1: they differ
-# (the first differing field is named); 2: refused.
-#   launch/reproduce_policy.sh POLICY.json
+# (the first differing field is named); 2: refused. Flags after -- are added
+# to the command (e.g. --vehicle FILE: the vehicle file it was trained on).
+#   launch/reproduce_policy.sh POLICY.json [-- hydestoc-train flags]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
-[ $# -eq 1 ] || die "usage: reproduce_policy.sh POLICY.json"
-policy="$1"
+[ $# -ge 1 ] || die "usage: reproduce_policy.sh POLICY.json [-- hydestoc-train flags]"
+policy="$1"; shift
+extra=()
+if [ $# -gt 0 ]; then
+  [ "$1" = -- ] || die "unknown argument '$1' (hydestoc-train's flags go after --)"
+  shift; extra=("$@")
+fi
 [ -f "$policy" ] || die "$policy: no such file"
 "$root/build/tuning/hydestoc-policy" show "$policy" > /dev/null 2>&1 ||
   die "$policy: not a usable policy file (hydestoc-policy show refuses it)"
@@ -28,6 +34,7 @@ for ((i = 1; i < ${#words[@]}; i++)); do
     *) args+=("${words[i]}") ;;
   esac
 done
+args+=(${extra[@]+"${extra[@]}"})
 work=$(mktemp -d /tmp/hydestoc-reproduce-XXXXXX)
 trap 'rm -rf "$work"' EXIT
 echo "reproduce: hydestoc-train ${args[*]}" >&2
@@ -58,4 +65,6 @@ if diff <(fields "$policy") <(fields "$fresh") > "$work/diff"; then
 fi
 first=$(grep -m 1 '^[<>]' "$work/diff" | cut -c3- | cut -c1-80 || true)
 echo "reproduce: $policy: differs on this machine and build; first differing field: $first..."
+[ "$version" = 1 ] && echo "reproduce: a version-1 file records no configuration digest: it may" \
+  "have been trained on other vehicle or scenario files (give them after --)"
 exit 1
