@@ -85,6 +85,7 @@ expect_refused "unknown argument '--episodez'" "$launch/tables.sh" --episodez 3
 expect_refused "--seeds: expected a positive whole number, got 'x'" "$launch/train_seeds.sh" --out "$work/seeds" --seeds x
 expect_refused "usage: reproduce_policy.sh POLICY.json" "$launch/reproduce_policy.sh"
 expect_refused "cut.json: not a usable policy file" "$launch/reproduce_policy.sh" "$work/cut.json"
+expect_refused "unknown argument '--vehicle' (hydestoc-train's flags go after --)" "$launch/reproduce_policy.sh" "$launch/../config/policies/ddpg-reference.json" --vehicle x.yaml
 up="$(dirname "$0")/../../launch/up.sh"
 expect_refused "set 'hydestoc' has a ddpg member: give --policy FILE" "$up" hydestoc --rig 229 --run-dir "$work/run"
 if pgrep -f -- "--rig 229 " > /dev/null; then
