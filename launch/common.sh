@@ -7,6 +7,13 @@ export CYCLONEDDS_URI="file://$root/config/cyclonedds-loopback.xml"
 
 die() { echo "$(basename "$0"): $*" >&2; exit 2; }
 
+# need_new_out DIR: refuses an empty --out or one that exists (nothing good
+# is ever overwritten).
+need_new_out() {
+  [ -n "$1" ] || die "--out DIR is required"
+  if [ -e "$1" ]; then die "$1: exists already; choose another folder"; fi
+}
+
 # set_members SET: the members of SET in launch/sets.conf.
 set_members() {
   local line

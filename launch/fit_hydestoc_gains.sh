@@ -19,8 +19,7 @@ while [ $# -gt 0 ]; do
     *) die "unknown argument '$1'" ;;
   esac
 done
-[ -n "$out" ] || die "--out DIR is required"
-[ -e "$out" ] && die "$out: exists already; choose another folder"
+need_new_out "$out"
 [ -f "$policy" ] || die "--policy: $policy: no such file"
 "$root/launch/build.sh" > /dev/null
 pidfit="$root/build/tuning/hydestoc-pidfit"

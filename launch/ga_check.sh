@@ -22,7 +22,7 @@ best="$ga/generation_best"
 [ -d "$best" ] || die "$best: not there; is $ga a finished hydestoc-ga run?"
 first="$best/generation-0.yaml"
 last="$(ls "$best"/generation-*.yaml | sort -t- -k2 -n | tail -n 1)"
-[ -e "$out" ] && die "$out: exists already; choose another folder"
+need_new_out "$out"
 mkdir -p "$out"
 tb="$root/build/tuning/hydestoc-train"; mc="$root/build/components/hydestoc-mc"
 for which in first last; do

@@ -16,8 +16,7 @@ while [ $# -gt 0 ]; do
     *) die "unknown argument '$1' (hydestoc-train's flags go after --)" ;;
   esac
 done
-[ -n "$out" ] || die "--out DIR is required"
-[ -e "$out" ] && die "$out: exists already; choose another folder"
+need_new_out "$out"
 [[ "$seeds" =~ ^[1-9][0-9]*$ ]] || die "--seeds: expected a positive whole number, got '$seeds'"
 "$root/launch/build.sh" > /dev/null
 mkdir -p "$out"

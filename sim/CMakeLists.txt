@@ -2,6 +2,7 @@ add_library(hydestoc_base STATIC
   base/config_reader.cpp
   base/csv_table.cpp
   base/eigen_blocking.cpp
+  base/parallel_for.cpp
   base/gnuplot.cpp
   base/logging.cpp
   base/rng.cpp

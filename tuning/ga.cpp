@@ -9,13 +9,13 @@
 #include <mutex>
 #include <numeric>
 #include <sstream>
-#include <thread>
 
 #include "components/ddpg/policy.h"
 #include "components/rig/campaign.h"
 #include "sim/base/fnv.h"
 #include "sim/base/gnuplot.h"
 #include "sim/base/input_error.h"
+#include "sim/base/parallel_for.h"
 #include "sim/base/staged_dir.h"
 
 namespace hydestoc {
@@ -287,34 +287,8 @@ void evaluate(const GaJob& job, const fs::path& work, Individual& ind, Evaluatio
 /// individual, so any thread count gives the same.
 void evaluate_all(const GaJob& job, const fs::path& work, std::vector<Individual*> todo,
                   EvaluationLog& log) {
-  std::mutex mutex;
-  std::size_t next = 0;
-  std::exception_ptr failure;
-  const auto worker = [&] {
-    for (;;) {
-      Individual* ind = nullptr;
-      {
-        const std::lock_guard lock(mutex);
-        if (next == todo.size() || failure)
-          return;
-        ind = todo[next++];
-      }
-      try {
-        evaluate(job, work, *ind, log);
-      } catch (...) {
-        const std::lock_guard lock(mutex);
-        failure = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int i = 1; i < job.jobs; ++i)
-    threads.emplace_back(worker);
-  worker();
-  for (std::thread& t : threads)
-    t.join();
-  if (failure)
-    std::rethrow_exception(failure);
+  parallel_for(todo.size(), job.jobs,
+               [&](int, std::size_t i) { evaluate(job, work, *todo[i], log); });
 }
 
 std::string individuals_csv(const std::vector<Individual>& all) {

@@ -3,13 +3,11 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include <atomic>
-#include <exception>
 #include <mutex>
-#include <thread>
 
 #include "components/rig/progress.h"
 #include "sim/base/input_error.h"
+#include "sim/base/parallel_for.h"
 #include "tuning/point_mass_env.h"
 
 namespace hydestoc {
@@ -37,10 +35,8 @@ std::vector<SeedResult> check_point_mass_learning(const TrainerSettings& s,
     throw InputError(fmt::format("--jobs: expected at least 1, got {}", jobs));
   validate_settings(s);
   std::vector<SeedResult> results(static_cast<std::size_t>(seeds));
-  std::atomic<int> next{0};
   std::mutex lock;  // guards what follows
   int done = 0, passed = 0;
-  std::exception_ptr failure;
   Progress progress("learning-check seeds", static_cast<std::uint64_t>(seeds));
 
   const auto train_seed = [&](int i) {
@@ -65,23 +61,8 @@ std::vector<SeedResult> check_point_mass_learning(const TrainerSettings& s,
                  r.outcome.best_validation_fitness, r.passed ? "passes" : "fails");
     progress.update(static_cast<std::uint64_t>(done), fmt::format("{} of {} passed", passed, done));
   };
-  const auto worker = [&] {
-    try {
-      for (int i = next++; i < seeds; i = next++)
-        train_seed(i);
-    } catch (...) {
-      const std::lock_guard guard(lock);
-      failure = std::current_exception();
-      next = seeds;  // the other workers stop after their current seed
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int j = 0; j < std::min(jobs, seeds); ++j)
-    threads.emplace_back(worker);
-  for (std::thread& t : threads)
-    t.join();
-  if (failure)
-    std::rethrow_exception(failure);
+  parallel_for(static_cast<std::size_t>(seeds), jobs,
+               [&](int, std::size_t i) { train_seed(static_cast<int>(i)); });
   return results;
 }
 

@@ -7,9 +7,9 @@
 #include <array>
 #include <cmath>
 #include <map>
-#include <thread>
 
 #include "sim/base/input_error.h"
+#include "sim/base/parallel_for.h"
 
 namespace hydestoc {
 namespace {
@@ -156,29 +156,22 @@ std::vector<double> pid_fit_residuals(const RigSetup& base, const PidFitOptions&
       episodes.emplace_back(&part, e);
   }
   std::vector<double> r(episodes.size() * kResidualsPerEpisode);
-  // Workers take every jobs-th episode, each with rigs of its own; each
-  // episode's residuals land in its own slots, so any jobs gives the same.
-  const auto work = [&](std::size_t first) {
-    std::map<std::string, LocalRig> rigs;
-    for (std::size_t i = first; i < episodes.size(); i += std::size_t(options.jobs)) {
-      const EnsemblePart& part = *episodes[i].first;
-      auto rig = rigs.find(part.scenario);
-      if (rig == rigs.end()) {
-        RigSetup setup = base;
-        setup.gains = gains;
-        setup.scenario_set = part.scenario;
-        rig = rigs.emplace(part.scenario, LocalRig(setup)).first;
-      }
-      episode_residuals(rig->second, options.scales, ensemble_seed(options.seed),
-                        episodes[i].second, &r[i * kResidualsPerEpisode]);
+  // Each worker has rigs of its own (one per set); each episode's residuals
+  // land in its own slots, so any jobs gives the same.
+  std::vector<std::map<std::string, LocalRig>> rigs(static_cast<std::size_t>(options.jobs));
+  parallel_for(episodes.size(), options.jobs, [&](int worker, std::size_t i) {
+    std::map<std::string, LocalRig>& own = rigs[static_cast<std::size_t>(worker)];
+    const EnsemblePart& part = *episodes[i].first;
+    auto rig = own.find(part.scenario);
+    if (rig == own.end()) {
+      RigSetup setup = base;
+      setup.gains = gains;
+      setup.scenario_set = part.scenario;
+      rig = own.emplace(part.scenario, LocalRig(setup)).first;
     }
-  };
-  std::vector<std::thread> workers;
-  for (int w = 1; w < options.jobs; ++w)
-    workers.emplace_back(work, std::size_t(w));
-  work(0);
-  for (std::thread& t : workers)
-    t.join();
+    episode_residuals(rig->second, options.scales, ensemble_seed(options.seed), episodes[i].second,
+                      &r[i * kResidualsPerEpisode]);
+  });
   return r;
 }
 

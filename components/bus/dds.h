@@ -94,7 +94,9 @@ struct Taken {
 template <typename T>
 class Reader {
  public:
-  explicit Reader(const Participant& participant);
+  /// With `others_only` the reader never sees its own participant's
+  /// samples (Cyclone's ignore-local), so it costs nothing per own write.
+  explicit Reader(const Participant& participant, bool others_only = false);
   /// Takes everything available now.
   std::vector<Taken<T>> take_all();
   dds_entity_t get() const { return reader_.get(); }
@@ -142,9 +144,11 @@ Writer<T>::Writer(const Participant& participant)
 }
 
 template <typename T>
-Reader<T>::Reader(const Participant& participant)
+Reader<T>::Reader(const Participant& participant, bool others_only)
     : topic_(detail::make_topic(participant, TopicTraits<T>::descriptor(), TopicTraits<T>::kName)) {
   dds_qos_t* qos = detail::make_qos(TopicTraits<T>::qos());
+  if (others_only)
+    dds_qset_ignorelocal(qos, DDS_IGNORELOCAL_PARTICIPANT);
   const dds_entity_t reader = dds_create_reader(participant.get(), topic_.get(), qos, nullptr);
   dds_delete_qos(qos);
   reader_ = Entity(check(reader, "dds_create_reader"));

@@ -48,7 +48,7 @@ LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, Cl
       done_reader_(node.participant()),
       result_reader_(node.participant()),
       control_reader_(node.participant()),
-      rival_tick_reader_(node.participant()) {
+      rival_tick_reader_(node.participant(), /*others_only=*/true) {
   const WindSpec& wind = setup_.wind ? setup_.scenarios.wind(*setup_.wind)
                                      : setup_.scenarios.set(setup_.scenario_set).wind;
   wind_name_ = wind.name;
@@ -534,7 +534,7 @@ int LockstepClock::run() {
   }
 
   publish_roster();
-  const CampaignColumns columns = campaign_columns(options_, wind_name_);
+  const CampaignColumns columns = flown_columns(setup_.arbiter, wind_name_);
   std::string csv = episodes_csv_header();
   std::vector<EpisodeRow> rows;
   Progress progress("episodes", options_.episodes);

@@ -116,7 +116,8 @@ class LockstepClock {
   bus::Reader<hydestoc_msg_StepDone> done_reader_;
   bus::Reader<hydestoc_msg_EpisodeResult> result_reader_;
   bus::Reader<hydestoc_msg_Control> control_reader_;
-  /// Ticks on this rig of another campaign: a second clock, refused.
+  /// Ticks of other participants (not this clock's own, so nothing is added
+  /// per step): another campaign's on this rig is a second clock, refused.
   bus::Reader<hydestoc_msg_Tick> rival_tick_reader_;
 
   std::map<std::string, Member> known_;  ///< announced and not gone

@@ -3,16 +3,15 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include <exception>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <thread>
 
 #include "components/rig/progress.h"
 #include "components/rig/trajectory_csv.h"
 #include "sim/base/fnv.h"
 #include "sim/base/input_error.h"
+#include "sim/base/parallel_for.h"
 #include "sim/base/staged_dir.h"
 
 #ifndef HYDESTOC_CONFIG_DIR
@@ -140,10 +139,6 @@ bool needs_ddpg(const RigSetup& setup) {
   return needs;
 }
 
-CampaignColumns campaign_columns(const CampaignOptions& o, const std::string& wind) {
-  return CampaignColumns{o.controller, o.h_switch_m, o.tvc == "on", wind};
-}
-
 CampaignColumns flown_columns(const ArbiterSettings& s, const std::string& wind) {
   return CampaignColumns{std::string(mode_name(s.mode)), s.h_switch_m, s.tvc, wind};
 }
@@ -159,70 +154,47 @@ CampaignOutcome run_local_campaign(const CampaignOptions& o) {
   if (o.jobs < 1)
     throw InputError(fmt::format("--jobs: expected at least 1, got {}", o.jobs));
   StagedDir out(o.out, o.replace);
-  LocalRig first_rig(setup);
-  const std::string wind = first_rig.wind_name();
-  const CampaignColumns columns = campaign_columns(o, wind);
+  // Each worker flies on a rig of its own; a row lands in its episode's
+  // slot, and an episode depends only on its seed and index, so the files
+  // are the same bytes for any number of workers.
+  std::vector<std::optional<LocalRig>> rigs(static_cast<std::size_t>(o.jobs));
+  rigs[0].emplace(setup);
+  const std::string wind = rigs[0]->wind_name();
+  const CampaignColumns columns = flown_columns(setup.arbiter, wind);
   if (!o.trajectories.empty())
     fs::create_directories(out.path() / "trajectories");
 
-  // Workers take the next episode, each on a rig of its own; a row lands in
-  // its episode's slot, and an episode depends only on its seed and index,
-  // so the files are the same bytes for any number of workers.
   std::vector<std::optional<EpisodeRow>> slots(o.episodes);
   Progress progress("episodes", o.episodes);
-  std::mutex mutex;
-  std::uint64_t next = 0, done = 0, landed = 0;
-  std::exception_ptr failure;
-  const auto work = [&](LocalRig& rig) {
-    for (;;) {
-      std::uint64_t i = 0;
-      {
-        const std::lock_guard lock(mutex);
-        if (next == o.episodes || failure)
-          return;
-        i = next++;
-      }
-      try {
-        const std::uint64_t index = o.first_episode + i;
-        const bool record =
-            std::find(o.trajectories.begin(), o.trajectories.end(), index) != o.trajectories.end();
-        TrajectoryCsv trajectory;
-        StepObserver observer;
-        if (record)
-          observer = [&trajectory](const StepRecord& r) { trajectory.add(r); };
-        const EpisodeRecord rec = rig.run_episode(o.seed, index, observer);
-        if (record) {
-          trajectory.add_final(rec.final_state);
-          write_file_atomically(
-              out.path() / "trajectories" / fmt::format("episode_{:06d}.csv", index),
-              trajectory.text());
-        }
-        spdlog::debug("episode {}: {} ({}), miss {:.3f} m, td_vy {:.2f} m/s", index,
-                      outcome_name(rec.result.outcome), rec.result.reason, rec.result.miss_m,
-                      rec.result.td_vy_mps);
-        const std::lock_guard lock(mutex);
-        slots[i] = EpisodeRow{index,      rec.scenario.seed, rec.scenario.set_name,
-                              rec.result, rec.fallbacks,     flown_columns(rec.flown, wind),
-                              rec.changes};
-        landed += rec.result.outcome == Outcome::kLanded ? 1 : 0;
-        progress.update(++done, fmt::format("{} landed", landed));
-      } catch (...) {
-        const std::lock_guard lock(mutex);
-        failure = std::current_exception();
-      }
+  std::mutex mutex;  // guards the slots and the counts
+  std::uint64_t done = 0, landed = 0;
+  parallel_for(o.episodes, o.jobs, [&](int worker, std::size_t i) {
+    std::optional<LocalRig>& rig = rigs[static_cast<std::size_t>(worker)];
+    if (!rig)
+      rig.emplace(setup);
+    const std::uint64_t index = o.first_episode + i;
+    const bool record =
+        std::find(o.trajectories.begin(), o.trajectories.end(), index) != o.trajectories.end();
+    TrajectoryCsv trajectory;
+    StepObserver observer;
+    if (record)
+      observer = [&trajectory](const StepRecord& r) { trajectory.add(r); };
+    const EpisodeRecord rec = rig->run_episode(o.seed, index, observer);
+    if (record) {
+      trajectory.add_final(rec.final_state);
+      write_file_atomically(out.path() / "trajectories" / fmt::format("episode_{:06d}.csv", index),
+                            trajectory.text());
     }
-  };
-  std::vector<std::thread> workers;
-  for (std::uint64_t w = 1; w < std::min<std::uint64_t>(std::uint64_t(o.jobs), o.episodes); ++w)
-    workers.emplace_back([&] {
-      LocalRig rig(setup);
-      work(rig);
-    });
-  work(first_rig);
-  for (std::thread& t : workers)
-    t.join();
-  if (failure)
-    std::rethrow_exception(failure);
+    spdlog::debug("episode {}: {} ({}), miss {:.3f} m, td_vy {:.2f} m/s", index,
+                  outcome_name(rec.result.outcome), rec.result.reason, rec.result.miss_m,
+                  rec.result.td_vy_mps);
+    const std::lock_guard lock(mutex);
+    slots[i] = EpisodeRow{index,      rec.scenario.seed, rec.scenario.set_name,
+                          rec.result, rec.fallbacks,     flown_columns(rec.flown, wind),
+                          rec.changes};
+    landed += rec.result.outcome == Outcome::kLanded ? 1 : 0;
+    progress.update(++done, fmt::format("{} landed", landed));
+  });
 
   std::string csv = episodes_csv_header();
   std::vector<EpisodeRow> rows;

@@ -70,8 +70,8 @@ RigSetup make_rig_setup(const CampaignOptions& options, bool policy_here = true)
 /// Whether the campaign's modes (its controller, its scheduled changes)
 /// need the DDPG source.
 bool needs_ddpg(const RigSetup& setup);
-CampaignColumns campaign_columns(const CampaignOptions& options, const std::string& wind);
-/// The columns of an episode flown with `settings` (live changes applied).
+/// The configuration columns of a campaign or of an episode flown with
+/// `settings` (live changes applied).
 CampaignColumns flown_columns(const ArbiterSettings& settings, const std::string& wind);
 
 struct CampaignOutcome {

@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <string>
-#include <vector>
 
 #include "components/arbiter/arbiter.h"
 #include "sim/actuators.h"
@@ -55,14 +54,17 @@ TEST(SideModulation, OffChangesNothingAndResetStartsAfresh) {
   for (const double fs : {0.0, 0.2, -0.49, 0.7})
     EXPECT_EQ(off.modulate(fs), fs);
 
-  SideThrusterModulator m(SideModulation::kSigmaDelta, kBand);
-  std::vector<double> first, again;
-  for (int k = 0; k < 20; ++k)
-    first.push_back(m.modulate(0.3));
-  m.reset();
-  for (int k = 0; k < 20; ++k)
-    again.push_back(m.modulate(0.3));
-  EXPECT_EQ(first, again);
+  // Two steps of 0.2 leave 0.4 in the sum: a third fires, after a reset it
+  // does not.
+  SideThrusterModulator carried(SideModulation::kSigmaDelta, kBand);
+  SideThrusterModulator fresh(SideModulation::kSigmaDelta, kBand);
+  for (SideThrusterModulator* m : {&carried, &fresh}) {
+    EXPECT_EQ(m->modulate(0.2), 0.0);
+    EXPECT_EQ(m->modulate(0.2), 0.0);
+  }
+  fresh.reset();
+  EXPECT_EQ(carried.modulate(0.2), 1.0);
+  EXPECT_EQ(fresh.modulate(0.2), 0.0);
 }
 
 TEST(SideModulation, NamesParseAndAnUnknownOneIsRefused) {
@@ -86,9 +88,10 @@ TEST(SideModulation, TheArbiterFliesThePulsesAndKeepsTheCommand) {
   for (int k = 0; k < 8; ++k) {
     const Selection s = arbiter.select(Measurement{}, pid);
     EXPECT_EQ(s.fs_commanded, -0.25);
+    EXPECT_TRUE(s.command->fs == 0.0 || s.command->fs == -1.0) << s.command->fs;  // pulses
     flown += s.command->fs;
   }
-  EXPECT_EQ(flown, -2.0);  // 8 steps at -0.25
+  EXPECT_EQ(flown, -2.0);  // their mean is the command: 8 steps at -0.25
 }
 
 }  // namespace
