@@ -61,6 +61,14 @@ dds_qos_t* make_qos(const TopicQos& q) {
   return qos;
 }
 
+bool writer_matched(dds_entity_t reader, dds_instance_handle_t writer) {
+  dds_builtintopic_endpoint_t* data = dds_get_matched_publication_data(reader, writer);
+  if (data == nullptr)
+    return false;
+  dds_builtintopic_free_endpoint(data);
+  return true;
+}
+
 }  // namespace detail
 
 WaitSet::WaitSet(const Participant& participant)

@@ -88,7 +88,8 @@ class Writer {
 template <typename T>
 struct Taken {
   T sample;
-  bool valid = false;  ///< false: only an instance-state change
+  bool valid = false;                ///< false: only an instance-state change
+  dds_instance_handle_t writer = 0;  ///< the writer it came from
 };
 
 template <typename T>
@@ -99,6 +100,9 @@ class Reader {
   explicit Reader(const Participant& participant, bool others_only = false);
   /// Takes everything available now.
   std::vector<Taken<T>> take_all();
+  /// Whether `writer` (a Taken::writer) is still matched: false once its
+  /// process has left or its lease has run out.
+  bool writer_alive(dds_instance_handle_t writer) const;
   dds_entity_t get() const { return reader_.get(); }
   dds_entity_t condition() const { return condition_.get(); }
 
@@ -132,6 +136,7 @@ namespace detail {
 dds_entity_t make_topic(const Participant& p, const dds_topic_descriptor_t* descriptor,
                         const char* name);
 dds_qos_t* make_qos(const TopicQos& q);
+bool writer_matched(dds_entity_t reader, dds_instance_handle_t writer);
 }  // namespace detail
 
 template <typename T>
@@ -169,11 +174,16 @@ std::vector<Taken<T>> Reader<T>::take_all() {
     const dds_return_t n =
         check(dds_take(reader_.get(), samples, infos, kBatch, kBatch), "dds_take");
     for (dds_return_t i = 0; i < n; ++i) {
-      out.push_back(Taken<T>{buffer[i], infos[i].valid_data});
+      out.push_back(Taken<T>{buffer[i], infos[i].valid_data, infos[i].publication_handle});
     }
     if (n < static_cast<dds_return_t>(kBatch))
       return out;
   }
+}
+
+template <typename T>
+bool Reader<T>::writer_alive(dds_instance_handle_t writer) const {
+  return detail::writer_matched(reader_.get(), writer);
 }
 
 }  // namespace hydestoc::bus

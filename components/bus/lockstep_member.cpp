@@ -52,10 +52,25 @@ void LockstepMember::report_done(std::int64_t step, std::uint32_t attempt, bool 
   done_.write(done);
 }
 
+bool LockstepMember::held_by_other_clock(std::uint32_t campaign) const {
+  return episode_ && episode_->campaign != campaign && starts_.writer_alive(clock_);
+}
+
+void LockstepMember::begin_episode(const hydestoc_msg_EpisodeStart& start,
+                                   dds_instance_handle_t clock) {
+  episode_ = start;
+  clock_ = clock;
+  last_done_ = -1;
+  last_over_ = false;
+  pending_.reset();
+  handlers_.reset(start);
+  report_done(-1, 0, false);
+}
+
 void LockstepMember::on_wake() {
   handlers_.drain();
   for (const auto& r : rosters_.take_all()) {
-    if (!r.valid || r.sample.rig != participant_.rig())
+    if (!r.valid || r.sample.rig != participant_.rig() || held_by_other_clock(r.sample.campaign))
       continue;
     if (r.sample.campaign != roster_campaign_) {  // a new clock: a new roster history
       roster_campaign_ = r.sample.campaign;
@@ -71,15 +86,28 @@ void LockstepMember::on_wake() {
     if (listed_ && !on && identity_.role == "guidance")
       retired_ = true;
   }
+  if (waiting_start_) {
+    if (!starts_.writer_alive(waiting_start_->writer)) {
+      waiting_start_.reset();  // its clock has gone too
+    } else if (!held_by_other_clock(waiting_start_->sample.campaign)) {
+      begin_episode(waiting_start_->sample, waiting_start_->writer);
+      waiting_start_.reset();
+    }
+  }
   for (const auto& s : starts_.take_all()) {
     if (!s.valid || s.sample.rig != participant_.rig())
       continue;
-    episode_ = s.sample;
-    last_done_ = -1;
-    last_over_ = false;
-    pending_.reset();
-    handlers_.reset(s.sample);
-    report_done(-1, 0, false);
+    if (!held_by_other_clock(s.sample.campaign)) {
+      begin_episode(s.sample, s.writer);
+      continue;
+    }
+    if (!waiting_start_ || waiting_start_->sample.campaign != s.sample.campaign) {
+      spdlog::warn(
+          "{}: campaign {:08x} waits: this member is in campaign {:08x}, whose clock still runs "
+          "rig {} (one clock per rig)",
+          name_, s.sample.campaign, episode_->campaign, participant_.rig());
+    }
+    waiting_start_ = s;
   }
   for (const auto& t : ticks_.take_all()) {
     if (!t.valid || t.sample.rig != participant_.rig() || !episode_ ||

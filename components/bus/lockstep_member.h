@@ -9,8 +9,11 @@
 // changed) only repeats StepDone: no step is computed twice, so random
 // streams stay where the local rig has them. A member that joined
 // mid-episode (a swap) starts at the step of the first Tick it sees. A member the
-// roster no longer lists (it was replaced) retires. Waits use the waitset,
-// never sleeps.
+// roster no longer lists (it was replaced) retires. A member stays with the
+// campaign it is in while that campaign's clock runs: another clock's
+// EpisodeStart waits until the first clock has gone, and its rosters are
+// ignored, so a second clock on a rig never takes members from the first.
+// Waits use the waitset, never sleeps.
 
 #include <cstdint>
 #include <functional>
@@ -56,6 +59,10 @@ class LockstepMember {
   void report_done(std::int64_t step, std::uint32_t attempt, bool episode_over);
   void say_hello(bool leaving);
   void on_wake();
+  void begin_episode(const hydestoc_msg_EpisodeStart& start, dds_instance_handle_t clock);
+  /// Whether a sample of `campaign` must wait: this member is in another
+  /// campaign whose clock still runs.
+  bool held_by_other_clock(std::uint32_t campaign) const;
 
   const Participant& participant_;
   WaitSet& waitset_;
@@ -69,7 +76,9 @@ class LockstepMember {
   Reader<hydestoc_msg_Tick> ticks_;
   Reader<hydestoc_msg_Roster> rosters_;
 
-  std::optional<hydestoc_msg_EpisodeStart> episode_;  ///< the current one
+  std::optional<hydestoc_msg_EpisodeStart> episode_;               ///< the current one
+  dds_instance_handle_t clock_ = 0;                                ///< the writer of episode_
+  std::optional<Taken<hydestoc_msg_EpisodeStart>> waiting_start_;  ///< another clock's
   std::int64_t last_done_ = -1;
   bool last_over_ = false;
   std::optional<hydestoc_msg_Tick> pending_;

@@ -48,7 +48,7 @@ LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, Cl
       done_reader_(node.participant()),
       result_reader_(node.participant()),
       control_reader_(node.participant()),
-      rival_tick_reader_(node.participant(), /*others_only=*/true) {
+      rival_roster_reader_(node.participant(), /*others_only=*/true) {
   const WindSpec& wind = setup_.wind ? setup_.scenarios.wind(*setup_.wind)
                                      : setup_.scenarios.set(setup_.scenario_set).wind;
   wind_name_ = wind.name;
@@ -69,8 +69,12 @@ LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, Cl
   campaign_ = static_cast<std::uint32_t>(
       mix_seed(static_cast<std::uint64_t>(::getpid()),
                static_cast<std::uint64_t>(Clock::now().time_since_epoch().count())));
-  for (dds_entity_t c : {hello_reader_.condition(), done_reader_.condition(),
-                         result_reader_.condition(), control_reader_.condition()}) {
+  started_us_ = static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(
+                                               std::chrono::system_clock::now().time_since_epoch())
+                                               .count());
+  for (dds_entity_t c :
+       {hello_reader_.condition(), done_reader_.condition(), result_reader_.condition(),
+        control_reader_.condition(), rival_roster_reader_.condition()}) {
     node_.waitset().attach(c);
   }
 }
@@ -99,15 +103,20 @@ void LockstepClock::drain() {
       known_[name] = Member{role, h.sample.source};
     }
   }
-  // Two clocks on one rig would starve each other's members and blame them:
-  // the first Tick of another campaign here ends this one, saying why.
-  for (const auto& t : rival_tick_reader_.take_all()) {
-    if (t.valid && t.sample.rig == node_.rig() && t.sample.campaign != campaign_) {
+  // Two clocks on one rig would split its members: the one that started
+  // later stops, saying why; its members then come over (lockstep_member.h).
+  for (const auto& r : rival_roster_reader_.take_all()) {
+    if (!r.valid || r.sample.rig != node_.rig() || r.sample.campaign == campaign_)
+      continue;
+    if (std::pair(r.sample.clock_started_us, r.sample.campaign) <
+        std::pair(started_us_, campaign_)) {
       throw std::runtime_error(fmt::format(
           "another clock (campaign {:08x}) is running rig {}: one clock per rig; stop it, or give "
           "this one another --rig",
-          t.sample.campaign, node_.rig()));
+          r.sample.campaign, node_.rig()));
     }
+    spdlog::warn("a later clock (campaign {:08x}) started on rig {}; it stops, this one goes on",
+                 r.sample.campaign, node_.rig());
   }
   for (const auto& d : done_reader_.take_all()) {
     if (!d.valid || d.sample.rig != node_.rig() || d.sample.campaign != campaign_)
@@ -156,6 +165,7 @@ void LockstepClock::publish_roster() {
   hydestoc_msg_Roster r{};
   r.rig = node_.rig();
   r.campaign = campaign_;
+  r.clock_started_us = started_us_;
   r.version = ++roster_version_;
   const std::vector<std::string> members = roster();
   r.count = static_cast<std::uint32_t>(std::min<std::size_t>(members.size(), 16));
@@ -331,10 +341,11 @@ EpisodeRow LockstepClock::rig_fault_row(std::uint64_t index, std::int64_t step,
 // there (wind, guidance sources) are dropped and the barrier re-run; a
 // required one, or the loss of the last guidance source, is a rig fault:
 // returns false with `fault` naming it. Nobody downstream is touched.
-bool LockstepClock::drop_lost(std::int64_t step, std::string& fault) {
+bool LockstepClock::drop_lost(std::int64_t step, std::chrono::milliseconds waited,
+                              std::string& fault) {
   const std::vector<std::string> late = not_done(step);
   spdlog::warn("step {} of episode {}: no StepDone from {} within {} ms", step, episode_,
-               joined(late), timing_.step_deadline.count());
+               joined(late), waited.count());
   auto late_in = [&](const std::string& member) {
     return std::find(late.begin(), late.end(), member) != late.end();
   };
@@ -446,6 +457,11 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
       publish_tick(step, attempt);
     }
     const Clock::time_point ticked = Clock::now();
+    // Members still in the campaign of a clock that was killed come over
+    // when that clock's lease runs out: the first start waits for them.
+    const auto deadline = step < 0 && index == options_.first_episode
+                              ? std::max(timing_.step_deadline, timing_.startup_timeout)
+                              : timing_.step_deadline;
     for (;;) {
       const bool all_done = wait_until(
           [&] {
@@ -453,7 +469,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
               return false;
             return !episode_over() || result_.has_value();
           },
-          Clock::now() + timing_.step_deadline);
+          Clock::now() + deadline);
       if (all_done) {
         if (step >= 0) {
           step_latency_.add(
@@ -464,7 +480,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
       if (node_.stop().requested())
         return std::nullopt;
       std::string fault;
-      if (!drop_lost(step, fault)) {
+      if (!drop_lost(step, deadline, fault)) {
         spdlog::error("episode {}: rig fault at step {}: {}", index, step, fault);
         return rig_fault_row(index, std::max<std::int64_t>(step, 0), fault);
       }

@@ -90,7 +90,7 @@ class LockstepClock {
   std::optional<EpisodeRow> run_episode(std::uint64_t index);
   EpisodeRow rig_fault_row(std::uint64_t index, std::int64_t step, const std::string& why) const;
   CampaignColumns flown_row_columns() const;
-  bool drop_lost(std::int64_t step, std::string& fault);
+  bool drop_lost(std::int64_t step, std::chrono::milliseconds waited, std::string& fault);
   bool await_replacement(const std::string& role);
   void report_rate(Clock::duration elapsed);
 
@@ -101,6 +101,7 @@ class LockstepClock {
   std::string wind_name_;
   bool wind_needed_ = false;
   std::uint32_t campaign_ = 0;
+  std::uint64_t started_us_ = 0;  ///< system clock, for the one-clock-per-rig rule
   std::uint32_t episode_ = 0;
   /// What flies this episode: the settings at its step 0 and the later
   /// changes sent, as its row records them (results.h).
@@ -116,9 +117,9 @@ class LockstepClock {
   bus::Reader<hydestoc_msg_StepDone> done_reader_;
   bus::Reader<hydestoc_msg_EpisodeResult> result_reader_;
   bus::Reader<hydestoc_msg_Control> control_reader_;
-  /// Ticks of other participants (not this clock's own, so nothing is added
-  /// per step): another campaign's on this rig is a second clock, refused.
-  bus::Reader<hydestoc_msg_Tick> rival_tick_reader_;
+  /// Rosters of other participants: another campaign's on this rig is a
+  /// second clock; the one that started later stops.
+  bus::Reader<hydestoc_msg_Roster> rival_roster_reader_;
 
   std::map<std::string, Member> known_;  ///< announced and not gone
   std::set<std::string> retired_;        ///< handed over or lost: never re-admitted
