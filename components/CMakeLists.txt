@@ -1,5 +1,6 @@
 add_library(hydestoc_components STATIC
   arbiter/arbiter.cpp
+  arbiter/guidance_rule.cpp
   arbiter/handover_blend.cpp
   arbiter/side_modulation.cpp
   dynamics/dynamics.cpp
@@ -19,14 +20,22 @@ add_library(hydestoc_ddpg STATIC
   ddpg/reward_shaping.cpp)
 target_link_libraries(hydestoc_ddpg PUBLIC hydestoc_base Eigen3::Eigen nlohmann_json::nlohmann_json)
 
+# The MPC guidance: planning on Ceres.
+add_library(hydestoc_mpc STATIC
+  mpc/mpc_config.cpp
+  mpc/mpc_guidance.cpp
+  mpc/plan_model.cpp)
+target_link_libraries(hydestoc_mpc PUBLIC hydestoc_sim Ceres::ceres)
+
 add_library(hydestoc_rig STATIC
   rig/campaign.cpp
+  rig/guidance_source.cpp
   rig/local_rig.cpp
   rig/paired_comparison.cpp
   rig/progress.cpp
   rig/results.cpp
   rig/trajectory_csv.cpp)
-target_link_libraries(hydestoc_rig PUBLIC hydestoc_components hydestoc_ddpg hydestoc_tool nlohmann_json::nlohmann_json)
+target_link_libraries(hydestoc_rig PUBLIC hydestoc_components hydestoc_ddpg hydestoc_mpc hydestoc_tool nlohmann_json::nlohmann_json)
 target_compile_definitions(hydestoc_rig PRIVATE HYDESTOC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
 add_executable(hydestoc-mc rig/mc_main.cpp)
@@ -45,7 +54,7 @@ add_library(hydestoc_bus STATIC
 target_link_libraries(hydestoc_bus PUBLIC hydestoc_rig lander_types CycloneDDS::ddsc)
 target_compile_definitions(hydestoc_bus PRIVATE HYDESTOC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
-foreach(node dynamics sensor wind pid ddpg arbiter ctl)
+foreach(node dynamics sensor wind pid ddpg mpc arbiter ctl)
   add_executable(hydestoc-${node} ${node}/main.cpp)
   target_link_libraries(hydestoc-${node} PRIVATE hydestoc_bus)
 endforeach()

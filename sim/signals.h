@@ -44,7 +44,7 @@ struct WindForce {
 namespace hydestoc {
 
 /// What the sensor reports of a VehicleState: the same quantities with
-/// noise and bias. Foot contacts are reported as they are.
+/// noise and bias. Foot contacts and the propellant are reported as they are.
 struct Measurement {
   std::int64_t step = 0;
   double x_m = 0.0;
@@ -54,6 +54,7 @@ struct Measurement {
   double theta_rad = 0.0;
   double omega_radps = 0.0;
   std::array<bool, 2> foot_contact{false, false};
+  double propellant_kg = 0.0;  ///< the tank gauge, noise-free (no random draw)
 };
 
 /// A perfect measurement of `s`: the same quantities, no noise.
@@ -67,6 +68,7 @@ inline Measurement exact_measurement(const VehicleState& s) {
   m.theta_rad = s.theta_rad;
   m.omega_radps = s.omega_radps;
   m.foot_contact = s.foot_contact;
+  m.propellant_kg = s.propellant_kg;
   return m;
 }
 

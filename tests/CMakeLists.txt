@@ -18,6 +18,7 @@ hydestoc_test(component_tests
   components/side_modulation_test.cpp)
 hydestoc_test(rig_tests
   rig/campaign_test.cpp)
+hydestoc_test(mpc_tests components/mpc_test.cpp)
 hydestoc_test(ddpg_tests
   components/ddpg_test.cpp
   components/policy_test.cpp

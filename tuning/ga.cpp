@@ -176,7 +176,7 @@ void mutate(Offspring& o, Rng& rng) {
 double test_policy(const GaJob& job, const fs::path& policy, std::uint64_t seed, int n) {
   RigSetup setup = job.setup;
   setup.policy = load_policy(policy);
-  setup.arbiter.mode = GuidanceMode::kDdpg;
+  setup.arbiter.rule = GuidanceRule{kDdpgSource, ""};
   LocalRig rig(setup);
   double sum = 0.0;
   for (int e = 0; e < n; ++e)

@@ -13,7 +13,7 @@ namespace {
 /// The arbiter of a rig flown by the agent alone.
 ArbiterSettings agent_only(const ArbiterSettings& setup, bool tvc) {
   ArbiterSettings s;
-  s.mode = GuidanceMode::kDdpg;
+  s.rule = GuidanceRule{kDdpgSource, ""};
   s.tvc = tvc;
   s.side_modulation = setup.side_modulation;
   return s;

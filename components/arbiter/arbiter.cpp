@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "sim/base/input_error.h"
 #include "sim/planar.h"
@@ -22,26 +23,6 @@ bool usable(const GuidanceCommands& commands, const std::string& source) {
 
 }  // namespace
 
-std::string_view mode_name(GuidanceMode mode) {
-  switch (mode) {
-    case GuidanceMode::kPid:
-      return "pid";
-    case GuidanceMode::kDdpg:
-      return "ddpg";
-    case GuidanceMode::kHydestoc:
-      return "hydestoc";
-  }
-  return "unknown";
-}
-
-GuidanceMode parse_mode(const std::string& name, const std::string& what) {
-  for (GuidanceMode mode : {GuidanceMode::kPid, GuidanceMode::kDdpg, GuidanceMode::kHydestoc}) {
-    if (name == mode_name(mode))
-      return mode;
-  }
-  throw InputError(fmt::format("{}: expected pid, ddpg or hydestoc, got '{}'", what, name));
-}
-
 ArbiterChange parse_change(const std::string& text, const std::string& what) {
   ArbiterChange change;
   std::stringstream parts(text);
@@ -52,7 +33,7 @@ ArbiterChange parse_change(const std::string& text, const std::string& what) {
     const std::string key = part.substr(0, eq);
     const std::string value = eq == std::string::npos ? "" : part.substr(eq + 1);
     if (key == "mode") {
-      change.mode = parse_mode(value, what + " mode");
+      change.rule = parse_rule(value, what + " mode");
     } else if (key == "h_switch") {
       char* end = nullptr;
       const double h = std::strtod(value.c_str(), &end);
@@ -80,8 +61,8 @@ ArbiterChange parse_change(const std::string& text, const std::string& what) {
 std::string change_text(const ArbiterChange& c) {
   std::string text;
   const auto part = [&](const std::string& p) { text += (text.empty() ? "" : "+") + p; };
-  if (c.mode)
-    part(fmt::format("mode={}", mode_name(*c.mode)));
+  if (c.rule)
+    part(fmt::format("mode={}", rule_name(*c.rule)));
   if (c.h_switch_m)
     part(fmt::format("h_switch={}", *c.h_switch_m));
   if (c.tvc)
@@ -90,8 +71,8 @@ std::string change_text(const ArbiterChange& c) {
 }
 
 ArbiterChange merged(ArbiterChange earlier, const ArbiterChange& later) {
-  if (later.mode)
-    earlier.mode = later.mode;
+  if (later.rule)
+    earlier.rule = later.rule;
   if (later.h_switch_m)
     earlier.h_switch_m = later.h_switch_m;
   if (later.tvc)
@@ -100,8 +81,8 @@ ArbiterChange merged(ArbiterChange earlier, const ArbiterChange& later) {
 }
 
 ArbiterSettings changed(ArbiterSettings s, const ArbiterChange& change) {
-  if (change.mode)
-    s.mode = *change.mode;
+  if (change.rule)
+    s.rule = *change.rule;
   if (change.h_switch_m)
     s.h_switch_m = *change.h_switch_m;
   if (change.tvc)
@@ -147,31 +128,33 @@ ActuatorCommand Arbiter::clamp(const ActuatorCommand& c) const {
 }
 
 Selection Arbiter::select(const Measurement& m, const GuidanceCommands& commands) {
-  std::string wanted = kPidSource;
-  switch (settings_.mode) {
-    case GuidanceMode::kPid:
-      break;
-    case GuidanceMode::kDdpg:
-      wanted = kDdpgSource;
-      break;
-    case GuidanceMode::kHydestoc: {
-      const bool below = altitude_m(m) <= settings_.h_switch_m;
-      if (below && settings_.latch)
-        latched_ = true;
-      wanted = below || latched_ ? kPidSource : kDdpgSource;
-      break;
-    }
+  const GuidanceRule& rule = settings_.rule;
+  std::string wanted = rule.upper;
+  std::string other;
+  if (!rule.lower.empty()) {
+    const bool below = altitude_m(m) <= settings_.h_switch_m;
+    if (below && settings_.latch)
+      latched_ = true;
+    const bool lower = below || latched_;
+    wanted = lower ? rule.lower : rule.upper;
+    other = lower ? rule.upper : rule.lower;
   }
+  // The fallback order: the rule's other source, pid, then any other by name.
+  std::vector<std::string> order{wanted};
+  if (!other.empty())
+    order.push_back(other);
+  order.push_back(kPidSource);
+  for (const auto& [name, command] : commands)
+    order.push_back(name);
   Selection s;
-  const std::string other = wanted == kPidSource ? kDdpgSource : kPidSource;
-  if (usable(commands, wanted)) {
-    s.source = wanted;
-  } else if (usable(commands, other)) {
-    s.source = other;
+  const auto chosen = std::find_if(order.begin(), order.end(),
+                                   [&](const std::string& name) { return usable(commands, name); });
+  if (chosen == order.end())
+    return s;
+  s.source = *chosen;
+  if (chosen != order.begin()) {
     s.fell_back = true;
     ++fallbacks_;
-  } else {
-    return s;
   }
   // Blended in range: a source's raw command may lie far outside it.
   const std::string from = blend_.blend_from(s.source);

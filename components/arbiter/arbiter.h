@@ -1,25 +1,24 @@
 #pragma once
 
 // The HYDESTOC arbiter: picks each step's actuator command from the
-// guidance sources its mode needs.
-//   pid:      the source "pid";
-//   ddpg:     the source "ddpg";
-//   hydestoc: "ddpg" while the lower foot is above h_switch, "pid" at or
-//             below it, re-tested every step (optionally latched: once PID
-//             has taken over it keeps the vehicle);
-// the altitude is computed from the measurement, never the truth. A missing
-// or non-finite command from the selected source falls back to the other
-// source and is counted; with no usable source the step is a rig fault.
-// Every command is clamped to its range, and with TVC off the nozzle is held
-// at zero. With blend_steps > 0 a change of source is blended over that many
-// steps (handover_blend.h), and the side command is modulated through the
-// dead band (side_modulation.h) last of all.
+// guidance sources its rule names (guidance_rule.h): one source, or an upper
+// one while the lower foot is above h_switch and a lower one at or below it,
+// re-tested every step (optionally latched: once the lower source has taken
+// over it keeps the vehicle); HYDESTOC is ddpg over pid. The altitude is
+// computed from the measurement, never the truth. A missing or non-finite
+// command from the selected source falls back (the rule's order) and is
+// counted; with no usable source the step is a rig fault. Every command is
+// clamped to its range, and with TVC off the nozzle is held at zero. With
+// blend_steps > 0 a change of source is blended over that many steps
+// (handover_blend.h), and the side command is modulated through the dead
+// band (side_modulation.h) last of all.
 
 #include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
 
+#include "components/arbiter/guidance_rule.h"
 #include "components/arbiter/handover_blend.h"
 #include "components/arbiter/side_modulation.h"
 #include "sim/signals.h"
@@ -27,15 +26,8 @@
 
 namespace hydestoc {
 
-enum class GuidanceMode { kPid, kDdpg, kHydestoc };
-
-/// "pid", "ddpg", "hydestoc".
-std::string_view mode_name(GuidanceMode mode);
-/// Parses a mode name; an unknown one is refused naming `what`.
-GuidanceMode parse_mode(const std::string& name, const std::string& what);
-
 struct ArbiterSettings {
-  GuidanceMode mode = GuidanceMode::kPid;
+  GuidanceRule rule;
   double h_switch_m = 8.0;
   bool tvc = true;
   bool latch = false;
@@ -43,15 +35,16 @@ struct ArbiterSettings {
   SideModulation side_modulation = SideModulation::kOff;
 };
 
-/// A live change: any of mode, h_switch and TVC.
+/// A live change: any of the rule ("mode"), h_switch and TVC.
 struct ArbiterChange {
-  std::optional<GuidanceMode> mode;
+  std::optional<GuidanceRule> rule;
   std::optional<double> h_switch_m;
   std::optional<bool> tvc;
 };
 
 /// Parses "mode=pid", "h_switch=5", "tvc=off", or several joined by '+'
-/// ("mode=hydestoc+h_switch=5"); an unknown key or value is refused naming
+/// ("mode=ddpg/mpc+h_switch=5"; a mode is a rule name); an unknown key or
+/// value is refused naming
 /// `what`.
 ArbiterChange parse_change(const std::string& text, const std::string& what);
 /// The change as parse_change() reads it back ("mode=pid+tvc=off").
@@ -71,9 +64,6 @@ struct Selection {
   bool fell_back = false;
   double fs_commanded = 0.0;  ///< the side command before modulation
 };
-
-inline constexpr const char* kPidSource = "pid";
-inline constexpr const char* kDdpgSource = "ddpg";
 
 /// Copyable.
 class Arbiter {

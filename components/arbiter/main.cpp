@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <map>
+#include <optional>
 #include <tuple>
 
 #include "components/arbiter/arbiter.h"
@@ -15,6 +16,7 @@
 #include "components/bus/node_runtime.h"
 #include "components/bus/node_setup.h"
 #include "components/bus/step_cache.h"
+#include "sim/base/input_error.h"
 
 using namespace hydestoc;       // NOLINT: a node's main
 using namespace hydestoc::bus;  // NOLINT
@@ -57,22 +59,29 @@ int main(int argc, char** argv) {
         h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
           measurements.drop_before({e.campaign, e.episode, 0});
           commands.drop_before({e.campaign, e.episode, 0, ""});
-          bad_mode = e.mode > 2 || e.side_modulation > 1;
-          if (bad_mode) {
-            spdlog::error("episode {}: unknown guidance mode {} or side modulation {}", e.episode,
-                          e.mode, e.side_modulation);
+          std::optional<GuidanceRule> rule;
+          try {
+            rule = parse_rule(e.rule, "the episode start's rule");
+          } catch (const InputError& error) {
+            spdlog::error("episode {}: {}", e.episode, error.what());
           }
-          arbiter =
-              Arbiter(ArbiterSettings{static_cast<GuidanceMode>(bad_mode ? 0 : e.mode),
-                                      e.h_switch_m, e.tvc, e.latch, e.blend_steps,
-                                      bad_mode ? SideModulation::kOff
-                                               : static_cast<SideModulation>(e.side_modulation)},
-                      config.vehicle);
+          bad_mode = !rule || e.side_modulation > 1;
+          if (e.side_modulation > 1)
+            spdlog::error("episode {}: unknown side modulation {}", e.episode, e.side_modulation);
+          arbiter = Arbiter(
+              ArbiterSettings{
+                  rule.value_or(GuidanceRule{}), e.h_switch_m, e.tvc, e.latch, e.blend_steps,
+                  bad_mode ? SideModulation::kOff : static_cast<SideModulation>(e.side_modulation)},
+              config.vehicle);
           changed_at = -1;
         };
         h.step = [&](const hydestoc_msg_Tick& t) {
           if (t.has_change && changed_at != t.step) {
-            arbiter.apply(from_msg(t.change));
+            try {
+              arbiter.apply(from_msg(t.change));
+            } catch (const InputError& error) {  // the clock checks changes: never seen
+              spdlog::error("step {}: change not applied: {}", t.step, error.what());
+            }
             changed_at = t.step;
           }
           const hydestoc_msg_Measurement* m = measurements.find(step_key(t));
@@ -84,7 +93,8 @@ int main(int argc, char** argv) {
                 commands.find({t.campaign, t.episode, t.step, t.source_members[i]});
             if (!c)
               return StepStatus::kWaiting;
-            in[t.sources[i]] = command_of(*c);
+            if (c->valid)
+              in[t.sources[i]] = command_of(*c);
           }
           const Selection s = bad_mode ? Selection{} : arbiter.select(from_msg(*m), in);
           hydestoc_msg_ActuatorCommand out{};

@@ -51,6 +51,7 @@ hydestoc_msg_Measurement to_msg(const Measurement& s) {
   m.omega_radps = s.omega_radps;
   m.foot_contact_left = s.foot_contact[0];
   m.foot_contact_right = s.foot_contact[1];
+  m.propellant_kg = s.propellant_kg;
   return m;
 }
 
@@ -64,6 +65,7 @@ Measurement from_msg(const hydestoc_msg_Measurement& m) {
   s.theta_rad = m.theta_rad;
   s.omega_radps = m.omega_radps;
   s.foot_contact = {m.foot_contact_left, m.foot_contact_right};
+  s.propellant_kg = m.propellant_kg;
   return s;
 }
 
@@ -110,8 +112,8 @@ EpisodeResult from_msg(const hydestoc_msg_EpisodeResult& m) {
 
 hydestoc_msg_ArbiterChange to_msg(const ArbiterChange& c) {
   hydestoc_msg_ArbiterChange m{};
-  m.set_mode = c.mode.has_value();
-  m.mode = c.mode ? static_cast<std::uint8_t>(*c.mode) : 0;
+  if (c.rule)
+    copy_text(m.rule, rule_name(*c.rule));
   m.set_h_switch = c.h_switch_m.has_value();
   m.h_switch_m = c.h_switch_m.value_or(0.0);
   m.set_tvc = c.tvc.has_value();
@@ -121,8 +123,8 @@ hydestoc_msg_ArbiterChange to_msg(const ArbiterChange& c) {
 
 ArbiterChange from_msg(const hydestoc_msg_ArbiterChange& m) {
   ArbiterChange c;
-  if (m.set_mode && m.mode <= 2)
-    c.mode = static_cast<GuidanceMode>(m.mode);
+  if (m.rule[0] != '\0')
+    c.rule = parse_rule(m.rule, "the change's rule");
   if (m.set_h_switch)
     c.h_switch_m = m.h_switch_m;
   if (m.set_tvc)

@@ -9,7 +9,7 @@
 namespace hydestoc::bus {
 
 int run_guidance_node(const NodeConfig& config, NodeRuntime& node, const std::string& source,
-                      GuidanceLaw law) {
+                      GuidanceSource law) {
   Reader<hydestoc_msg_Measurement> measurement_reader(node.participant());
   Writer<hydestoc_msg_GuidanceCommand> command_writer(node.participant());
   node.waitset().attach(measurement_reader.condition());
@@ -22,21 +22,23 @@ int run_guidance_node(const NodeConfig& config, NodeRuntime& node, const std::st
   };
   h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
     measurements.drop_before({e.campaign, e.episode, 0});
-    if (law.reset)
-      law.reset();
+    law.reset();
   };
   h.step = [&](const hydestoc_msg_Tick& t) {
     const hydestoc_msg_Measurement* m = measurements.find(step_key(t));
     if (!m)
       return StepStatus::kWaiting;
-    const ActuatorCommand c = law.command(from_msg(*m));
+    const std::optional<ActuatorCommand> c = law.command(from_msg(*m));
     hydestoc_msg_GuidanceCommand out{};
     stamp_step(out, t);
     copy_text(out.source, source);
     copy_text(out.member, member_name);
-    out.fe = c.fe;
-    out.fs = c.fs;
-    out.psi_rad = c.psi_rad;
+    out.valid = c.has_value();
+    if (c) {
+      out.fe = c->fe;
+      out.fs = c->fs;
+      out.psi_rad = c->psi_rad;
+    }
     command_writer.write(out);
     return StepStatus::kDone;
   };

@@ -1,24 +1,19 @@
 #pragma once
 
-// The body of every guidance node (PID, DDPG, ...): Measurement(k) ->
-// GuidanceCommand(k) of its source, every step, selected or not.
+// The body of every guidance node (PID, DDPG, MPC, ...): Measurement(k) ->
+// GuidanceCommand(k) of its source, every step, selected or not; a step the
+// source has no command for is sent as not valid (the arbiter falls back).
 
-#include <functional>
 #include <string>
 
 #include "components/bus/node_runtime.h"
 #include "components/bus/node_setup.h"
-#include "sim/signals.h"
+#include "components/rig/guidance_source.h"
 
 namespace hydestoc::bus {
 
-struct GuidanceLaw {
-  std::function<void()> reset;                                 ///< a new episode
-  std::function<ActuatorCommand(const Measurement&)> command;  ///< one step
-};
-
 /// Runs a guidance member serving `source` with `law`; returns the exit status.
 int run_guidance_node(const NodeConfig& config, NodeRuntime& node, const std::string& source,
-                      GuidanceLaw law);
+                      GuidanceSource law);
 
 }  // namespace hydestoc::bus

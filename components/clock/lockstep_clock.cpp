@@ -192,10 +192,12 @@ std::vector<std::string> LockstepClock::missing_roles(bool at_startup) const {
   // Wind is optional: needed to start, but a lost wind member is not waited for.
   if (at_startup && wind_needed_ && !roles_.count(kWind))
     missing.push_back(kWind);
+  // pid is every rule's last fallback; the others are needed to start.
   if (!sources_.count(kPidSource))
     missing.push_back("guidance source 'pid'");
-  if (at_startup && needs_ddpg(setup_) && !sources_.count(kDdpgSource)) {
-    missing.push_back("guidance source 'ddpg'");
+  for (const std::string& source : needed_sources(setup_)) {
+    if (at_startup && source != kPidSource && !sources_.count(source))
+      missing.push_back(fmt::format("guidance source '{}'", source));
   }
   return missing;
 }
@@ -249,6 +251,21 @@ std::vector<std::string> LockstepClock::not_done(std::int64_t step) const {
   return out;
 }
 
+std::string LockstepClock::refusal(const ArbiterChange& change) const {
+  if (!change.rule && !change.h_switch_m && !change.tvc)
+    return "refused: the request changes nothing";
+  for (const std::string& source :
+       change.rule ? rule_sources(*change.rule) : std::vector<std::string>{}) {
+    if (!sources_.count(source)) {
+      return fmt::format("refused: this rig has no guidance source '{}' for mode {}", source,
+                         rule_name(*change.rule));
+    }
+  }
+  if (change.h_switch_m && !(*change.h_switch_m >= 0.0))
+    return "refused: h_switch must be >= 0 m";
+  return "";
+}
+
 void LockstepClock::handle_controls() {
   for (const auto& c : control_reader_.take_all()) {
     if (!c.valid || c.sample.rig != node_.rig())
@@ -258,31 +275,30 @@ void LockstepClock::handle_controls() {
       ack_writer_.write(it->second);  // a resend: the same answer, scheduled once
       continue;
     }
-    const ArbiterChange change = bus::from_msg(req.change);
     hydestoc_msg_ControlAck ack{};
     ack.rig = node_.rig();
     ack.request = req.request;
+    ArbiterChange change;
     std::string message;
-    const bool any = change.mode || change.h_switch_m || change.tvc;
-    if (!any) {
-      message = "refused: the request changes nothing";
-    } else if (change.mode && *change.mode != GuidanceMode::kPid && !sources_.count(kDdpgSource)) {
-      message = "refused: this rig has no DDPG guidance source for mode ddpg or hydestoc";
-    } else if (change.h_switch_m && !(*change.h_switch_m >= 0.0)) {
-      message = "refused: h_switch must be >= 0 m";
-    } else if (req.every_episode && req.at_step >= 0) {
-      schedule_.add_every_episode(req.at_step, change);
+    try {
+      change = bus::from_msg(req.change);
+      message = refusal(change);
+    } catch (const InputError& e) {
+      message = fmt::format("refused: {}", e.what());
+    }
+    if (message.empty()) {
       ack.accepted = true;
-      message = fmt::format("scheduled at step {} of every episode", req.at_step);
-    } else if (req.from_episode >= 0) {
-      schedule_.add_from(static_cast<std::uint32_t>(req.from_episode), 0, change);
-      ack.accepted = true;
-      message = fmt::format("scheduled from episode {} on", req.from_episode);
-    } else {
-      const std::int64_t at = std::max<std::int64_t>(req.at_step, next_step_);
-      schedule_.add_from(episode_, at, change);
-      ack.accepted = true;
-      message = fmt::format("applies at episode {} step {}, and from then on", episode_, at);
+      if (req.every_episode && req.at_step >= 0) {
+        schedule_.add_every_episode(req.at_step, change);
+        message = fmt::format("scheduled at step {} of every episode", req.at_step);
+      } else if (req.from_episode >= 0) {
+        schedule_.add_from(static_cast<std::uint32_t>(req.from_episode), 0, change);
+        message = fmt::format("scheduled from episode {} on", req.from_episode);
+      } else {
+        const std::int64_t at = std::max<std::int64_t>(req.at_step, next_step_);
+        schedule_.add_from(episode_, at, change);
+        message = fmt::format("applies at episode {} step {}, and from then on", episode_, at);
+      }
     }
     copy_text(ack.message, message);
     answered_[req.request] = ack;
@@ -433,7 +449,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
   start.base_seed = options_.seed;
   copy_text(start.scenario, options_.scenario);
   copy_text(start.wind, wind_name_);
-  start.mode = static_cast<std::uint8_t>(setup_.arbiter.mode);
+  copy_text(start.rule, rule_name(setup_.arbiter.rule));
   start.h_switch_m = setup_.arbiter.h_switch_m;
   start.tvc = setup_.arbiter.tvc;
   start.latch = setup_.arbiter.latch;

@@ -84,6 +84,8 @@ class LockstepClock {
   void admit(bool episode_boundary, bool publish = true);
   bool done_by(const std::string& member, std::int64_t step) const;
   std::vector<std::string> not_done(std::int64_t step) const;
+  /// Why a live change is refused ("" if it is not).
+  std::string refusal(const ArbiterChange& change) const;
   void handle_controls();
   void publish_tick(std::int64_t step, std::uint32_t attempt);
   /// Runs one episode; returns its result, or nullopt if the rig cannot go on.

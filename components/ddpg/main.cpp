@@ -4,7 +4,6 @@
 
 #include "components/arbiter/arbiter.h"
 #include "components/bus/guidance_node.h"
-#include "components/ddpg/policy.h"
 
 using namespace hydestoc;       // NOLINT: a node's main
 using namespace hydestoc::bus;  // NOLINT
@@ -20,9 +19,6 @@ int main(int argc, char** argv) {
             ->capture_default_str();
       },
       [&](const NodeConfig& config, NodeRuntime& node) {
-        Policy policy = load_policy(policy_file);
-        return run_guidance_node(
-            config, node, source,
-            GuidanceLaw{nullptr, [&](const Measurement& m) { return policy.command(m); }});
+        return run_guidance_node(config, node, source, policy_source(load_policy(policy_file)));
       });
 }

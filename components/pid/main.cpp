@@ -4,7 +4,6 @@
 
 #include "components/arbiter/arbiter.h"
 #include "components/bus/guidance_node.h"
-#include "components/pid/pid.h"
 
 using namespace hydestoc;       // NOLINT: a node's main
 using namespace hydestoc::bus;  // NOLINT
@@ -18,9 +17,6 @@ int main(int argc, char** argv) {
             ->capture_default_str();
       },
       [&](const NodeConfig& config, NodeRuntime& node) {
-        Pid pid(config.gains);
-        return run_guidance_node(config, node, source,
-                                 GuidanceLaw{[&] { pid.reset(); },
-                                             [&](const Measurement& m) { return pid.command(m); }});
+        return run_guidance_node(config, node, source, pid_source(config.gains));
       });
 }

@@ -39,13 +39,18 @@ void add_arbiter_options(CLI::App& app, CampaignOptions& o) {
 }
 
 void add_guidance_options(CLI::App& app, CampaignOptions& o) {
-  app.add_option("--controller", o.controller, "guidance law: pid, ddpg or hydestoc")
+  app.add_option("--controller", o.controller,
+                 "guidance rule: a source (pid, ddpg, mpc), hydestoc (ddpg over pid) or "
+                 "UPPER/LOWER (e.g. ddpg/mpc: ddpg above --h-switch, mpc below)")
       ->capture_default_str();
-  app.add_option("--h-switch", o.h_switch_m, "HYDESTOC switching altitude, m (lower foot)")
+  app.add_option("--h-switch", o.h_switch_m,
+                 "switching altitude of an UPPER/LOWER rule, m (lower foot)")
       ->capture_default_str();
   app.add_option("--tvc", o.tvc, "thrust vector control: on or off")->capture_default_str();
   add_arbiter_options(app, o);
-  app.add_option("--policy", o.policy_file, "DDPG policy file (for ddpg and hydestoc)");
+  app.add_option("--policy", o.policy_file, "DDPG policy file (for rules with ddpg)");
+  app.add_option("--mpc", o.mpc_file,
+                 "MPC settings file (for rules with mpc; default: the shipped mpc.yaml)");
 }
 
 void add_campaign_options(CLI::App& app, CampaignOptions& o) {
@@ -64,7 +69,7 @@ void add_campaign_options(CLI::App& app, CampaignOptions& o) {
   app.add_option("--gains", o.gains_file, "PID gains file (default: the shipped one)");
   app.add_option("--switch-at", o.switch_at,
                  "STEP:CHANGE, a live change at a step of every episode "
-                 "(mode=pid|ddpg|hydestoc, h_switch=M, tvc=on|off, joined by '+')");
+                 "(mode=RULE as --controller, h_switch=M, tvc=on|off, joined by '+')");
   app.add_option("--trajectories", o.trajectories,
                  "episode indices whose per-step trajectories to write")
       ->delimiter(',');
@@ -92,7 +97,7 @@ std::uint64_t config_digest(const fs::path& vehicle, const fs::path& scenarios,
   return hash.value();
 }
 
-RigSetup make_rig_setup(const CampaignOptions& o, bool policy_here) {
+RigSetup make_rig_setup(const CampaignOptions& o, bool sources_here) {
   RigSetup setup;
   setup.vehicle = load_vehicle_config(or_shipped(o.vehicle_file, "vehicle.yaml"));
   setup.scenarios = load_scenario_file(or_shipped(o.scenarios_file, "scenarios.yaml"));
@@ -103,7 +108,7 @@ RigSetup make_rig_setup(const CampaignOptions& o, bool policy_here) {
     setup.scenarios.wind(o.wind);
     setup.wind = o.wind;
   }
-  setup.arbiter.mode = parse_mode(o.controller, "--controller");
+  setup.arbiter.rule = parse_rule(o.controller, "--controller");
   if (!(o.h_switch_m >= 0.0) || !std::isfinite(o.h_switch_m)) {
     throw InputError(
         fmt::format("--h-switch: expected a height >= 0 in metres, got {}", o.h_switch_m));
@@ -119,28 +124,37 @@ RigSetup make_rig_setup(const CampaignOptions& o, bool policy_here) {
   for (const std::string& text : o.switch_at) {
     setup.schedule.push_back(parse_scheduled_change(text, "--switch-at"));
   }
+  const std::set<std::string> needed = needed_sources(setup);
+  if (sources_here && needed.count(kDdpgSource) && o.policy_file.empty()) {
+    // Refuse rather than silently fly PID where DDPG was asked for.
+    throw InputError(
+        "--controller/--switch-at: a rule with ddpg needs the DDPG source: give "
+        "--policy FILE");
+  }
   if (!o.policy_file.empty())
     setup.policy = load_policy(o.policy_file);
-  // Refuse rather than silently fly PID where DDPG was asked for.
-  if (policy_here && needs_ddpg(setup) && !setup.policy) {
-    throw InputError(
-        "--controller/--switch-at: ddpg and hydestoc need the DDPG source: give --policy FILE");
-  }
+  if (!o.mpc_file.empty() || (sources_here && needed.count(kMpcSource)))
+    setup.mpc = load_mpc_config(or_shipped(o.mpc_file, "mpc.yaml"));
   if (o.episodes == 0)
     throw InputError("--episodes: expected at least 1, got 0");
   return setup;
 }
 
-bool needs_ddpg(const RigSetup& setup) {
-  bool needs = setup.arbiter.mode != GuidanceMode::kPid;
+std::set<std::string> needed_sources(const RigSetup& setup) {
+  std::set<std::string> out;
+  for (const std::string& source : rule_sources(setup.arbiter.rule))
+    out.insert(source);
   for (const ScheduledChange& c : setup.schedule) {
-    needs = needs || (c.change.mode && *c.change.mode != GuidanceMode::kPid);
+    if (c.change.rule) {
+      for (const std::string& source : rule_sources(*c.change.rule))
+        out.insert(source);
+    }
   }
-  return needs;
+  return out;
 }
 
 CampaignColumns flown_columns(const ArbiterSettings& s, const std::string& wind) {
-  return CampaignColumns{std::string(mode_name(s.mode)), s.h_switch_m, s.tvc, wind};
+  return CampaignColumns{rule_name(s.rule), s.h_switch_m, s.tvc, wind};
 }
 
 CampaignOutcome run_local_campaign(const CampaignOptions& o) {

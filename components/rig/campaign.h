@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <filesystem>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,7 @@ struct CampaignOptions {
   std::filesystem::path scenarios_file;
   std::filesystem::path gains_file;
   std::filesystem::path policy_file;  ///< the DDPG source's policy
+  std::filesystem::path mpc_file;     ///< the MPC source's settings (empty: the shipped ones)
   std::vector<std::string> switch_at;
   std::vector<std::uint64_t> trajectories;
   std::filesystem::path out;
@@ -56,7 +58,7 @@ std::uint64_t config_digest(const std::filesystem::path& vehicle,
 /// --side-modulation.
 void add_arbiter_options(CLI::App& app, CampaignOptions& options);
 /// Adds how the vehicle is guided: --controller, --h-switch, --tvc, the
-/// arbiter's options and --policy.
+/// arbiter's options, --policy and --mpc.
 void add_guidance_options(CLI::App& app, CampaignOptions& options);
 /// Adds the guidance options and --scenario, --episodes, --first-episode,
 /// --seed, --wind, --vehicle, --scenarios, --gains, --switch-at,
@@ -64,12 +66,12 @@ void add_guidance_options(CLI::App& app, CampaignOptions& options);
 void add_campaign_options(CLI::App& app, CampaignOptions& options);
 
 /// Loads and validates every file and argument; throws InputError. A rig
-/// whose DDPG source is another process (the DDS clock) passes
-/// `policy_here` false: then no --policy is needed for ddpg or hydestoc.
-RigSetup make_rig_setup(const CampaignOptions& options, bool policy_here = true);
-/// Whether the campaign's modes (its controller, its scheduled changes)
-/// need the DDPG source.
-bool needs_ddpg(const RigSetup& setup);
+/// whose guidance sources are other processes (the DDS clock) passes
+/// `sources_here` false: then neither --policy nor an MPC file is loaded.
+RigSetup make_rig_setup(const CampaignOptions& options, bool sources_here = true);
+/// The guidance sources the campaign's rules (its controller, its scheduled
+/// changes) fly.
+std::set<std::string> needed_sources(const RigSetup& setup);
 /// The configuration columns of a campaign or of an episode flown with
 /// `settings` (live changes applied).
 CampaignColumns flown_columns(const ArbiterSettings& settings, const std::string& wind);

@@ -27,8 +27,7 @@ LocalRig::LocalRig(const RigSetup& setup)
       set_(&setup_.scenarios.set(setup_.scenario_set)),
       wind_spec_(setup_.wind ? setup_.scenarios.wind(*setup_.wind) : set_->wind),
       dynamics_(setup_.vehicle, setup_.scenarios.rules),
-      pid_(setup_.gains),
-      ddpg_(setup_.policy),
+      sources_(make_guidance_sources(setup_)),
       arbiter_(setup_.arbiter, setup_.vehicle) {}
 
 EpisodeRecord LocalRig::run_episode(std::uint64_t base_seed, std::uint64_t index,
@@ -41,7 +40,8 @@ EpisodeRecord LocalRig::run_episode(std::uint64_t base_seed, std::uint64_t index
   VehicleState state = dynamics_.reset(sc);
   sensor_.reset(sc.sensor, sc.seed);
   wind_.reset(sc.wind, sc.seed);
-  pid_.reset();
+  for (auto& [name, source] : sources_)
+    source.reset();
   arbiter_.reset();
 
   GuidanceCommands commands;
@@ -63,9 +63,11 @@ EpisodeRecord LocalRig::run_episode(std::uint64_t base_seed, std::uint64_t index
     }
     const WindForce wind = wind_.force(state);
     const Measurement measurement = sensor_.measure(state);
-    commands[kPidSource] = pid_.command(measurement);
-    if (ddpg_)
-      commands[kDdpgSource] = ddpg_->command(measurement);
+    commands.clear();
+    for (auto& [name, source] : sources_) {
+      if (const std::optional<ActuatorCommand> c = source.command(measurement))
+        commands[name] = *c;
+    }
 
     Selection selection;
     if (setup_.open_loop) {

@@ -5,9 +5,9 @@
 //   1. scheduled live changes for step k reach the arbiter;
 //   2. wind turns VehicleState_k into WindForce_k; the sensor turns it into
 //      Measurement_k;
-//   3. every guidance source (PID; DDPG when the setup has a policy) turns
-//      Measurement_k into its command, every step, selected or not, so that
-//      a hand-over is bumpless;
+//   3. every guidance source (guidance_source.h: PID; DDPG with a policy;
+//      MPC with its configuration) turns Measurement_k into its command,
+//      every step, selected or not, so that a hand-over is bumpless;
 //   4. the arbiter selects ActuatorCommand_k;
 //   5. dynamics integrates it with WindForce_k to VehicleState_{k+1}.
 // This is the reference the DDS rig must match bit for bit; the offline
@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,7 +23,9 @@
 #include "components/arbiter/arbiter.h"
 #include "components/ddpg/policy.h"
 #include "components/dynamics/dynamics.h"
+#include "components/mpc/mpc_config.h"
 #include "components/pid/pid.h"
+#include "components/rig/guidance_source.h"
 #include "components/sensor/sensor.h"
 #include "components/wind/wind.h"
 #include "sim/scenario.h"
@@ -52,6 +55,8 @@ struct RigSetup {
   std::optional<ActuatorCommand> open_loop;
   /// The DDPG guidance source "ddpg", if the campaign has one.
   std::optional<Policy> policy;
+  /// The MPC guidance source "mpc", if the campaign has one.
+  std::optional<MpcConfig> mpc;
 };
 
 /// One step as the rig saw it, for trajectory files.
@@ -98,8 +103,7 @@ class LocalRig {
   Dynamics dynamics_;
   Sensor sensor_;
   Wind wind_;
-  Pid pid_;
-  std::optional<Policy> ddpg_;
+  std::map<std::string, GuidanceSource> sources_;
   Arbiter arbiter_;
 };
 

@@ -28,7 +28,11 @@ expect_refused() {  # expect_refused "message fragment" command...
 }
 
 mc="$bin/hydestoc-mc"
-expect_refused "--controller: expected pid, ddpg or hydestoc, got 'lqr'" "$mc" --controller lqr --episodes 1
+expect_refused "--controller: expected a source (pid, ddpg, mpc), hydestoc (ddpg/pid) or UPPER/LOWER of two sources (e.g. ddpg/mpc), got 'lqr'" "$mc" --controller lqr --episodes 1
+expect_refused "--controller: expected a source" "$mc" --controller pid/pid --episodes 1
+sed 's/  x: 4.0 /  x: -4.0 /' "$(dirname "$0")/../../config/mpc.yaml" > "$work/bad_mpc.yaml"
+expect_refused "bad_mpc.yaml: weights.x: expected a number in [0, 1000000], got '-4.0'" "$mc" \
+  --controller mpc --mpc "$work/bad_mpc.yaml" --episodes 1
 expect_refused "--scenario: expected one of" "$mc" --scenario windy --episodes 1
 expect_refused "--wind: expected one of" "$mc" --wind gale --episodes 1
 expect_refused "--tvc: expected on or off" "$mc" --tvc maybe --episodes 1
@@ -49,16 +53,16 @@ printf 'controller: pid\nepisodez: 3\n' > "$work/campaign.yaml"
 expect_refused "campaign.yaml: episodez: unknown field" "$clock" --campaign "$work/campaign.yaml"
 expect_refused "--trajectories: per-step trajectories are written by the local rig" "$clock" --trajectories 1
 printf 'controller: lqr\n' > "$work/campaign.yaml"
-expect_refused "campaign.yaml: controller: expected pid, ddpg or hydestoc, got 'lqr'" "$clock" --campaign "$work/campaign.yaml"
+expect_refused "campaign.yaml: controller: expected a source (pid, ddpg, mpc), hydestoc (ddpg/pid) or UPPER/LOWER of two sources (e.g. ddpg/mpc), got 'lqr'" "$clock" --campaign "$work/campaign.yaml"
 printf 'scenario: windy\n' > "$work/campaign.yaml"
 expect_refused "campaign.yaml: scenario: expected one of" "$clock" --campaign "$work/campaign.yaml"
 printf 'switch_at: {10: "mode=lqr"}\n' > "$work/campaign.yaml"
-expect_refused "campaign.yaml: switch_at mode: expected pid, ddpg or hydestoc" "$clock" --campaign "$work/campaign.yaml"
+expect_refused "campaign.yaml: switch_at mode: expected a source (pid, ddpg, mpc)" "$clock" --campaign "$work/campaign.yaml"
 printf 'side_modulation: pwm\n' > "$work/campaign.yaml"
 expect_refused "campaign.yaml: side_modulation: expected one of" "$clock" --campaign "$work/campaign.yaml"
 expect_refused "--change: expected mode=..." "$bin/hydestoc-ctl" --change speed=3
 
-expect_refused "need the DDPG source: give --policy FILE" "$mc" --controller hydestoc --episodes 1
+expect_refused "needs the DDPG source: give --policy FILE" "$mc" --controller hydestoc --episodes 1
 printf '{"format": "hydestoc-policy", "version": 1' > "$work/cut.json"
 expect_refused "cut.json: not a usable policy: truncated" "$mc" --controller ddpg --policy "$work/cut.json" --episodes 1
 expect_refused "--rig" "$bin/hydestoc-sensor" --rig 300
@@ -101,7 +105,7 @@ expect_refused "/no/such/gains.yaml: cannot open the file" "$pidfit" --gains /no
 expect_refused "--scale: expected NAME=VALUE with VALUE > 0" "$pidfit" --scale miss=0
 expect_refused "--scale: expected NAME=VALUE with VALUE > 0" "$pidfit" --scale speed=1
 expect_refused "--side-modulation: expected off or sigma-delta" "$pidfit" --side-modulation on
-expect_refused "need the DDPG source: give --policy FILE" "$pidfit" --controller hydestoc
+expect_refused "needs the DDPG source: give --policy FILE" "$pidfit" --controller hydestoc
 ga="$1/tuning/hydestoc-ga"
 expect_refused "--preset: expected tiny, small or paper, got 'huge'" "$ga" --preset huge
 expect_refused "expected population >= 2" "$ga" --preset tiny --population 1

@@ -34,21 +34,21 @@ TEST(Arbiter, SelectsFallsBackOrFaultsForEveryModeAltitudeAndSourceState) {
   const VehicleConfig v = testing::shipped_vehicle();
   const std::array<SourceState, 3> states{SourceState::kAbsent, SourceState::kFinite,
                                           SourceState::kNaN};
-  for (GuidanceMode mode : {GuidanceMode::kPid, GuidanceMode::kDdpg, GuidanceMode::kHydestoc}) {
+  for (const char* mode : {"pid", "ddpg", "hydestoc"}) {
     for (double h : {2.0, 8.0, 12.0}) {
       for (SourceState pid : states) {
         for (SourceState ddpg : states) {
-          Arbiter arbiter(ArbiterSettings{mode, 8.0, true, false}, v);
+          Arbiter arbiter(ArbiterSettings{parse_rule(mode, "test"), 8.0, true, false}, v);
           GuidanceCommands commands;
           put(commands, kPidSource, pid, 0.25);
           put(commands, kDdpgSource, ddpg, 0.75);
           const Selection s = arbiter.select(at_feet_height(v, h), commands);
 
           const bool wants_ddpg =
-              mode == GuidanceMode::kDdpg || (mode == GuidanceMode::kHydestoc && h > 8.0);
+              mode == std::string("ddpg") || (mode == std::string("hydestoc") && h > 8.0);
           const SourceState wanted = wants_ddpg ? ddpg : pid;
           const SourceState other = wants_ddpg ? pid : ddpg;
-          const std::string trace = fmt::format("mode {} h {} pid {} ddpg {}", mode_name(mode), h,
+          const std::string trace = fmt::format("mode {} h {} pid {} ddpg {}", mode, h,
                                                 static_cast<int>(pid), static_cast<int>(ddpg));
           if (wanted == SourceState::kFinite) {
             EXPECT_EQ(s.source, wants_ddpg ? kDdpgSource : kPidSource) << trace;
@@ -72,7 +72,7 @@ TEST(Arbiter, SelectsFallsBackOrFaultsForEveryModeAltitudeAndSourceState) {
 
 TEST(Arbiter, ClampsEveryCommandAndHoldsTheNozzleWithTvcOff) {
   const VehicleConfig v = testing::shipped_vehicle();
-  Arbiter arbiter(ArbiterSettings{GuidanceMode::kPid, 8.0, true, false}, v);
+  Arbiter arbiter(ArbiterSettings{GuidanceRule{}, 8.0, true, false}, v);
   GuidanceCommands commands{{kPidSource, ActuatorCommand{3.0, -7.0, 2.0}}};
   Selection s = arbiter.select(at_feet_height(v, 5.0), commands);
   EXPECT_EQ(s.command->fe, 1.0);
@@ -92,7 +92,7 @@ TEST(Arbiter, HydestocRetestsEveryStepUnlessLatched) {
   const GuidanceCommands both{{kPidSource, ActuatorCommand{0.1, 0, 0}},
                               {kDdpgSource, ActuatorCommand{0.2, 0, 0}}};
   for (bool latch : {false, true}) {
-    Arbiter arbiter(ArbiterSettings{GuidanceMode::kHydestoc, 8.0, true, latch}, v);
+    Arbiter arbiter(ArbiterSettings{parse_rule("hydestoc", "test"), 8.0, true, latch}, v);
     EXPECT_EQ(arbiter.select(at_feet_height(v, 9.0), both).source, kDdpgSource);
     EXPECT_EQ(arbiter.select(at_feet_height(v, 8.0), both).source, kPidSource);  // at h_switch: PID
     EXPECT_EQ(arbiter.select(at_feet_height(v, 9.0), both).source,
@@ -106,7 +106,7 @@ TEST(Arbiter, BumplessHandoverBlendsFromTheOldSourceOverItsSteps) {
   const VehicleConfig v = testing::shipped_vehicle();
   GuidanceCommands both{{kPidSource, ActuatorCommand{1.0, 0.2, 0.0}},
                         {kDdpgSource, ActuatorCommand{0.6, -0.2, 0.0}}};
-  Arbiter arbiter(ArbiterSettings{GuidanceMode::kHydestoc, 8.0, true, false, 4}, v);
+  Arbiter arbiter(ArbiterSettings{parse_rule("hydestoc", "test"), 8.0, true, false, 4}, v);
   EXPECT_DOUBLE_EQ(arbiter.select(at_feet_height(v, 9.0), both).command->fe, 0.6);  // DDPG
   // Below h_switch PID takes over: a quarter of the way each step.
   for (const double fe : {0.7, 0.8, 0.9, 1.0, 1.0}) {
@@ -115,7 +115,7 @@ TEST(Arbiter, BumplessHandoverBlendsFromTheOldSourceOverItsSteps) {
     EXPECT_NEAR(s.command->fe, fe, 1e-12);
   }
   // Without a blend the handover jumps (the study's).
-  Arbiter jump(ArbiterSettings{GuidanceMode::kHydestoc, 8.0, true, false, 0}, v);
+  Arbiter jump(ArbiterSettings{parse_rule("hydestoc", "test"), 8.0, true, false, 0}, v);
   jump.select(at_feet_height(v, 9.0), both);
   EXPECT_DOUBLE_EQ(jump.select(at_feet_height(v, 7.0), both).command->fe, 1.0);
   // A lost old source is not blended from.
@@ -138,14 +138,44 @@ TEST(Arbiter, LiveChangesParseAndApplyAndBadOnesAreRefused) {
   const VehicleConfig v = testing::shipped_vehicle();
   Arbiter arbiter(ArbiterSettings{}, v);
   arbiter.apply(parse_change("mode=hydestoc+h_switch=5+tvc=off", "test"));
-  EXPECT_EQ(arbiter.settings().mode, GuidanceMode::kHydestoc);
+  EXPECT_EQ(rule_name(arbiter.settings().rule), "hydestoc");
   EXPECT_EQ(arbiter.settings().h_switch_m, 5.0);
   EXPECT_FALSE(arbiter.settings().tvc);
   arbiter.reset();
-  EXPECT_EQ(arbiter.settings().mode, GuidanceMode::kPid);
-  for (const char* bad : {"mode=lqr", "h_switch=-1", "h_switch=abc", "tvc=maybe", "gain=3", ""}) {
+  EXPECT_EQ(rule_name(arbiter.settings().rule), "pid");
+  arbiter.apply(parse_change("mode=ddpg/mpc", "test"));
+  EXPECT_EQ(arbiter.settings().rule, (GuidanceRule{kDdpgSource, kMpcSource}));
+  for (const char* bad : {"mode=lqr", "mode=pid/pid", "mode=ddpg/", "mode=/pid", "mode=a/b/c",
+                          "h_switch=-1", "h_switch=abc", "tvc=maybe", "gain=3", ""}) {
     EXPECT_THROW(parse_change(bad, "test"), InputError) << bad;
   }
+}
+
+TEST(GuidanceRule, NamesReadBackAndTheStudysHybridIsDdpgOverPid) {
+  for (const char* name : {"pid", "ddpg", "mpc", "hydestoc", "ddpg/mpc", "mpc/pid", "pid/ddpg"})
+    EXPECT_EQ(rule_name(parse_rule(name, "test")), name);
+  EXPECT_EQ(parse_rule("hydestoc", "test"), parse_rule("ddpg/pid", "test"));
+  EXPECT_EQ(rule_sources(parse_rule("ddpg/mpc", "test")),
+            (std::vector<std::string>{kDdpgSource, kMpcSource}));
+}
+
+TEST(Arbiter, AnUpperOverLowerRuleOfAnySourcesSwitchesAndFallsBackToItsOtherThenPid) {
+  const VehicleConfig v = testing::shipped_vehicle();
+  Arbiter arbiter(ArbiterSettings{parse_rule("ddpg/mpc", "test"), 8.0, true, false}, v);
+  const GuidanceCommands all{{kPidSource, ActuatorCommand{0.1, 0, 0}},
+                             {kDdpgSource, ActuatorCommand{0.2, 0, 0}},
+                             {kMpcSource, ActuatorCommand{0.3, 0, 0}}};
+  EXPECT_EQ(arbiter.select(at_feet_height(v, 9.0), all).source, kDdpgSource);
+  EXPECT_EQ(arbiter.select(at_feet_height(v, 7.0), all).source, kMpcSource);
+  GuidanceCommands no_mpc = all;
+  no_mpc.erase(kMpcSource);
+  Selection s = arbiter.select(at_feet_height(v, 7.0), no_mpc);
+  EXPECT_EQ(s.source, kDdpgSource);  // the rule's other source first
+  EXPECT_TRUE(s.fell_back);
+  const GuidanceCommands pid_only{{kPidSource, all.at(kPidSource)}};
+  s = arbiter.select(at_feet_height(v, 7.0), pid_only);
+  EXPECT_EQ(s.source, kPidSource);  // then pid
+  EXPECT_EQ(arbiter.fallbacks(), 2);
 }
 
 }  // namespace

@@ -1,0 +1,58 @@
+#include "components/arbiter/guidance_rule.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "sim/base/input_error.h"
+
+namespace hydestoc {
+namespace {
+
+constexpr const char* kHydestoc = "hydestoc";
+
+bool known(const std::string& source) {
+  const auto& names = guidance_source_names();
+  return std::find(names.begin(), names.end(), source) != names.end();
+}
+
+}  // namespace
+
+const std::vector<std::string>& guidance_source_names() {
+  static const std::vector<std::string> names{kPidSource, kDdpgSource, kMpcSource};
+  return names;
+}
+
+std::string rule_name(const GuidanceRule& rule) {
+  if (rule.lower.empty())
+    return rule.upper;
+  if (rule == GuidanceRule{kDdpgSource, kPidSource})
+    return kHydestoc;
+  return rule.upper + "/" + rule.lower;
+}
+
+GuidanceRule parse_rule(const std::string& name, const std::string& what) {
+  if (name == kHydestoc)
+    return GuidanceRule{kDdpgSource, kPidSource};
+  const auto slash = name.find('/');
+  GuidanceRule rule{name.substr(0, slash),
+                    slash == std::string::npos ? "" : name.substr(slash + 1)};
+  const bool ok = known(rule.upper) && (slash == std::string::npos || known(rule.lower)) &&
+                  rule.upper != rule.lower;
+  if (!ok) {
+    throw InputError(fmt::format(
+        "{}: expected a source (pid, ddpg, mpc), hydestoc (ddpg/pid) or UPPER/LOWER of two "
+        "sources (e.g. ddpg/mpc), got '{}'",
+        what, name));
+  }
+  return rule;
+}
+
+std::vector<std::string> rule_sources(const GuidanceRule& rule) {
+  std::vector<std::string> out{rule.upper};
+  if (!rule.lower.empty())
+    out.push_back(rule.lower);
+  return out;
+}
+
+}  // namespace hydestoc

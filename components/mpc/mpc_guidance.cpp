@@ -1,0 +1,141 @@
+#include "components/mpc/mpc_guidance.h"
+
+#include <ceres/ceres.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "components/mpc/landing_plan_cost.h"
+#include "components/mpc/plan_model.h"
+
+namespace hydestoc {
+namespace {
+
+/// Parameters per pass of automatic differentiation.
+constexpr int kStride = 8;
+
+bool finite(const std::vector<double>& v) {
+  return std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); });
+}
+
+}  // namespace
+
+MpcGuidance::MpcGuidance(const MpcConfig& config, const VehicleConfig& vehicle)
+    : config_(config),
+      vehicle_(vehicle),
+      plan_(static_cast<std::size_t>(LandingPlanCost::parameter_count(config))),
+      last_flown_(kControls, 0.0) {}
+
+void MpcGuidance::reset() {
+  warm_ = false;
+  engine_sum_ = 0.0;
+  stats_ = {};
+}
+
+// A first guess: brake at the constant rate that stops the fall at the pad.
+void MpcGuidance::cold_start(const Measurement& m, double mass_kg) {
+  const double height = std::max(0.5, m.y_m + vehicle_.leg_foot_m[1]);
+  const double speed = std::max(0.5, -m.vy_mps);
+  const double horizon =
+      std::clamp(2.0 * height / speed, config_.horizon_min_s + 0.01, config_.horizon_max_s - 0.01);
+  const double braking = speed / horizon;
+  const double thrust = mass_kg * (vehicle_.gravity_mps2 + braking);
+  const double throttle = thrust / vehicle_.main_thrust_per_throttle_n / config_.throttle_max;
+  for (int k = 0; k < config_.knots; ++k) {
+    plan_[static_cast<std::size_t>(kControls * k + kThrottle)] = std::clamp(throttle, 0.0, 1.0);
+    plan_[static_cast<std::size_t>(kControls * k + kSide)] = 0.0;
+    plan_[static_cast<std::size_t>(kControls * k + kNozzle)] = 0.0;
+  }
+  plan_.back() = horizon;
+  for (int c = 0; c < kControls; ++c)
+    last_flown_[static_cast<std::size_t>(c)] = plan_[static_cast<std::size_t>(c)];
+}
+
+// The engine burns off or between its minimum and top: a plan below the
+// minimum flies as minimum-throttle pulses of the same mean.
+double MpcGuidance::realise_throttle(double p) {
+  const double minimum = vehicle_.main_throttle_offset;
+  double flown = p;
+  if (p < minimum) {
+    engine_sum_ += p;
+    flown = engine_sum_ >= 0.5 * minimum ? minimum : 0.0;
+    engine_sum_ -= flown;
+  } else {
+    engine_sum_ = 0.0;
+  }
+  if (flown <= 0.0)
+    return 0.0;
+  // fe > 0 is the engine on; fe = 0+ its minimum.
+  return std::max((flown - minimum) / vehicle_.main_throttle_gain, 1e-9);
+}
+
+std::optional<ActuatorCommand> MpcGuidance::command(const Measurement& m) {
+  if (m.foot_contact[0] || m.foot_contact[1])
+    return ActuatorCommand{};
+  const PlanModel model = plan_model(vehicle_, std::max(0.0, m.propellant_kg));
+  if (!warm_)
+    cold_start(m, model.mass_kg);
+  const PlanState<double> start = plan_state(model, m);
+
+  ceres::Problem problem;
+  auto* cost = new ceres::DynamicAutoDiffCostFunction<LandingPlanCost, kStride>(new LandingPlanCost(
+      model, config_, vehicle_.main_flow_kgps_per_throttle, start, last_flown_));
+  cost->AddParameterBlock(LandingPlanCost::parameter_count(config_));
+  cost->SetNumResiduals(LandingPlanCost::residual_count(config_));
+  double* z = plan_.data();
+  problem.AddResidualBlock(cost, nullptr, z);
+  for (int k = 0; k < config_.knots; ++k) {
+    problem.SetParameterLowerBound(z, kControls * k + kThrottle, 0.0);
+    problem.SetParameterUpperBound(z, kControls * k + kThrottle, 1.0);
+    for (int c : {kSide, kNozzle}) {
+      problem.SetParameterLowerBound(z, kControls * k + c, -1.0);
+      problem.SetParameterUpperBound(z, kControls * k + c, 1.0);
+    }
+  }
+  const int horizon_index = kControls * config_.knots;
+  plan_.back() = std::clamp(plan_.back(), config_.horizon_min_s, config_.horizon_max_s);
+  problem.SetParameterLowerBound(z, horizon_index, config_.horizon_min_s);
+  problem.SetParameterUpperBound(z, horizon_index, config_.horizon_max_s);
+
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::DENSE_QR;
+  options.num_threads = 1;
+  options.max_num_iterations = warm_ ? config_.max_iterations_warm : config_.max_iterations_cold;
+  options.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+
+  const PlanEnd<double> end = roll_out(model, config_, vehicle_.main_flow_kgps_per_throttle, start,
+                                       z, [](int, const PlanState<double>&) {});
+  stats_.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  stats_.converged = summary.termination_type == ceres::CONVERGENCE;
+  stats_.horizon_s = plan_.back();
+  stats_.miss_m = std::hypot(end.touchdown.x, end.feet_height);
+  stats_.speed_error_mps =
+      std::hypot(end.touchdown.vx, end.touchdown.vy - config_.touchdown_vy_mps);
+  const bool usable = summary.termination_type != ceres::FAILURE && finite(plan_) &&
+                      stats_.miss_m <= config_.max_miss_m &&
+                      stats_.speed_error_mps <= config_.max_speed_error_mps;
+  spdlog::debug(
+      "mpc step {}: {} iterations ({}), horizon {:.3f} s, plan ends {:.3f} m and {:.3f} m/s off "
+      "its touchdown",
+      m.step, stats_.iterations, stats_.converged ? "converged" : "at the cap", stats_.horizon_s,
+      stats_.miss_m, stats_.speed_error_mps);
+  if (!usable) {
+    warm_ = false;  // the next step plans afresh
+    return std::nullopt;
+  }
+  warm_ = true;
+  for (int c = 0; c < kControls; ++c)
+    last_flown_[static_cast<std::size_t>(c)] = plan_[static_cast<std::size_t>(c)];
+  ActuatorCommand out;
+  out.fe = realise_throttle(config_.throttle_max * plan_[kThrottle]);
+  out.fs = plan_[kSide];
+  out.psi_rad = config_.nozzle_max_rad * plan_[kNozzle];
+  // The next plan starts one step later, one step nearer touchdown.
+  plan_.back() = std::max(config_.horizon_min_s, plan_.back() - vehicle_.step_s);
+  return out;
+}
+
+}  // namespace hydestoc

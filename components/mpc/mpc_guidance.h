@@ -1,0 +1,60 @@
+#pragma once
+
+// Receding-horizon optimal-control guidance ("mpc"). Every step it plans
+// the rest of the descent from the measurement (landing_plan_cost.h: a free
+// horizon, piecewise-constant controls, touchdown at the pad) with Ceres,
+// warm-started from the last step's plan, and flies the plan's first knot:
+//   - the throttle: at or above the engine's minimum as it is; below it (the
+//     engine cannot burn between off and its minimum) as a pulse train of off
+//     and minimum throttle whose mean is the plan's (sigma-delta);
+//   - the side power: as planned; the arbiter's side modulation
+//     (--side-modulation sigma-delta) realises what lies in the dead band;
+//   - the nozzle: as planned.
+// The budget is an iteration cap, never time, and the solver runs on one
+// thread with dense linear algebra, so a command depends on its inputs alone.
+// A plan that ends farther from its touchdown than the validity bounds, or a
+// solver failure, gives no command: the arbiter falls back (and counts it).
+// With a foot down every command is zero, as the dynamics holds them.
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "components/mpc/mpc_config.h"
+#include "sim/signals.h"
+#include "sim/vehicle_config.h"
+
+namespace hydestoc {
+
+/// What the last solve did (for benchmarks and logs).
+struct MpcSolveStats {
+  int iterations = 0;
+  bool converged = false;
+  double horizon_s = 0.0;
+  double miss_m = 0.0;           ///< of the plan's touchdown from the target
+  double speed_error_mps = 0.0;  ///< of the plan's touchdown velocity
+};
+
+/// Copyable; reset() for every episode.
+class MpcGuidance {
+ public:
+  MpcGuidance(const MpcConfig& config, const VehicleConfig& vehicle);
+  void reset();
+  /// The command for step m.step; none when no usable plan was found.
+  std::optional<ActuatorCommand> command(const Measurement& m);
+  const MpcSolveStats& last_solve() const { return stats_; }
+
+ private:
+  void cold_start(const Measurement& m, double mass_kg);
+  double realise_throttle(double p);
+
+  MpcConfig config_;
+  VehicleConfig vehicle_;
+  std::vector<double> plan_;        ///< the normalised plan (landing_plan_cost.h)
+  std::vector<double> last_flown_;  ///< the first knot flown last step, normalised
+  bool warm_ = false;
+  double engine_sum_ = 0.0;  ///< the throttle pulse train's running error
+  MpcSolveStats stats_;
+};
+
+}  // namespace hydestoc
