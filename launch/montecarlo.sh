@@ -10,12 +10,12 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 [ $# -ge 1 ] || die "usage: launch/montecarlo.sh SET [--rig N] CLOCK_FLAGS... --out DIR"
 set_name="$1"; shift
 set_members "$set_name" > /dev/null
-rig=""; flags=(); files=(); policy=()
+rig=""; flags=(); files=(); sources=()  # --policy, --mpc: for the members too
 while [ $# -gt 0 ]; do
   case "$1" in
     --rig) rig="$2"; shift 2 ;;
     --vehicle|--scenarios|--gains) files+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
-    --policy) policy=(--policy "$2"); flags+=("$1" "$2"); shift 2 ;;
+    --policy|--mpc) sources+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
     *) flags+=("$1"); shift ;;
   esac
 done
@@ -29,7 +29,7 @@ if [ -z "$rig" ]; then  # the first id with no live set of this host on it
   trap 'rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
 fi
 dir=$(mktemp -d "${TMPDIR:-/tmp}/hydestoc-rig$rig-XXXXXX")
-"$root/launch/up.sh" "$set_name" --rig "$rig" --run-dir "$dir" ${policy[@]+"${policy[@]}"} \
+"$root/launch/up.sh" "$set_name" --rig "$rig" --run-dir "$dir" ${sources[@]+"${sources[@]}"} \
   -- ${files[@]+"${files[@]}"} > /dev/null
 trap '"$root/launch/down.sh" --run-dir "$dir"; rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
 status=0

@@ -1,19 +1,20 @@
 #!/usr/bin/env bash
 # Starts a component set in the background.
-#   launch/up.sh SET [--rig N] [--run-dir DIR] [--policy FILE] [-- extra flags for every member]
-# --policy goes to the ddpg member.
+#   launch/up.sh SET [--rig N] [--run-dir DIR] [--policy FILE] [--mpc FILE] [-- extra flags for every member]
+# --policy goes to the ddpg member, --mpc to the mpc member.
 # Logs go to DIR/logs/<member>.log, the processes to DIR/pids (one
 # "pid member" per line). Default DIR: runs/rig-N. Prints DIR.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 [ $# -ge 1 ] || die "usage: launch/up.sh SET [--rig N] [--run-dir DIR] [-- member flags]"
 set_name="$1"; shift
-rig=0; dir=""; extra=(); policy=
+rig=0; dir=""; extra=(); policy=; mpc=
 while [ $# -gt 0 ]; do
   case "$1" in
     --rig) rig="$2"; shift 2 ;;
     --run-dir) dir="$2"; shift 2 ;;
     --policy) policy="$2"; shift 2 ;;
+    --mpc) mpc="$2"; shift 2 ;;
     --) shift; extra=("$@"); break ;;
     *) die "unknown argument '$1'" ;;
   esac
@@ -34,6 +35,7 @@ mkdir -p "$dir/logs"
 for m in $members; do
   own=()
   [ "$m" = ddpg ] && own=(--policy "$policy")
+  [ "$m" = mpc ] && [ -n "$mpc" ] && own=(--mpc "$mpc")
   "$bin/hydestoc-$m" --rig "$rig" --log-file "$dir/logs/$m.log" --log-level info ${own[@]+"${own[@]}"} ${extra[@]+"${extra[@]}"} \
     > /dev/null 2>> "$dir/logs/$m.stderr" &
   echo "$! $m" >> "$dir/pids"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Over real processes, the DDS campaign's episodes.csv and summary.json are
 # byte-identical to the local rig's: plain, with a scheduled live change, with
-# the side thrusters modulated, and HYDESTOC with a blended handover.
+# the side thrusters modulated, HYDESTOC with a blended handover, and the
+# MPC source, with a scheduled live swap from pid to mpc.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 flags=(--controller pid --scenario reference --episodes 3 --seed 21)
 "$root/launch/montecarlo.sh" pid "${flags[@]}" --out "$work/dds" --log-level warn > /dev/null ||
@@ -33,4 +34,12 @@ hy=(--controller hydestoc --h-switch 8 --scenario reference --episodes 2 --seed 
   fail "montecarlo.sh hydestoc exited $?"
 local_twin "$work/local3" "${hy[@]}"
 cmp "$work/dds3/episodes.csv" "$work/local3/episodes.csv" || fail "hydestoc over DDS differs"
-echo "ok: DDS == local rig: pid, with a scheduled change, modulated, and hydestoc with a DDPG source"
+mpc=(--controller pid --scenario reference --episodes 2 --seed 23 --side-modulation sigma-delta
+     --switch-at 30:mode=mpc)
+"$root/launch/montecarlo.sh" mpc "${mpc[@]}" --out "$work/dds5" --log-level warn > /dev/null ||
+  fail "montecarlo.sh mpc exited $?"
+local_twin "$work/local5" "${mpc[@]}"
+cmp "$work/dds5/episodes.csv" "$work/local5/episodes.csv" || fail "mpc over DDS differs"
+grep -q "30:mode=mpc" "$work/dds5/episodes.csv" || fail "the swap to mpc is not recorded"
+echo "ok: DDS == local rig: pid, with a scheduled change, modulated, hydestoc with a DDPG source," \
+  "and a swap from pid to mpc"
