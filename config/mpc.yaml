@@ -9,21 +9,24 @@ plan:
   throttle_comfort: 0.5   # above it the plan pays weights.margin: headroom for gusts
   nozzle_max_deg: 12.0    # of the gimbal's 15
   touchdown_vy_mps: -0.25 # the planned vertical speed as the feet reach the pad
-  glide_slope: 1.0        # the glide cone: |x| <= glide_offset_m + glide_slope * feet height
-  glide_offset_m: 0.3
+  glide_slope: 0.5        # the glide cone: |x| <= glide_offset_m + glide_slope * feet height
+  glide_offset_m: 0.15
+  descent_slope_per_s: 2.0  # the descent envelope: sink rate <= descent_offset_mps + slope * feet height
+  descent_offset_mps: 0.3
 weights:                  # residual = weight * error (least squares)
-  x: 4.0                  # at touchdown: m
-  vx: 4.0                 # m/s
+  x: 10.0                 # at touchdown: m
+  vx: 20.0                # m/s
   y: 10.0                 # the feet's height, m
   vy: 6.0                 # m/s
-  theta: 10.0             # rad
-  omega: 2.0              # rad/s
+  theta: 20.0             # rad
+  omega: 5.0              # rad/s
   fuel: 1.0               # on the planned propellant, kg (residual: its square root)
   smooth: 0.05            # on each normalised control's change per knot
-  path_theta: 0.5         # on the tilt at each knot, rad
+  path_theta: 5.0         # on the tilt at each knot, rad
   ground: 50.0            # on a foot below the pad before touchdown, m
-  margin: 5.0             # on the throttle p above plan.throttle_comfort
+  margin: 2.5             # on the throttle p above plan.throttle_comfort
   glide: 10.0             # on the pose outside the glide cone, m
+  descent: 10.0           # on a sink rate above the descent envelope, m/s
 solver:
   max_iterations_cold: 50 # the first plan of an episode
   max_iterations_warm: 15 # each later one, warm-started: the budget (no clock time)

@@ -96,8 +96,9 @@ int main(int argc, char** argv) {
   bool roster = false;
   double timeout_s = 10.0;
   app.add_option("--rig", rig, "rig id, 0..230")->check(CLI::Range(0, 230))->capture_default_str();
-  app.add_option("--change", change_text,
-                 "mode=pid|ddpg|hydestoc, h_switch=M, tvc=on|off, joined by '+'");
+  app.add_option(
+      "--change", change_text,
+      "mode=RULE (pid, ddpg, mpc, hydestoc, UPPER/LOWER), h_switch=M, tvc=on|off, joined by '+'");
   app.add_option("--at-step", at_step, "apply at this step of every episode")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--from-episode", from_episode, "apply from this episode on")

@@ -10,7 +10,8 @@
 //   - the propellant the plan burns (linear in the throttle: the residual is
 //     its square root), so that it neither hovers nor brakes early;
 //   - the tilt at every knot, a foot below the pad before the end, and the
-//     pose outside the glide cone (plan.glide_slope);
+//     pose outside the glide cone (plan.glide_slope) or sinking faster than
+//     the descent envelope (plan.descent_slope_per_s);
 //   - the throttle above a comfortable level, so that the plan keeps
 //     headroom for what it cannot foresee (gusts, thrust noise) and brakes
 //     a little early rather than at the engine's limit;
@@ -73,7 +74,7 @@ class LandingPlanCost {
         start_(start),
         last_flown_(last_flown) {}
 
-  static int residual_count(const MpcConfig& c) { return 7 * c.knots + 6; }
+  static int residual_count(const MpcConfig& c) { return 8 * c.knots + 6; }
   static int parameter_count(const MpcConfig& c) { return kControls * c.knots + 1; }
 
   template <typename T>
@@ -90,6 +91,9 @@ class LandingPlanCost {
           const T outside = sqrt(b.x * b.x + 1e-8) - config_.glide_offset_m -
                             config_.glide_slope * feet_height(model_, b);
           r[i++] = outside > 0.0 ? w.glide * outside : T(0.0);
+          const T too_fast = -b.vy - config_.descent_offset_mps -
+                             config_.descent_slope_per_s * feet_height(model_, b);
+          r[i++] = too_fast > 0.0 ? w.descent * too_fast : T(0.0);
           if (k + 1 < n) {
             const T below = -lower_foot_height(model_, b);
             r[i++] = below > 0.0 ? w.ground * below : T(0.0);

@@ -29,6 +29,8 @@ MpcConfig parse_mpc_config(const ConfigNode& root) {
   c.touchdown_vy_mps = plan.number("touchdown_vy_mps", -5.0, 0.0);
   c.glide_slope = plan.number("glide_slope", 0.0, 100.0);
   c.glide_offset_m = plan.number("glide_offset_m", 0.0, 100.0);
+  c.descent_slope_per_s = plan.number("descent_slope_per_s", 0.0, 100.0);
+  c.descent_offset_mps = plan.number("descent_offset_mps", 0.0, 100.0);
 
   const ConfigNode w = root.child("weights");
   MpcWeights& k = c.weights;
@@ -44,6 +46,7 @@ MpcConfig parse_mpc_config(const ConfigNode& root) {
   k.ground = w.number("ground", 0.0, 1e6);
   k.margin = w.number("margin", 0.0, 1e6);
   k.glide = w.number("glide", 0.0, 1e6);
+  k.descent = w.number("descent", 0.0, 1e6);
 
   const ConfigNode s = root.child("solver");
   c.max_iterations_cold = static_cast<int>(s.integer("max_iterations_cold", 1, 1000));

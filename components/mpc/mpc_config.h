@@ -17,6 +17,7 @@ struct MpcWeights {
   double ground = 0.0;      ///< on a foot below the pad before the plan's end, m
   double margin = 0.0;      ///< on the throttle above plan.throttle_comfort
   double glide = 0.0;       ///< on the pose outside the glide cone, m
+  double descent = 0.0;     ///< on a sink rate above the descent envelope, m/s
 };
 
 struct MpcConfig {
@@ -32,6 +33,11 @@ struct MpcConfig {
   /// height, so that the plan moves sideways high up, not skimming the pad.
   double glide_slope = 0.0;
   double glide_offset_m = 0.0;
+  /// The descent envelope: at every knot the sink rate <= descent_offset +
+  /// descent_slope * feet height, so that the plan brakes before the pad,
+  /// not at its last moment with the engine at its limit.
+  double descent_slope_per_s = 0.0;
+  double descent_offset_mps = 0.0;
   MpcWeights weights;
   int max_iterations_cold = 0;  ///< the first solve of an episode
   int max_iterations_warm = 0;  ///< every later one (warm-started)

@@ -4,12 +4,16 @@ target_link_libraries(hydestoc-bench-model PRIVATE hydestoc_rig benchmark::bench
 add_executable(hydestoc-bench-ddpg ddpg_bench.cpp)
 target_link_libraries(hydestoc-bench-ddpg PRIVATE hydestoc_training benchmark::benchmark)
 
+add_executable(hydestoc-bench-mpc mpc_bench.cpp)
+target_link_libraries(hydestoc-bench-mpc PRIVATE hydestoc_rig)
+
 add_custom_target(bench
   COMMAND hydestoc-bench-model
   COMMAND hydestoc-bench-ddpg
-  DEPENDS hydestoc-bench-model hydestoc-bench-ddpg
+  COMMAND hydestoc-bench-mpc
+  DEPENDS hydestoc-bench-model hydestoc-bench-ddpg hydestoc-bench-mpc
   USES_TERMINAL
-  COMMENT "Benchmarks: the vehicle model, the local rig and the DDPG agent")
+  COMMENT "Benchmarks: the vehicle model, the local rig, the DDPG agent and the MPC's solves")
 
 add_executable(hydestoc-bench-relay relay_main.cpp)
 target_link_libraries(hydestoc-bench-relay PRIVATE hydestoc_bus)

@@ -9,7 +9,9 @@
 #include "components/dynamics/dynamics.h"
 #include "components/mpc/mpc_config.h"
 #include "components/mpc/plan_model.h"
+#include "components/rig/campaign.h"
 #include "sim/actuators.h"
+#include "sim/base/staged_dir.h"
 #include "tests/test_support.h"
 
 namespace hydestoc {
@@ -46,6 +48,66 @@ TEST(MpcPlanModel, PredictsTheSimulatedVehicleOverASecondOfPoweredFlight) {
     EXPECT_NEAR(b.vy, s.vy_mps, 0.15) << trace;  // the plan holds the mass: 1.3 % more
     EXPECT_NEAR(b.theta, s.theta_rad, 0.01) << trace;
     EXPECT_NEAR(b.omega, s.omega_radps, 0.02) << trace;
+  }
+}
+
+CampaignOptions mpc_campaign() {
+  CampaignOptions o;
+  o.controller = "mpc";
+  o.side_modulation = "sigma-delta";
+  o.out = "unused";
+  return o;
+}
+
+TEST(MpcGuidance, LandsFixedReferenceEpisodesSoftlyAndNearTheTarget) {
+  // 20 fixed reference episodes (kick, gusts, actuator and sensor noise).
+  // Measured with the shipped settings on 100 episodes of seed 5: 100
+  // landed, miss 0.018 m, touchdown speed 0.35 m/s (README); the bars are
+  // far from those, so another build's last bits cannot cross them.
+  LocalRig rig(make_rig_setup(mpc_campaign()));
+  int landed = 0;
+  double miss = 0.0, speed = 0.0;
+  for (std::uint64_t i = 0; i < 20; ++i) {
+    const EpisodeResult r = rig.run_episode(7, i).result;
+    landed += r.outcome == Outcome::kLanded ? 1 : 0;
+    miss += r.miss_m / 20.0;
+    speed += std::hypot(r.td_vx_mps, r.td_vy_mps) / 20.0;
+  }
+  EXPECT_GE(landed, 18);
+  EXPECT_LT(miss, 0.3);
+  EXPECT_LT(speed, 1.0);
+}
+
+TEST(MpcGuidance, WithNoUsablePlanEveryStepFallsBackToPidAndFliesPidsEpisode) {
+  // Validity bounds no plan can meet: the MPC sends no command, the arbiter
+  // falls back to pid at every step until touchdown, and the episode is the
+  // PID's own, bit for bit.
+  const std::filesystem::path bad = ::testing::TempDir() + "/mpc_never.yaml";
+  // (and a budget of one iteration, so that the test is quick)
+  std::string text = read_file(shipped_config_dir() / "mpc.yaml");
+  for (const auto& [from, to] : {std::pair{"max_miss_m: 1.0", "max_miss_m: 0.0"},
+                                 {"max_speed_error_mps: 1.0", "max_speed_error_mps: 0.0"},
+                                 {"max_iterations_cold: 50", "max_iterations_cold: 1"},
+                                 {"max_iterations_warm: 15", "max_iterations_warm: 1"}}) {
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, std::string(from).size(), to);
+  }
+  write_file_atomically(bad, text);
+  CampaignOptions o = mpc_campaign();
+  o.mpc_file = bad;
+  LocalRig mpc(make_rig_setup(o));
+  o.controller = "pid";
+  LocalRig pid(make_rig_setup(o));
+  for (std::uint64_t i = 0; i < 3; ++i) {
+    const EpisodeRecord a = mpc.run_episode(7, i);
+    const EpisodeRecord b = pid.run_episode(7, i);
+    EXPECT_EQ(a.result.miss_m, b.result.miss_m) << i;
+    EXPECT_EQ(a.result.td_vy_mps, b.result.td_vy_mps) << i;
+    EXPECT_EQ(a.final_state.x_m, b.final_state.x_m) << i;
+    // Every step in flight fell back (the touchdown step may count either way).
+    const double flight_steps = a.result.td_time_s / testing::shipped_vehicle().step_s;
+    EXPECT_NEAR(static_cast<double>(a.fallbacks), flight_steps, 1.0) << i;
   }
 }
 
