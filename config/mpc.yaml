@@ -27,6 +27,7 @@ weights:                  # residual = weight * error (least squares)
   margin: 2.5             # on the throttle p above plan.throttle_comfort
   glide: 10.0             # on the pose outside the glide cone, m
   descent: 10.0           # on a sink rate above the descent envelope, m/s
+  horizon_jump: 1.0       # on the horizon's change from the last plan's, s
 solver:
   max_iterations_cold: 50 # the first plan of an episode
   max_iterations_warm: 15 # each later one, warm-started: the budget (no clock time)

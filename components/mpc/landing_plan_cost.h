@@ -15,8 +15,10 @@
 //   - the throttle above a comfortable level, so that the plan keeps
 //     headroom for what it cannot foresee (gusts, thrust noise) and brakes
 //     a little early rather than at the engine's limit;
-//   - each control's change from one knot to the next, and the first knot's
-//     change from the command flown last step.
+//   - each control's change from one knot to the next, the first knot's
+//     change from the command flown last step, and the horizon's from the
+//     last plan's (one step shorter), so that a plan does not hop to
+//     another touchdown time from one step to the next.
 // Parameters are normalised: throttle in [0, 1] of the plan's top, side in
 // [-1, 1], nozzle in [-1, 1] of the plan's gimbal limit, then the horizon in
 // seconds.
@@ -67,14 +69,16 @@ PlanEnd<T> roll_out(const PlanModel& model, const MpcConfig& config, const doubl
 class LandingPlanCost {
  public:
   LandingPlanCost(const PlanModel& model, const MpcConfig& config, double flow_per_throttle,
-                  const PlanState<double>& start, const std::vector<double>& last_flown)
+                  const PlanState<double>& start, const std::vector<double>& last_flown,
+                  double expected_horizon_s)
       : model_(model),
         config_(config),
         flow_per_throttle_(flow_per_throttle),
         start_(start),
-        last_flown_(last_flown) {}
+        last_flown_(last_flown),
+        expected_horizon_s_(expected_horizon_s) {}
 
-  static int residual_count(const MpcConfig& c) { return 8 * c.knots + 6; }
+  static int residual_count(const MpcConfig& c) { return 8 * c.knots + 7; }
   static int parameter_count(const MpcConfig& c) { return kControls * c.knots + 1; }
 
   template <typename T>
@@ -106,6 +110,7 @@ class LandingPlanCost {
     r[i++] = w.theta * end.touchdown.theta;
     r[i++] = w.omega * end.touchdown.omega;
     r[i++] = sqrt(w.fuel * end.propellant_kg + 1e-12);
+    r[i++] = w.horizon_jump * (z[kControls * n] - expected_horizon_s_);
     for (int k = 0; k < n; ++k) {
       const T over = config_.throttle_max * z[kControls * k + kThrottle] - config_.throttle_comfort;
       r[i++] = over > 0.0 ? w.margin * over : T(0.0);
@@ -125,6 +130,7 @@ class LandingPlanCost {
   double flow_per_throttle_;
   PlanState<double> start_;
   const std::vector<double>& last_flown_;
+  double expected_horizon_s_;
 };
 
 }  // namespace hydestoc

@@ -47,6 +47,7 @@ MpcConfig parse_mpc_config(const ConfigNode& root) {
   k.margin = w.number("margin", 0.0, 1e6);
   k.glide = w.number("glide", 0.0, 1e6);
   k.descent = w.number("descent", 0.0, 1e6);
+  k.horizon_jump = w.number("horizon_jump", 0.0, 1e6);
 
   const ConfigNode s = root.child("solver");
   c.max_iterations_cold = static_cast<int>(s.integer("max_iterations_cold", 1, 1000));

@@ -11,13 +11,14 @@ namespace hydestoc {
 
 struct MpcWeights {
   double x = 0.0, vx = 0.0, y = 0.0, vy = 0.0, theta = 0.0, omega = 0.0;  ///< at touchdown
-  double fuel = 0.0;        ///< on the planned propellant, kg
-  double smooth = 0.0;      ///< on each control's change between knots (normalised)
-  double path_theta = 0.0;  ///< on the tilt at every knot, rad
-  double ground = 0.0;      ///< on a foot below the pad before the plan's end, m
-  double margin = 0.0;      ///< on the throttle above plan.throttle_comfort
-  double glide = 0.0;       ///< on the pose outside the glide cone, m
-  double descent = 0.0;     ///< on a sink rate above the descent envelope, m/s
+  double fuel = 0.0;          ///< on the planned propellant, kg
+  double smooth = 0.0;        ///< on each control's change between knots (normalised)
+  double path_theta = 0.0;    ///< on the tilt at every knot, rad
+  double ground = 0.0;        ///< on a foot below the pad before the plan's end, m
+  double margin = 0.0;        ///< on the throttle above plan.throttle_comfort
+  double glide = 0.0;         ///< on the pose outside the glide cone, m
+  double descent = 0.0;       ///< on a sink rate above the descent envelope, m/s
+  double horizon_jump = 0.0;  ///< on the horizon's change from the last plan's, s
 };
 
 struct MpcConfig {

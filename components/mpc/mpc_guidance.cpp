@@ -33,16 +33,28 @@ void MpcGuidance::reset() {
   stats_ = {};
 }
 
-// A first guess: brake at the constant rate that stops the fall at the pad.
+// A first guess: fall freely, then brake at the comfortable throttle so as
+// to stop at the pad; or, already too fast for that, brake at the constant
+// rate that stops the fall there.
 void MpcGuidance::cold_start(const Measurement& m, double mass_kg) {
-  const double height = std::max(0.5, m.y_m + vehicle_.leg_foot_m[1]);
-  const double speed = std::max(0.5, -m.vy_mps);
-  const double horizon =
-      std::clamp(2.0 * height / speed, config_.horizon_min_s + 0.01, config_.horizon_max_s - 0.01);
-  const double braking = speed / horizon;
-  const double thrust = mass_kg * (vehicle_.gravity_mps2 + braking);
-  const double throttle = thrust / vehicle_.main_thrust_per_throttle_n / config_.throttle_max;
+  const double g = vehicle_.gravity_mps2;
+  const double height = std::max(0.1, m.y_m + vehicle_.leg_foot_m[1]);
+  const double v0 = std::max(0.0, -m.vy_mps);
+  const double comfort =
+      std::max(0.5, config_.throttle_comfort * vehicle_.main_thrust_per_throttle_n / mass_kg - g);
+  double fall_s = 0.0, horizon = 0.0, braking_throttle = config_.throttle_comfort;
+  if (v0 * v0 < 2.0 * height * comfort) {
+    const double v1 = std::sqrt((v0 * v0 + 2.0 * g * height) * comfort / (comfort + g));
+    fall_s = (v1 - v0) / g;
+    horizon = fall_s + v1 / comfort;
+  } else {
+    horizon = 2.0 * height / v0;
+    braking_throttle = mass_kg * (g + v0 / horizon) / vehicle_.main_thrust_per_throttle_n;
+  }
+  horizon = std::clamp(horizon, config_.horizon_min_s, config_.horizon_max_s);
   for (int k = 0; k < config_.knots; ++k) {
+    const double t = (k + 0.5) * horizon / config_.knots;
+    const double throttle = t < fall_s ? 0.0 : braking_throttle / config_.throttle_max;
     plan_[static_cast<std::size_t>(kControls * k + kThrottle)] = std::clamp(throttle, 0.0, 1.0);
     plan_[static_cast<std::size_t>(kControls * k + kSide)] = 0.0;
     plan_[static_cast<std::size_t>(kControls * k + kNozzle)] = 0.0;
@@ -77,10 +89,12 @@ std::optional<ActuatorCommand> MpcGuidance::command(const Measurement& m) {
   if (!warm_)
     cold_start(m, model.mass_kg);
   const PlanState<double> start = plan_state(model, m);
+  plan_.back() = std::clamp(plan_.back(), config_.horizon_min_s, config_.horizon_max_s);
+  const double expected_horizon = plan_.back();
 
   ceres::Problem problem;
   auto* cost = new ceres::DynamicAutoDiffCostFunction<LandingPlanCost, kStride>(new LandingPlanCost(
-      model, config_, vehicle_.main_flow_kgps_per_throttle, start, last_flown_));
+      model, config_, vehicle_.main_flow_kgps_per_throttle, start, last_flown_, expected_horizon));
   cost->AddParameterBlock(LandingPlanCost::parameter_count(config_));
   cost->SetNumResiduals(LandingPlanCost::residual_count(config_));
   double* z = plan_.data();
@@ -94,7 +108,6 @@ std::optional<ActuatorCommand> MpcGuidance::command(const Measurement& m) {
     }
   }
   const int horizon_index = kControls * config_.knots;
-  plan_.back() = std::clamp(plan_.back(), config_.horizon_min_s, config_.horizon_max_s);
   problem.SetParameterLowerBound(z, horizon_index, config_.horizon_min_s);
   problem.SetParameterUpperBound(z, horizon_index, config_.horizon_max_s);
 

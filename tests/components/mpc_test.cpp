@@ -62,8 +62,8 @@ CampaignOptions mpc_campaign() {
 TEST(MpcGuidance, LandsFixedReferenceEpisodesSoftlyAndNearTheTarget) {
   // 20 fixed reference episodes (kick, gusts, actuator and sensor noise).
   // Measured with the shipped settings on 100 episodes of seed 5: 100
-  // landed, miss 0.018 m, touchdown speed 0.35 m/s (README); the bars are
-  // far from those, so another build's last bits cannot cross them.
+  // landed, miss 0.019 m, touchdown speed 0.32 m/s; the bars are far from
+  // those, so another build's last bits cannot cross them.
   LocalRig rig(make_rig_setup(mpc_campaign()));
   int landed = 0;
   double miss = 0.0, speed = 0.0;
