@@ -7,7 +7,8 @@
 # The laws: the study's (reference PID, DDPG, HYDESTOC-8), the fitted PID
 # alone and in HYDESTOC, and the tuned HYDESTOC (the HYDESTOC gains, a
 # 60-step blended handover, sigma-delta side modulation) beside each of its
-# parts flown alone with the same switches.
+# parts flown alone with the same switches; and the MPC alone and under
+# DDPG (ddpg/mpc), with the side modulation it is flown with.
 #   launch/tables.sh --out DIR [--episodes 1000] [--seed 9001] [--policy FILE]
 #                    [--sets "reference wind50 wind50_dir wind50_ground"]
 set -euo pipefail
@@ -42,6 +43,8 @@ laws=(
   "ddpg|--controller ddpg --policy $policy"
   "hydestoc|--controller hydestoc --h-switch 8 --policy $policy"
   "hydestoc-fitted|--controller hydestoc --h-switch 8 --policy $policy --gains $fitted"
+  "mpc|--controller mpc --side-modulation sigma-delta"
+  "ddpg-mpc|--controller ddpg/mpc --h-switch 8 --policy $policy $engineered"
 )
 
 pids=()
