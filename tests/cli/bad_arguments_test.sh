@@ -30,7 +30,7 @@ expect_refused() {  # expect_refused "message fragment" command...
 mc="$bin/hydestoc-mc"
 expect_refused "--controller: expected a source (pid, ddpg, mpc), hydestoc (ddpg/pid) or UPPER/LOWER of two sources (e.g. ddpg/mpc), got 'lqr'" "$mc" --controller lqr --episodes 1
 expect_refused "--controller: expected a source" "$mc" --controller pid/pid --episodes 1
-sed 's/  x: 4.0 /  x: -4.0 /' "$(dirname "$0")/../../config/mpc.yaml" > "$work/bad_mpc.yaml"
+sed 's/^  x: [0-9.]*/  x: -4.0/' "$(dirname "$0")/../../config/mpc.yaml" > "$work/bad_mpc.yaml"
 expect_refused "bad_mpc.yaml: weights.x: expected a number in [0, 1000000], got '-4.0'" "$mc" \
   --controller mpc --mpc "$work/bad_mpc.yaml" --episodes 1
 expect_refused "--scenario: expected one of" "$mc" --scenario windy --episodes 1
