@@ -6,7 +6,8 @@
 # gains, a blended handover, side-thruster modulation) — and beside it the
 # study's laws: the reference PID, DDPG with the shipped policy and the
 # study's HYDESTOC (the same switch, the reference PID, no blend, no
-# modulation). Run folders land under runs/demo-<time>/.
+# modulation); and the MPC guidance alone (config/mpc.yaml, modulated side
+# thrusters). Run folders land under runs/demo-<time>/.
 #   launch/demo.sh [--episodes N] [--seed S] [--scenario SET] [--policy FILE] [--h-switch M]
 #                  [--gains FILE]   (the study's laws' PID gains; default: the reference PID)
 set -euo pipefail
@@ -29,7 +30,7 @@ done
 "$root/launch/build.sh" > /dev/null
 out="$root/runs/demo-$(date +%Y%m%d-%H%M%S)"
 mkdir -p "$out"
-laws=(hydestoc-tuned pid ddpg hydestoc)
+laws=(hydestoc-tuned pid ddpg hydestoc mpc)
 for law in "${laws[@]}"; do
   echo "== $law over DDS: $episodes $scenario episodes from seed $seed"
   case "$law" in
@@ -37,6 +38,7 @@ for law in "${laws[@]}"; do
     ddpg) members=(hydestoc --policy "$policy" --controller ddpg) ;;
     hydestoc) members=(hydestoc --policy "$policy" --controller hydestoc --h-switch "$h_switch" "${gains[@]}") ;;
     hydestoc-tuned) members=(hydestoc --policy "$policy" --controller hydestoc --h-switch "$h_switch" "${tuned[@]}") ;;
+    mpc) members=(mpc --controller mpc --side-modulation sigma-delta) ;;
   esac
   "$root/launch/montecarlo.sh" "${members[@]}" --scenario "$scenario" \
     --episodes "$episodes" --seed "$seed" --out "$out/$law" --log-level warn
