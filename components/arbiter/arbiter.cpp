@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <vector>
 
 #include "sim/base/input_error.h"
 #include "sim/planar.h"
@@ -128,31 +127,36 @@ ActuatorCommand Arbiter::clamp(const ActuatorCommand& c) const {
 }
 
 Selection Arbiter::select(const Measurement& m, const GuidanceCommands& commands) {
+  static const std::string pid = kPidSource;
   const GuidanceRule& rule = settings_.rule;
-  std::string wanted = rule.upper;
-  std::string other;
+  const std::string* wanted = &rule.upper;
+  const std::string* other = nullptr;
   if (!rule.lower.empty()) {
     const bool below = altitude_m(m) <= settings_.h_switch_m;
     if (below && settings_.latch)
       latched_ = true;
     const bool lower = below || latched_;
-    wanted = lower ? rule.lower : rule.upper;
-    other = lower ? rule.upper : rule.lower;
+    wanted = lower ? &rule.lower : &rule.upper;
+    other = lower ? &rule.upper : &rule.lower;
   }
-  // The fallback order: the rule's other source, pid, then any other by name.
-  std::vector<std::string> order{wanted};
-  if (!other.empty())
-    order.push_back(other);
-  order.push_back(kPidSource);
-  for (const auto& [name, command] : commands)
-    order.push_back(name);
+  // The fallback order: the rule's other source, pid, then any other by name
+  // (no copies: this runs every step).
+  const std::string* chosen = nullptr;
+  for (const std::string* name : {wanted, other, &pid}) {
+    if (name && usable(commands, *name)) {
+      chosen = name;
+      break;
+    }
+  }
+  for (auto it = commands.begin(); !chosen && it != commands.end(); ++it) {
+    if (usable(commands, it->first))
+      chosen = &it->first;
+  }
   Selection s;
-  const auto chosen = std::find_if(order.begin(), order.end(),
-                                   [&](const std::string& name) { return usable(commands, name); });
-  if (chosen == order.end())
+  if (!chosen)
     return s;
   s.source = *chosen;
-  if (chosen != order.begin()) {
+  if (*chosen != *wanted) {
     s.fell_back = true;
     ++fallbacks_;
   }

@@ -195,9 +195,11 @@ std::vector<std::string> LockstepClock::missing_roles(bool at_startup) const {
   // pid is every rule's last fallback; the others are needed to start.
   if (!sources_.count(kPidSource))
     missing.push_back("guidance source 'pid'");
-  for (const std::string& source : needed_sources(setup_)) {
-    if (at_startup && source != kPidSource && !sources_.count(source))
-      missing.push_back(fmt::format("guidance source '{}'", source));
+  if (at_startup) {
+    for (const std::string& source : needed_sources(setup_)) {
+      if (source != kPidSource && !sources_.count(source))
+        missing.push_back(fmt::format("guidance source '{}'", source));
+    }
   }
   return missing;
 }

@@ -89,8 +89,7 @@ std::optional<ActuatorCommand> MpcGuidance::command(const Measurement& m) {
   if (!warm_)
     cold_start(m, model.mass_kg);
   const PlanState<double> start = plan_state(model, m);
-  plan_.back() = std::clamp(plan_.back(), config_.horizon_min_s, config_.horizon_max_s);
-  const double expected_horizon = plan_.back();
+  const double expected_horizon = plan_.back();  // within its bounds on either path
 
   ceres::Problem problem;
   auto* cost = new ceres::DynamicAutoDiffCostFunction<LandingPlanCost, kStride>(new LandingPlanCost(

@@ -63,10 +63,11 @@ EpisodeRecord LocalRig::run_episode(std::uint64_t base_seed, std::uint64_t index
     }
     const WindForce wind = wind_.force(state);
     const Measurement measurement = sensor_.measure(state);
-    commands.clear();
     for (auto& [name, source] : sources_) {
       if (const std::optional<ActuatorCommand> c = source.command(measurement))
         commands[name] = *c;
+      else
+        commands.erase(name);
     }
 
     Selection selection;
