@@ -8,10 +8,12 @@
 #include <map>
 #include <mutex>
 #include <numeric>
+#include <optional>
 #include <sstream>
 
 #include "components/ddpg/policy.h"
 #include "components/rig/campaign.h"
+#include "sim/actuators.h"
 #include "sim/base/fnv.h"
 #include "sim/base/gnuplot.h"
 #include "sim/base/input_error.h"
@@ -23,20 +25,42 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::size_t kWeightCount = 13, kFormCount = 6, kGeneCount = kWeightCount + kFormCount;
+constexpr std::size_t kWeightCount = 13, kFormCount = 6, kRsfGeneCount = kWeightCount + kFormCount;
+constexpr std::size_t kHyperCount = kHyperLadders.size(), kGeneCount = kRsfGeneCount + kHyperCount;
 // Weight genes (RewardShaping::kWeightNames order).
 constexpr std::size_t kPos = 0, kVel = 3, kMain = 10, kSide = 11;
 constexpr double kMaxWeight = 10.0;
 
-using Genes = std::array<double, kGeneCount>;  ///< weights, then forms (0 square, 1 abs)
+/// Weights, forms (0 square, 1 abs), then the hyper-parameters.
+using Genes = std::array<double, kGeneCount>;
 
-Genes genes_of(const RewardShaping& r) {
+/// The genes the operators act on: the hyper-parameters only when searched,
+/// so that an RSF-only search draws exactly as it did before them.
+std::size_t active_genes(const GaSettings& s) {
+  return s.search_hyperparameters ? kGeneCount : kRsfGeneCount;
+}
+
+Genes genes_of(const Individual& ind) {
   Genes g{};
   for (std::size_t i = 0; i < kWeightCount; ++i)
-    g[i] = r.weights[i];
+    g[i] = ind.rsf.weights[i];
   for (std::size_t i = 0; i < kFormCount; ++i)
-    g[kWeightCount + i] = r.forms[i] == TermForm::kAbs ? 1.0 : 0.0;
+    g[kWeightCount + i] = ind.rsf.forms[i] == TermForm::kAbs ? 1.0 : 0.0;
+  const Hyperparameters& h = ind.hyper;
+  g[kRsfGeneCount + 0] = h.actor_lr;
+  g[kRsfGeneCount + 1] = h.critic_lr;
+  g[kRsfGeneCount + 2] = h.gamma;
+  g[kRsfGeneCount + 3] = h.batch;
   return g;
+}
+
+Hyperparameters hyper_of(const Genes& g) {
+  return {g[kRsfGeneCount + 0], g[kRsfGeneCount + 1], g[kRsfGeneCount + 2],
+          static_cast<int>(g[kRsfGeneCount + 3])};
+}
+
+Hyperparameters hyper_of(const TrainerSettings& t) {
+  return {t.agent.actor_learning_rate, t.agent.critic_learning_rate, t.agent.gamma, t.agent.batch};
 }
 
 /// Coefficients are one-decimal numbers in [0, kMaxWeight].
@@ -58,13 +82,21 @@ RewardShaping reference_rsf() {
   return load_reward_shaping(shipped_config_dir() / "rsf" / "reference.yaml");
 }
 
+/// The replication: the reference RSF with the training settings' values.
+Genes reference_genes(const GaSettings& s) {
+  Individual ind;
+  ind.rsf = reference_rsf();
+  ind.hyper = hyper_of(s.training);
+  return genes_of(ind);
+}
+
 std::size_t pick(Rng& rng, std::size_t n) {
   return static_cast<std::size_t>(rng.next() % n);
 }
 
 /// One state term on (with its norm's weight), the action costs on or off.
-std::vector<Genes> mapping_candidates() {
-  const Genes reference = genes_of(reference_rsf());
+std::vector<Genes> mapping_candidates(const GaSettings& s) {
+  const Genes reference = reference_genes(s);
   std::vector<Genes> out;
   for (std::size_t term : {1, 2, 4, 5, 6, 7, 8, 9}) {  // x, y, vx, vy, theta, omega, legs
     for (bool actions : {true, false}) {
@@ -82,14 +114,31 @@ std::vector<Genes> mapping_candidates() {
   return out;
 }
 
-Genes random_genes(Rng& rng) {
+Genes random_genes(const GaSettings& s, Rng& rng) {
   constexpr std::array<double, 4> kLadder{0.0, 0.5, 1.0, 2.0};
-  Genes g{};
+  Genes g = reference_genes(s);
   for (std::size_t i = 0; i < kWeightCount; ++i)
     g[i] = kLadder[pick(rng, kLadder.size())];
   for (std::size_t i = 0; i < kFormCount; ++i)
     g[kWeightCount + i] = rng.bernoulli(0.5) ? 1.0 : 0.0;
+  if (s.search_hyperparameters) {
+    for (std::size_t i = 0; i < kHyperCount; ++i)
+      g[kRsfGeneCount + i] = kHyperLadders[i][pick(rng, kHyperLadders[i].size())];
+  }
   return g;
+}
+
+/// A hyper-parameter gene moved one rung up or down its ladder (from the
+/// rung nearest its value, in log scale: the rungs span decades).
+double step_rung(std::size_t gene, double value, Rng& rng) {
+  const auto& ladder = kHyperLadders[gene];
+  std::size_t nearest = 0;
+  for (std::size_t r = 1; r < ladder.size(); ++r) {
+    if (std::abs(std::log(ladder[r] / value)) < std::abs(std::log(ladder[nearest] / value)))
+      nearest = r;
+  }
+  const bool up = nearest == 0 || (nearest + 1 < ladder.size() && rng.bernoulli(0.5));
+  return ladder[up ? nearest + 1 : nearest - 1];
 }
 
 /// Linear ranking: the best of n is drawn with weight n, the worst with 1.
@@ -109,17 +158,17 @@ struct Offspring {
   std::string phase;
 };
 
-Offspring cross(const std::vector<Genes>& p, Rng& rng) {
+Offspring cross(const std::vector<Genes>& p, std::size_t n, Rng& rng) {
   Offspring o{p[0], ""};
   switch (pick(rng, 4)) {
     case 0: {
-      const std::size_t cut = 1 + pick(rng, kGeneCount - 1);
-      std::copy(p[1].begin() + long(cut), p[1].end(), o.genes.begin() + long(cut));
+      const std::size_t cut = 1 + pick(rng, n - 1);
+      std::copy(p[1].begin() + long(cut), p[1].begin() + long(n), o.genes.begin() + long(cut));
       o.phase = "one-point";
       break;
     }
     case 1: {
-      std::size_t a = 1 + pick(rng, kGeneCount - 1), b = 1 + pick(rng, kGeneCount - 1);
+      std::size_t a = 1 + pick(rng, n - 1), b = 1 + pick(rng, n - 1);
       if (a > b)
         std::swap(a, b);
       std::copy(p[1].begin() + long(a), p[1].begin() + long(b), o.genes.begin() + long(a));
@@ -127,22 +176,22 @@ Offspring cross(const std::vector<Genes>& p, Rng& rng) {
       break;
     }
     case 2:
-      for (std::size_t i = 0; i < kGeneCount; ++i)
+      for (std::size_t i = 0; i < n; ++i)
         o.genes[i] = p[pick(rng, 3)][i];
       o.phase = "multi-parent";
       break;
     default:
-      for (std::size_t i = 0; i < kGeneCount; ++i)
+      for (std::size_t i = 0; i < n; ++i)
         o.genes[i] = rng.bernoulli(0.5) ? p[0][i] : p[1][i];
       o.phase = "uniform";
   }
   return o;
 }
 
-void mutate(Offspring& o, Rng& rng) {
+void mutate(Offspring& o, bool hyper, Rng& rng) {
   Genes& g = o.genes;
   const std::size_t w = pick(rng, kWeightCount);
-  switch (pick(rng, 5)) {
+  switch (pick(rng, hyper ? 6 : 5)) {
     case 0:
       g[w] = rng.bernoulli(0.5) ? 2.0 * g[w] : 0.5 * g[w];
       o.phase += "+proportional";
@@ -166,22 +215,50 @@ void mutate(Offspring& o, Rng& rng) {
       g[w] += rng.uniform(-1.0, 1.0);
       o.phase += "+additive-unlimited";
       break;
-    default:
+    case 4:
       g[kPos] *= rng.bernoulli(0.5) ? 2.0 : 0.5;
       o.phase += "+euclidean";
+      break;
+    default: {
+      const std::size_t h = pick(rng, kHyperCount);
+      g[kRsfGeneCount + h] = step_rung(h, g[kRsfGeneCount + h], rng);
+      o.phase += "+hyper-step";
+    }
   }
 }
 
-/// The mean potential-based fitness of a policy over `n` seeded landings.
-double test_policy(const GaJob& job, const fs::path& policy, std::uint64_t seed, int n) {
+struct PolicyTest {
+  double fitness = 0.0;  ///< mean potential-based fitness
+  double main_throttle = 0.0, side_share = 0.0, nozzle_deg = 0.0;
+};
+
+/// A policy flown alone on `n` seeded landings: its mean fitness and how it
+/// uses each actuator while airborne.
+PolicyTest test_policy(const GaJob& job, const fs::path& policy, std::uint64_t seed, int n) {
   RigSetup setup = job.setup;
   setup.policy = load_policy(policy);
   setup.arbiter.rule = GuidanceRule{kDdpgSource, ""};
   LocalRig rig(setup);
-  double sum = 0.0;
+  const VehicleConfig& v = setup.vehicle;
+  PolicyTest t;
+  double airborne = 0.0;
+  const StepObserver usage = [&](const StepRecord& r) {
+    if (r.state.foot_contact[0] || r.state.foot_contact[1])
+      return;
+    airborne += 1.0;
+    t.main_throttle += main_throttle(v, r.command.fe);
+    t.side_share += side_power(v, r.command.fs) > 0.0 ? 1.0 : 0.0;
+    t.nozzle_deg += std::abs(r.command.psi_rad) * 180.0 / M_PI;
+  };
   for (int e = 0; e < n; ++e)
-    sum += rig.run_episode(seed, static_cast<std::uint64_t>(e)).result.fitness;
-  return sum / n;
+    t.fitness += rig.run_episode(seed, static_cast<std::uint64_t>(e), usage).result.fitness;
+  t.fitness /= n;
+  if (airborne > 0.0) {
+    t.main_throttle /= airborne;
+    t.side_share /= airborne;
+    t.nozzle_deg /= airborne;
+  }
+  return t;
 }
 
 std::uint64_t ga_fingerprint(const GaJob& job) {
@@ -191,18 +268,33 @@ std::uint64_t ga_fingerprint(const GaJob& job) {
   t.rsf = reference_rsf();
   t.settings = s.training;
   t.config_digest = job.config_digest;
-  return fnv1a64(fmt::format("{} {} {} {} {} {:a} {} {:a} {} {:016x}", s.population, s.generations,
-                             s.elite, s.trainings, s.test_landings, s.elite_threshold,
-                             s.elite_landings, s.mutation_probability, s.seed,
-                             training_fingerprint(t)));
+  std::string text =
+      fmt::format("{} {} {} {} {} {:a} {} {:a} {} {:016x}", s.population, s.generations, s.elite,
+                  s.trainings, s.test_landings, s.elite_threshold, s.elite_landings,
+                  s.mutation_probability, s.seed, training_fingerprint(t));
+  // Only when on, so that an RSF-only search keeps its fingerprint.
+  if (s.search_hyperparameters) {
+    text += " hyper";
+    for (const auto& ladder : kHyperLadders)
+      text += fmt::format(" {:a}", fmt::join(ladder, ","));
+  }
+  return fnv1a64(text);
 }
 
-/// Finished evaluations (id -> fitness mean, spread), kept in
-/// DIR.partial/evaluations.csv after each one.
+/// What an evaluation found: the fitness over the trainings, the actuator
+/// usage of the first.
+struct Evaluation {
+  double mean = 0.0, spread = 0.0;
+  PolicyTest usage;
+};
+
+/// Finished evaluations by id, kept in DIR.partial/evaluations.csv after
+/// each one. Version 2 of the file adds the usage (a search of version 1
+/// is not resumed: its header differs).
 class EvaluationLog {
  public:
   EvaluationLog(fs::path file, std::uint64_t fingerprint, bool resume)
-      : file_(std::move(file)), header_(fmt::format("# hydestoc-ga {:016x}\n", fingerprint)) {
+      : file_(std::move(file)), header_(fmt::format("# hydestoc-ga 2 {:016x}\n", fingerprint)) {
     if (!resume || !fs::exists(file_))
       return;
     std::stringstream in(read_file(file_));
@@ -215,34 +307,37 @@ class EvaluationLog {
                       file_.string()));
     }
     for (int id; std::getline(in, line);) {
-      double mean = 0.0, spread = 0.0;
-      if (std::sscanf(line.c_str(), "%d,%lf,%lf", &id, &mean, &spread) != 3)
+      Evaluation e;
+      PolicyTest& u = e.usage;
+      if (std::sscanf(line.c_str(), "%d,%lf,%lf,%lf,%lf,%lf", &id, &e.mean, &e.spread,
+                      &u.main_throttle, &u.side_share, &u.nozzle_deg) != 6)
         throw InputError(
             fmt::format("{}: cannot resume: malformed line '{}'", file_.string(), line));
-      done_[id] = {mean, spread};
+      done_[id] = e;
       text_ += line + "\n";
     }
   }
-  bool find(int id, double& mean, double& spread) const {
+  std::optional<Evaluation> find(int id) const {
     const std::lock_guard lock(mutex_);
     const auto it = done_.find(id);
     if (it == done_.end())
-      return false;
-    std::tie(mean, spread) = it->second;
-    return true;
+      return std::nullopt;
+    return it->second;
   }
-  void add(int id, double mean, double spread) {
+  void add(int id, const Evaluation& e) {
     const std::lock_guard lock(mutex_);
-    done_[id] = {mean, spread};
+    done_[id] = e;
     // %a: the exact bits, so a resumed search ranks exactly as before.
-    text_ += fmt::format("{},{:a},{:a}\n", id, mean, spread);
+    const PolicyTest& u = e.usage;
+    text_ += fmt::format("{},{:a},{:a},{:a},{:a},{:a}\n", id, e.mean, e.spread, u.main_throttle,
+                         u.side_share, u.nozzle_deg);
     write_file_atomically(file_, header_ + text_);
   }
 
  private:
   fs::path file_;
   std::string header_, text_;
-  std::map<int, std::pair<double, double>> done_;
+  std::map<int, Evaluation> done_;
   mutable std::mutex mutex_;
 };
 
@@ -252,8 +347,18 @@ void evaluate(const GaJob& job, const fs::path& work, Individual& ind, Evaluatio
     ind.training_seeds.push_back(
         mix_seed(mix_seed(s.seed, std::uint64_t(ind.id)), std::uint64_t(k)));
   ind.evaluated = true;
-  if (log.find(ind.id, ind.fitness_mean, ind.fitness_std))
+  const auto record = [&ind](const Evaluation& e) {
+    ind.fitness_mean = e.mean;
+    ind.fitness_std = e.spread;
+    ind.main_throttle = e.usage.main_throttle;
+    ind.side_share = e.usage.side_share;
+    ind.nozzle_deg = e.usage.nozzle_deg;
+  };
+  if (const auto done = log.find(ind.id)) {
+    record(*done);
     return;
+  }
+  Evaluation e;
   std::vector<double> fitness;
   for (int k = 0; k < s.trainings; ++k) {
     TrainingJob t;
@@ -261,24 +366,35 @@ void evaluate(const GaJob& job, const fs::path& work, Individual& ind, Evaluatio
     t.rsf = ind.rsf;
     t.settings = s.training;
     t.settings.seed = ind.training_seeds[std::size_t(k)];
+    t.settings.agent.actor_learning_rate = ind.hyper.actor_lr;
+    t.settings.agent.critic_learning_rate = ind.hyper.critic_lr;
+    t.settings.agent.gamma = ind.hyper.gamma;
+    t.settings.agent.batch = ind.hyper.batch;
     t.dir = work / "trainings" / fmt::format("individual-{}-training-{}", ind.id, k);
     t.trained_by = fmt::format("hydestoc-ga individual {} training {}", ind.id, k);
+    if (s.search_hyperparameters)
+      t.trained_by +=
+          fmt::format(" (actor lr {}, critic lr {}, gamma {}, batch {})", ind.hyper.actor_lr,
+                      ind.hyper.critic_lr, ind.hyper.gamma, ind.hyper.batch);
     t.config_digest = job.config_digest;
     t.resume = true;  // a training cut by a kill goes on from its checkpoint
     if (!fs::exists(t.dir / "policy.json"))
       train(t);
-    double f = test_policy(job, t.dir / "policy.json", mix_seed(s.seed, 0x7e57), s.test_landings);
-    if (f >= s.elite_threshold)
-      f = test_policy(job, t.dir / "policy.json", mix_seed(s.seed, 0xe117e), s.elite_landings);
-    fitness.push_back(f);
+    PolicyTest test =
+        test_policy(job, t.dir / "policy.json", mix_seed(s.seed, 0x7e57), s.test_landings);
+    if (test.fitness >= s.elite_threshold)
+      test = test_policy(job, t.dir / "policy.json", mix_seed(s.seed, 0xe117e), s.elite_landings);
+    if (k == 0)
+      e.usage = test;
+    fitness.push_back(test.fitness);
   }
-  const double mean = std::accumulate(fitness.begin(), fitness.end(), 0.0) / double(fitness.size());
+  e.mean = std::accumulate(fitness.begin(), fitness.end(), 0.0) / double(fitness.size());
   double var = 0.0;
   for (double f : fitness)
-    var += (f - mean) * (f - mean) / double(fitness.size());
-  ind.fitness_mean = mean;
-  ind.fitness_std = std::sqrt(var);
-  log.add(ind.id, ind.fitness_mean, ind.fitness_std);
+    var += (f - e.mean) * (f - e.mean) / double(fitness.size());
+  e.spread = std::sqrt(var);
+  record(e);
+  log.add(ind.id, e);
   spdlog::info("individual {} ({}): fitness {:.3f} +- {:.3f}", ind.id, ind.phase, ind.fitness_mean,
                ind.fitness_std);
 }
@@ -297,15 +413,59 @@ std::string individuals_csv(const std::vector<Individual>& all) {
     csv += fmt::format(",w_{}", w);
   for (const char* f : RewardShaping::kFormNames)
     csv += fmt::format(",form_{}", f);
-  csv += ",fitness_mean,fitness_std,training_seeds\n";
+  csv +=
+      ",actor_lr,critic_lr,gamma,batch,fitness_mean,fitness_std,main_throttle,side_share,"
+      "nozzle_deg,training_seeds\n";
   for (const Individual& i : all) {
     csv += fmt::format("{},{},{},{}", i.id, i.generation, i.phase, fmt::join(i.parents, ";"));
     for (double w : i.rsf.weights)
       csv += fmt::format(",{}", w);
     for (TermForm f : i.rsf.forms)
       csv += f == TermForm::kAbs ? ",abs" : ",square";
+    const Hyperparameters& h = i.hyper;
+    csv += fmt::format(",{},{},{},{},{},{},{},{},{},{}\n", h.actor_lr, h.critic_lr, h.gamma,
+                       h.batch, i.fitness_mean, i.fitness_std, i.main_throttle, i.side_share,
+                       i.nozzle_deg, fmt::join(i.training_seeds, ";"));
+  }
+  return csv;
+}
+
+/// The study's per-phase table: per way an individual was made (the
+/// generation-0 phases, each crossover kind, each mutation or none), how
+/// many and their fitness.
+std::string phases_csv(const std::vector<Individual>& all) {
+  std::map<std::string, std::vector<double>> by;
+  for (const Individual& i : all) {
+    const std::size_t plus = i.phase.find('+');
+    by[i.phase.substr(0, plus)].push_back(i.fitness_mean);
+    if (i.generation > 0)
+      by["mutation:" + (plus == std::string::npos ? "none" : i.phase.substr(plus + 1))].push_back(
+          i.fitness_mean);
+  }
+  std::string csv = "phase,individuals,fitness_mean,fitness_best\n";
+  for (const auto& [phase, f] : by) {
+    csv += fmt::format("{},{},{},{}\n", phase, f.size(),
+                       std::accumulate(f.begin(), f.end(), 0.0) / double(f.size()),
+                       *std::max_element(f.begin(), f.end()));
+  }
+  return csv;
+}
+
+/// The mapping candidates: which state term each has on, whether the action
+/// costs are on, and how its agent came to use the actuators.
+std::string mapping_csv(const std::vector<Individual>& all) {
+  std::string csv = "id,term,action_costs,fitness_mean,main_throttle,side_share,nozzle_deg\n";
+  for (const Individual& i : all) {
+    if (i.phase != "mapping")
+      continue;
+    std::string term;
+    for (std::size_t w : {1, 2, 4, 5, 6, 7, 8, 9}) {  // the state terms
+      if (i.rsf.weights[w] > 0.0)
+        term = RewardShaping::kWeightNames[w];
+    }
     csv +=
-        fmt::format(",{},{},{}\n", i.fitness_mean, i.fitness_std, fmt::join(i.training_seeds, ";"));
+        fmt::format("{},{},{},{},{},{},{}\n", i.id, term, i.rsf.weights[kMain] > 0.0 ? "on" : "off",
+                    i.fitness_mean, i.main_throttle, i.side_share, i.nozzle_deg);
   }
   return csv;
 }
@@ -322,8 +482,8 @@ set ylabel "mean potential-based fitness (0..5)"
 set yrange [0:5.2]
 set grid
 set key bottom right
-plot "individuals.csv" skip 1 using ($2 + 0.1 * (rand(0) - 0.5)):24 with points pt 7 ps 0.8 title "individual", \
-     "" skip 1 using 2:24 smooth unique with lines dt 2 title "generation mean"
+plot "individuals.csv" skip 1 using ($2 + 0.1 * (rand(0) - 0.5)):28 with points pt 7 ps 0.8 title "individual", \
+     "" skip 1 using 2:28 smooth unique with lines dt 2 title "generation mean"
 )gp";
 
 }  // namespace
@@ -362,7 +522,8 @@ GaSettings ga_preset(const std::string& name) {
     s.training.episodes = 500;
     s.training.agent.actor_learning_rate = 1e-3;  // the HYDESTOC group's rates
     s.training.agent.critic_learning_rate = 1e-2;
-    s.training.tvc = false;  // they trained the GA individuals with the nozzle off
+    s.training.tvc = false;           // they trained the GA individuals with the nozzle off
+    s.search_hyperparameters = true;  // the study searches the RSF and the networks' settings
     return s;
   }
   throw InputError(fmt::format("--preset: expected tiny, small or paper, got '{}'", name));
@@ -377,6 +538,10 @@ std::string rsf_yaml(const RewardShaping& r) {
   for (std::size_t i = 0; i < kFormCount; ++i)
     y += fmt::format("  {}: {}\n", RewardShaping::kFormNames[i],
                      r.forms[i] == TermForm::kAbs ? "abs" : "square");
+  if (r.landing_bonus != LandingBonus::kFlat)
+    y += fmt::format("landing_bonus: {}\n", landing_bonus_name(r.landing_bonus));
+  if (r.touchdown_impact != 0.0)
+    y += fmt::format("touchdown_impact: {}\n", r.touchdown_impact);
   return y;
 }
 
@@ -405,17 +570,18 @@ GaResult run_ga(const GaJob& job) {
     i.phase = std::move(phase);
     i.parents = std::move(parents);
     i.rsf = rsf_of(g, fmt::format("ga-{}", i.id));
+    i.hyper = hyper_of(g);
     all.push_back(i);
   };
   // Generation 0: the replication, the mapping candidates, random ones.
   Rng seeding(stream_seed(s.seed, "ga-generation-0"));
-  add(genes_of(reference_rsf()), 0, "replication", {});
-  for (const Genes& g : mapping_candidates()) {
+  add(reference_genes(s), 0, "replication", {});
+  for (const Genes& g : mapping_candidates(s)) {
     if (static_cast<int>(all.size()) < s.population)
       add(g, 0, "mapping", {});
   }
   while (static_cast<int>(all.size()) < s.population)
-    add(random_genes(seeding), 0, "random", {});
+    add(random_genes(s, seeding), 0, "random", {});
   std::vector<int> current(all.size());
   std::iota(current.begin(), current.end(), 0);
   std::vector<std::vector<int>> populations;  ///< the ids of each generation
@@ -444,11 +610,11 @@ GaResult run_ga(const GaJob& job) {
       std::vector<Genes> genes;
       for (int p = 0; p < 3; ++p) {
         parents.push_back(ranked[rank_select(ranked.size(), rng)]);
-        genes.push_back(genes_of(all[std::size_t(parents.back())].rsf));
+        genes.push_back(genes_of(all[std::size_t(parents.back())]));
       }
-      Offspring o = cross(genes, rng);
+      Offspring o = cross(genes, active_genes(s), rng);
       if (rng.bernoulli(s.mutation_probability))
-        mutate(o, rng);
+        mutate(o, s.search_hyperparameters, rng);
       if (o.phase.rfind("multi-parent", 0) != 0)
         parents.pop_back();
       add(o.genes, gen + 1, o.phase, parents);
@@ -465,6 +631,8 @@ GaResult run_ga(const GaJob& job) {
   }
   const Individual& best = all[std::size_t(result.best)];
   write_file_atomically(out.path() / "individuals.csv", individuals_csv(all));
+  write_file_atomically(out.path() / "phases.csv", phases_csv(all));
+  write_file_atomically(out.path() / "mapping.csv", mapping_csv(all));
   write_file_atomically(out.path() / "best_rsf.yaml", rsf_yaml(best.rsf));
   // The best of each generation's population (elites included), for
   // retraining them side by side on fresh seeds (launch/ga_check.sh).

@@ -12,6 +12,16 @@
 // landings; its fitness is the mean potential-based score (0..5), and one
 // of fitness >= elite_threshold is re-tested on an MC of elite_landings.
 //
+// With search_hyperparameters the chromosome carries four more genes, the
+// study's network hyper-parameters (method.md §2): the actor's and the
+// critic's learning rates, the discount and the batch size, each a value of
+// a ladder around the profile's (kHyperLadders); the replication and the
+// mapping candidates keep the training settings' own, random individuals
+// draw from the ladders, crossover carries them like any gene and a
+// mutation may step one to a neighbouring rung. Without it every individual
+// trains with the settings' values and the search is the RSF search alone,
+// draw for draw as before.
+//
 // Everything random comes from streams of the search's seed, and each
 // evaluation depends only on its individual, so the search gives the same
 // individuals for any --jobs, and a killed run resumed from its checkpoint
@@ -30,6 +40,20 @@
 
 namespace hydestoc {
 
+/// What an individual trains with beyond its RSF.
+struct Hyperparameters {
+  double actor_lr = 0.0;
+  double critic_lr = 0.0;
+  double gamma = 0.0;
+  int batch = 0;
+};
+
+/// The rungs a hyper-parameter gene takes (actor lr, critic lr, gamma, batch).
+inline constexpr std::array<std::array<double, 4>, 4> kHyperLadders{{{3e-5, 1e-4, 3e-4, 1e-3},
+                                                                     {3e-4, 1e-3, 3e-3, 1e-2},
+                                                                     {0.95, 0.98, 0.99, 0.995},
+                                                                     {32, 64, 100, 128}}};
+
 struct GaSettings {
   int population = 8;
   int generations = 3;
@@ -39,6 +63,7 @@ struct GaSettings {
   double elite_threshold = 4.0;
   int elite_landings = 10;
   double mutation_probability = 0.5;  ///< per offspring
+  bool search_hyperparameters = false;
   std::uint64_t seed = 1;
   TrainerSettings training;  ///< its seed is replaced per training
 };
@@ -53,9 +78,14 @@ struct Individual {
   std::string phase;  ///< replication, mapping, random, elite, crossover kind + mutation
   std::vector<int> parents;
   RewardShaping rsf;
+  Hyperparameters hyper;
   std::vector<std::uint64_t> training_seeds;
   double fitness_mean = 0.0;  ///< mean over the trainings
   double fitness_std = 0.0;   ///< spread over the trainings
+  /// Over the test landings' airborne steps of the first training: the mean
+  /// main-engine throttle, the share of steps the side thrusters fire, the
+  /// mean nozzle angle (deg).
+  double main_throttle = 0.0, side_share = 0.0, nozzle_deg = 0.0;
   bool evaluated = false;
 };
 
@@ -73,8 +103,8 @@ struct GaResult {
   int best = 0;                         ///< id of the best
 };
 
-/// Writes DIR/individuals.csv, DIR/best_rsf.yaml, DIR/best_policy.json and
-/// DIR/fitness_by_generation.png.
+/// Writes DIR/individuals.csv, DIR/phases.csv, DIR/mapping.csv,
+/// DIR/best_rsf.yaml, DIR/best_policy.json and DIR/fitness_by_generation.png.
 GaResult run_ga(const GaJob& job);
 
 /// The genes as one-decimal coefficients and forms (what operators act on).

@@ -1,5 +1,6 @@
 // hydestoc-ga: the PbGA reward-shaping search on the local rig.
 //   hydestoc-ga --preset tiny|small|paper --seed 1 --jobs 2 --out DIR [--resume]
+//               [--search-hyperparameters true|false]
 
 #include <fmt/format.h>
 
@@ -34,6 +35,10 @@ int main(int argc, char** argv) {
   app.add_option("--scenarios", campaign.scenarios_file, "scenarios file (default: shipped)");
   app.add_option("--out", campaign.out, "search folder to write (staged as OUT.partial)")
       ->required();
+  std::optional<bool> hyper;
+  app.add_option("--search-hyperparameters", hyper,
+                 "also search the actor and critic learning rates, the discount and the batch "
+                 "size (true/false; default: the preset's)");
   app.add_flag("--resume", job.resume, "go on from OUT.partial after a kill");
   return run_tool(app, argc, argv, [&] {
     GaSettings& s = job.settings;
@@ -44,6 +49,7 @@ int main(int argc, char** argv) {
     s.trainings = trainings.value_or(s.trainings);
     s.test_landings = test_landings.value_or(s.test_landings);
     s.training.episodes = episodes.value_or(s.training.episodes);
+    s.search_hyperparameters = hyper.value_or(s.search_hyperparameters);
     job.setup = make_rig_setup(campaign);
     job.config_digest = config_digest(campaign.vehicle_file, campaign.scenarios_file, {});
     job.dir = campaign.out;

@@ -41,6 +41,7 @@ Eigen::VectorXf LandingEnv::reset(std::uint64_t base_seed, std::uint64_t index) 
   sensor_.reset(sc.sensor, sc.seed);
   wind_.reset(sc.wind, sc.seed);
   arbiter_.reset();
+  touched_down_ = false;
   measurement_ = sensor_.measure(state_);
   return Policy::features(measurement_);
 }
@@ -62,6 +63,8 @@ EnvStep LandingEnv::step(const Eigen::VectorXf& action) {
   const double side = side_power(v, c.fs);
 
   const double before = potential();
+  const NormalisedState last = normalise(exact_measurement(state_));
+  const bool airborne = !state_.foot_contact[0] && !state_.foot_contact[1];
   const WindForce wind = wind_.force(state_);
   state_ = dynamics_.step(c, wind);
   measurement_ = sensor_.measure(state_);
@@ -69,14 +72,16 @@ EnvStep LandingEnv::step(const Eigen::VectorXf& action) {
   EnvStep out;
   out.features = Policy::features(measurement_);
   out.reward = rsf_.step_reward(before, potential(), throttle, side, c.psi_rad);
+  if (airborne && (state_.foot_contact[0] || state_.foot_contact[1]) && !touched_down_) {
+    touched_down_ = true;
+    out.reward += rsf_.touchdown_reward(last);
+  }
   if (dynamics_.done()) {
     out.done = true;
     const Outcome o = dynamics_.result().outcome;
     out.terminal = o != Outcome::kTimeout;
-    if (o == Outcome::kLanded)
-      out.reward = 10.0;
-    if (out.terminal && o != Outcome::kLanded)
-      out.reward = -10.0;
+    if (out.terminal)
+      out.reward = rsf_.terminal_reward(o == Outcome::kLanded, dynamics_.result().fitness);
   }
   return out;
 }

@@ -5,9 +5,9 @@
 // command through the arbiter as the source "ddpg" (clamped, the nozzle held
 // at zero with TVC off, the side thrusters modulated as the setup's arbiter
 // says), then dynamics. The agent sees the measurement (Policy::features); the
-// reward is the reward-shaping function on the true state, with -10 for a
-// failed ending and +10 for coming to rest on the pad; a timeout truncates
-// (not terminal).
+// reward is the reward-shaping function on the true state, with its terminal
+// reward for a failed ending or a rest on the pad; a timeout truncates (not
+// terminal).
 
 #include <Eigen/Dense>
 #include <cstdint>
@@ -68,6 +68,7 @@ class LandingEnv final : public TrainingEnvironment {
   Wind wind_;
   VehicleState state_;
   Measurement measurement_;
+  bool touched_down_ = false;
 };
 
 }  // namespace hydestoc

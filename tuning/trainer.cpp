@@ -133,9 +133,12 @@ void save_checkpoint(TrainingRun& run, const std::filesystem::path& file,
   write_rng(w, run.sampling);
   w.vector(run.noise.state());
   DdpgAgent& a = run.agent;
-  for (Mlp<float>* net : {&a.actor(), &a.critic(), &a.actor_target(), &a.critic_target()})
+  for (Mlp<float>* net : a.networks())
     w.network(*net);
-  for (Adam<float>* adam : {&a.actor_adam(), &a.critic_adam()}) {
+  w.u64(a.updates());
+  for (std::uint64_t word : a.noise_state())
+    w.u64(word);
+  for (Adam<float>* adam : a.optimisers()) {
     w.u64(static_cast<std::uint64_t>(adam->steps()));
     w.layers(adam->first_moments());
     w.layers(adam->second_moments());
@@ -160,9 +163,11 @@ void load_checkpoint(TrainingRun& run, const std::filesystem::path& file,
   run.sampling = read_rng(r);
   r.vector(run.noise.state());
   DdpgAgent& a = run.agent;
-  for (Mlp<float>* net : {&a.actor(), &a.critic(), &a.actor_target(), &a.critic_target()})
+  for (Mlp<float>* net : a.networks())
     r.network(*net);
-  for (Adam<float>* adam : {&a.actor_adam(), &a.critic_adam()}) {
+  const std::uint64_t updates = r.u64();
+  a.restore(updates, read_rng(r).state());
+  for (Adam<float>* adam : a.optimisers()) {
     adam->set_steps(static_cast<std::int64_t>(r.u64()));
     r.layers(adam->first_moments());
     r.layers(adam->second_moments());
@@ -267,9 +272,15 @@ std::uint64_t training_fingerprint(const TrainingJob& job) {
     text += activation_name(act);
   for (const Activation act : a.critic_activations)
     text += activation_name(act);
-  // Only when on, so that fingerprints from before the modulation still hold.
+  // Only when on, so that fingerprints from before TD3 and the modulation hold.
+  if (a.twin_critics)
+    text += fmt::format(" td3 {} {:a} {:a}", a.policy_delay, a.target_noise, a.target_noise_clip);
   if (job.setup.arbiter.side_modulation != SideModulation::kOff)
     text += fmt::format(" side {}", side_modulation_name(job.setup.arbiter.side_modulation));
+  if (job.rsf.landing_bonus != LandingBonus::kFlat)
+    text += fmt::format(" bonus {}", landing_bonus_name(job.rsf.landing_bonus));
+  if (job.rsf.touchdown_impact != 0.0)
+    text += fmt::format(" impact {:a}", job.rsf.touchdown_impact);
   for (double w : job.rsf.weights)
     text += fmt::format(" {:a}", w);
   for (TermForm f : job.rsf.forms)

@@ -3,6 +3,10 @@
 namespace hydestoc {
 
 void add_trainer_overrides(CLI::App& app, TrainerOverrides& o) {
+  app.add_option("--algorithm", o.algorithm,
+                 "ddpg, or td3 (twin critics, policy delay 2, target smoothing 0.2 clipped at 0.5)")
+      ->check(CLI::IsMember({"ddpg", "td3"}))
+      ->capture_default_str();
   app.add_option("--actor-lr", o.actor_lr, "actor learning rate (default: the profile's)");
   app.add_option("--critic-lr", o.critic_lr, "critic learning rate (default: the profile's)");
   app.add_option("--tau", o.tau, "soft-update rate of the targets (default: the profile's)");
@@ -18,6 +22,8 @@ void add_trainer_overrides(CLI::App& app, TrainerOverrides& o) {
 }
 
 void apply_trainer_overrides(const TrainerOverrides& o, TrainerSettings& s) {
+  if (o.algorithm == "td3")
+    s.agent = td3(s.agent);
   s.agent.actor_learning_rate = o.actor_lr.value_or(s.agent.actor_learning_rate);
   s.agent.critic_learning_rate = o.critic_lr.value_or(s.agent.critic_learning_rate);
   s.agent.tau = o.tau.value_or(s.agent.tau);

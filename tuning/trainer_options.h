@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 #include <optional>
+#include <string>
 
 #include "tuning/trainer.h"
 
@@ -15,10 +16,11 @@ struct TrainerOverrides {
   std::optional<double> actor_lr, critic_lr, tau, gamma, huber, reward_scale, state_clip,
       noise_sigma, noise_theta;
   std::optional<int> batch;
+  std::string algorithm = "ddpg";  ///< or td3
 };
 
-/// --actor-lr, --critic-lr, --tau, --gamma, --huber, --reward-scale,
-/// --state-clip, --batch, --noise-sigma, --noise-theta.
+/// --algorithm, --actor-lr, --critic-lr, --tau, --gamma, --huber,
+/// --reward-scale, --state-clip, --batch, --noise-sigma, --noise-theta.
 void add_trainer_overrides(CLI::App& app, TrainerOverrides& overrides);
 /// The given overrides into `settings` (validate_settings checks them).
 void apply_trainer_overrides(const TrainerOverrides& overrides, TrainerSettings& settings);

@@ -28,6 +28,20 @@ double RewardShaping::step_reward(double before, double after, double throttle, 
          10.0;
 }
 
+double RewardShaping::terminal_reward(bool landed, double fitness) const {
+  if (!landed)
+    return -10.0;
+  return landing_bonus == LandingBonus::kFlat ? 10.0 : 2.0 * fitness;
+}
+
+double RewardShaping::touchdown_reward(const NormalisedState& s) const {
+  return -100.0 * touchdown_impact * std::sqrt(s.vx * s.vx + s.vy * s.vy) / 10.0;
+}
+
+std::string_view landing_bonus_name(LandingBonus b) {
+  return b == LandingBonus::kFlat ? "flat" : "fitness";
+}
+
 RewardShaping parse_reward_shaping(const ConfigNode& root) {
   RewardShaping r;
   r.name = root.text("name");
@@ -41,6 +55,10 @@ RewardShaping parse_reward_shaping(const ConfigNode& root) {
                      ? TermForm::kSquare
                      : TermForm::kAbs;
   }
+  if (root.has("landing_bonus") && root.choice("landing_bonus", {"flat", "fitness"}) == "fitness")
+    r.landing_bonus = LandingBonus::kFitness;
+  if (root.has("touchdown_impact"))
+    r.touchdown_impact = root.number("touchdown_impact", 0.0, 100.0);
   root.check_no_unknown_keys();
   return r;
 }

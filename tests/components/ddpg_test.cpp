@@ -215,5 +215,45 @@ TEST(DdpgAgent, SameSeedGivesTheSameBits) {
   EXPECT_EQ(train(), train());
 }
 
+TEST(DdpgAgent, Td3CriticFitsAndItsActorMovesEverySecondUpdate) {
+  Rng rng(10);
+  DdpgSettings s = td3(DdpgSettings{});
+  s.batch = 32;
+  DdpgAgent agent(3, 2, s, rng);
+  ASSERT_EQ(agent.networks().size(), 6u);  // the twin critic and its target
+  const ReplayBuffer::Batch batch = random_batch(3, 2, 32, rng);
+  const Eigen::MatrixXf start = agent.actor().layers()[0].w;
+  agent.update(batch);
+  EXPECT_EQ(agent.actor().layers()[0].w, start);  // delayed: the critics only
+  agent.update(batch);
+  EXPECT_NE(agent.actor().layers()[0].w, start);
+  // The TD targets move with the smoothing noise, so the loss falls, not to 0.
+  const float first = agent.update(batch).critic_loss;
+  float last = first;
+  for (int i = 0; i < 300; ++i)
+    last = agent.update(batch).critic_loss;
+  EXPECT_LT(last, 0.3f * first);
+}
+
+TEST(DdpgAgent, Td3SameSeedGivesTheSameBitsAndRestoresItsNoise) {
+  auto train = [](int first, int second) {
+    Rng rng(11);
+    DdpgSettings s = td3(DdpgSettings{});
+    s.batch = 16;
+    DdpgAgent agent(3, 2, s, rng);
+    const ReplayBuffer::Batch batch = random_batch(3, 2, 16, rng);
+    for (int i = 0; i < first; ++i)
+      agent.update(batch);
+    // A checkpoint's copy, restored: the noise and the delay go on alike.
+    DdpgAgent copy = agent;
+    copy.restore(agent.updates(), agent.noise_state());
+    for (int i = 0; i < second; ++i)
+      copy.update(batch);
+    return copy.actor().layers()[0].w;
+  };
+  EXPECT_EQ(train(20, 0), train(20, 0));
+  EXPECT_EQ(train(7, 13), train(20, 0));
+}
+
 }  // namespace
 }  // namespace hydestoc

@@ -62,18 +62,48 @@ TEST(RewardShaping, AngleAndThrustSeesOnlyTheTilt) {
   EXPECT_NEAR(rsf.potential(tilted, true, true), -1000.0 * 0.1, 1e-12);
 }
 
+TEST(RewardShaping, TerminalRewardIsTheOriginalsUnlessTheBonusFollowsTheFitness) {
+  RewardShaping rsf = shipped("reference");
+  EXPECT_EQ(rsf.landing_bonus, LandingBonus::kFlat);
+  EXPECT_EQ(rsf.terminal_reward(true, 2.0), 10.0);
+  EXPECT_EQ(rsf.terminal_reward(false, 4.0), -10.0);
+  rsf.landing_bonus = LandingBonus::kFitness;
+  EXPECT_EQ(rsf.terminal_reward(true, 5.0), 10.0);
+  EXPECT_EQ(rsf.terminal_reward(true, 3.0), 6.0);  // a landing that misses two terms
+  EXPECT_EQ(rsf.terminal_reward(false, 4.0), -10.0);
+}
+
+TEST(RewardShaping, TouchdownImpactTakesBackTheLegsBraking) {
+  RewardShaping rsf = shipped("reference");
+  const NormalisedState falling{0.0, 0.0, 0.3, -0.4, 0.0, 0.0};
+  EXPECT_EQ(rsf.touchdown_reward(falling), 0.0);  // the original's
+  rsf.touchdown_impact = 1.0;
+  // Exactly the potential's velocity credit for stopping from that speed.
+  const NormalisedState stopped{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  const double credit = rsf.step_reward(rsf.potential(falling, false, false),
+                                        rsf.potential(stopped, false, false), 0.0, 0.0, 0.0);
+  EXPECT_NEAR(rsf.touchdown_reward(falling), -credit, 1e-12);
+  EXPECT_NEAR(rsf.touchdown_reward(falling), -100.0 * 0.5 / 10.0, 1e-12);
+}
+
 TEST(RewardShaping, BadIndividualsAreRefused) {
   const std::string good =
       "name: t\nweights: {pos: 1, x: 1, y: 1, vel: 1, vx: 1, vy: 1, theta: 1, omega: 1, "
       "leg_left: 1, leg_right: 1, main_engine: 1, side_engines: 1, nozzle: 0}\n"
       "forms: {x: square, y: square, vx: square, vy: square, theta: abs, omega: abs}\n";
   EXPECT_NO_THROW(parse_reward_shaping(ConfigNode::load_string(good, "t.yaml")));
-  for (const auto& [from, to] :
-       std::vector<std::pair<std::string, std::string>>{{"theta: 1,", "theta: -1,"},
-                                                        {"theta: abs", "theta: cube"},
-                                                        {"nozzle: 0", "nozzle: .nan"},
-                                                        {"omega: 1, ", ""},
-                                                        {"name: t", "name: t\nextra: 1"}}) {
+  const RewardShaping shaped = parse_reward_shaping(
+      ConfigNode::load_string(good + "landing_bonus: fitness\ntouchdown_impact: 0.5\n", "t.yaml"));
+  EXPECT_EQ(shaped.landing_bonus, LandingBonus::kFitness);
+  EXPECT_EQ(shaped.touchdown_impact, 0.5);
+  for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           {"theta: 1,", "theta: -1,"},
+           {"theta: abs", "theta: cube"},
+           {"nozzle: 0", "nozzle: .nan"},
+           {"omega: 1, ", ""},
+           {"name: t", "name: t\nextra: 1"},
+           {"name: t", "name: t\nlanding_bonus: x"},
+           {"name: t", "name: t\ntouchdown_impact: -1"}}) {
     std::string bad = good;
     bad.replace(bad.find(from), from.size(), to);
     EXPECT_THROW(parse_reward_shaping(ConfigNode::load_string(bad, "t.yaml")), InputError) << to;
