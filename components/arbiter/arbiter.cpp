@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "sim/base/input_error.h"
-#include "sim/planar.h"
+#include "sim/feet_altitude.h"
 
 namespace hydestoc {
 namespace {
@@ -109,15 +109,6 @@ void Arbiter::apply(const ArbiterChange& change) {
   settings_ = changed(settings_, change);
 }
 
-double Arbiter::altitude_m(const Measurement& m) const {
-  double lowest = std::numeric_limits<double>::infinity();
-  for (double side : {-1.0, 1.0}) {
-    lowest =
-        std::min(lowest, m.y_m + planar::rotate(m.theta_rad, {side * foot_m_[0], foot_m_[1]})[1]);
-  }
-  return lowest;
-}
-
 ActuatorCommand Arbiter::clamp(const ActuatorCommand& c) const {
   ActuatorCommand out;
   out.fe = std::clamp(c.fe, 0.0, 1.0);
@@ -132,7 +123,7 @@ Selection Arbiter::select(const Measurement& m, const GuidanceCommands& commands
   const std::string* wanted = &rule.upper;
   const std::string* other = nullptr;
   if (!rule.lower.empty()) {
-    const bool below = altitude_m(m) <= settings_.h_switch_m;
+    const bool below = feet_altitude_m(m, foot_m_) <= settings_.h_switch_m;
     if (below && settings_.latch)
       latched_ = true;
     const bool lower = below || latched_;

@@ -78,8 +78,6 @@ class Arbiter {
 
   const ArbiterSettings& settings() const { return settings_; }
   std::int64_t fallbacks() const { return fallbacks_; }
-  /// Height of the lower foot above the pad, from the measurement.
-  double altitude_m(const Measurement& m) const;
 
  private:
   ActuatorCommand clamp(const ActuatorCommand& c) const;

@@ -17,6 +17,6 @@ int main(int argc, char** argv) {
             ->capture_default_str();
       },
       [&](const NodeConfig& config, NodeRuntime& node) {
-        return run_guidance_node(config, node, source, pid_source(config.gains));
+        return run_guidance_node(config, node, source, pid_source(config.gains, config.vehicle));
       });
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "sim/feet_altitude.h"
 #include "sim/normalised_state.h"
 
 namespace hydestoc {
@@ -34,6 +35,8 @@ PidGains parse_pid_gains(const ConfigNode& root) {
   g.nozzle = parse_loop(nozzle);
   g.nozzle_dx_min = nozzle.number("dx_min", 0.0, 10.0);
   g.nozzle_dy_max = nozzle.number("dy_max", -10.0, 10.0);
+  if (root.has("integrate_below_m"))
+    g.integrate_below_m = root.number("integrate_below_m", 0.0, 1e4);
   root.check_no_unknown_keys();
   return g;
 }
@@ -59,6 +62,8 @@ std::string pid_gains_yaml(const PidGains& g, const std::string& header) {
   out += loop("side_thrusters", g.side);
   out += loop("nozzle", g.nozzle);
   out += fmt::format("  dx_min: {}\n  dy_max: {}\n", g.nozzle_dx_min, g.nozzle_dy_max);
+  if (g.integrate_below_m)
+    out += fmt::format("integrate_below_m: {}\n", *g.integrate_below_m);
   return out;
 }
 
@@ -66,8 +71,9 @@ void Pid::reset() {
   sum_main_ = sum_side_ = sum_nozzle_ = 0.0;
 }
 
-double Pid::loop(const PidLoopGains& g, double e, double e_dot, double& sum) const {
-  sum = std::clamp(sum + e, -gains_.integral_limit, gains_.integral_limit);
+double Pid::loop(const PidLoopGains& g, double e, double e_dot, double& sum, bool integrate) const {
+  if (integrate)
+    sum = std::clamp(sum + e, -gains_.integral_limit, gains_.integral_limit);
   return g.kp * e + g.ki * sum + g.kd * e_dot;
 }
 
@@ -76,14 +82,17 @@ ActuatorCommand Pid::command(const Measurement& m) {
     return ActuatorCommand{};
   const NormalisedState s = normalise(m);
   const PidGains& g = gains_;
+  const bool integrate =
+      !g.integrate_below_m || feet_altitude_m(m, foot_m_) <= *g.integrate_below_m;
 
   const double main_out = loop(g.main, g.main_target_dy - s.dy + g.main.x_coupling * s.dx,
-                               -s.vy + g.main.x_coupling * s.vx, sum_main_);
+                               -s.vy + g.main.x_coupling * s.vx, sum_main_, integrate);
   const double side_out = loop(g.side, -s.theta + g.side.x_coupling * s.dx,
-                               -s.omega + g.side.x_coupling * s.vx, sum_side_);
+                               -s.omega + g.side.x_coupling * s.vx, sum_side_, integrate);
   const bool couple = std::abs(s.dx) > g.nozzle_dx_min && s.dy < g.nozzle_dy_max;
   const double c = couple ? g.nozzle.x_coupling : 0.0;
-  const double nozzle_out = loop(g.nozzle, s.theta - c * s.dx, s.omega - c * s.vx, sum_nozzle_);
+  const double nozzle_out =
+      loop(g.nozzle, s.theta - c * s.dx, s.omega - c * s.vx, sum_nozzle_, integrate);
 
   ActuatorCommand out;
   out.fe = main_out * (g.main_x_gain * std::abs(s.dx) + 1.0);

@@ -10,9 +10,14 @@
 //   side thrusters: e = -theta + c dx,  e' = -omega + c vx,  fs = -out
 //   nozzle:         e = theta - c dx,   e' = omega - c vx  (coupling only when
 //                   |dx| > dx_min and dy < dy_max), psi = out
-// With a foot down every command is zero and the sums stand still.
+// With a foot down every command is zero and the sums stand still. With
+// integrate_below_m set they also stand still (at zero) while the lower foot
+// is above that height: under HYDESTOC at the same height as h_switch they
+// start summing when the PID takes over, not while DDPG flies.
 
+#include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 #include "sim/base/config_reader.h"
@@ -34,6 +39,7 @@ struct PidGains {
   PidLoopGains nozzle;
   double nozzle_dx_min = 0.0;
   double nozzle_dy_max = 0.0;
+  std::optional<double> integrate_below_m;  ///< none: the sums run throughout
 };
 
 PidGains load_pid_gains(const std::filesystem::path& file);
@@ -45,15 +51,18 @@ std::string pid_gains_yaml(const PidGains& gains, const std::string& header);
 /// Copyable; reset() clears the integrators.
 class Pid {
  public:
-  explicit Pid(const PidGains& gains) : gains_(gains) {}
+  /// `foot_m`: VehicleConfig::leg_foot_m, for integrate_below_m's height.
+  Pid(const PidGains& gains, const std::array<double, 2>& foot_m)
+      : gains_(gains), foot_m_(foot_m) {}
   void reset();
   ActuatorCommand command(const Measurement& m);
   const PidGains& gains() const { return gains_; }
 
  private:
-  double loop(const PidLoopGains& g, double e, double e_dot, double& sum) const;
+  double loop(const PidLoopGains& g, double e, double e_dot, double& sum, bool integrate) const;
 
   PidGains gains_;
+  std::array<double, 2> foot_m_;
   double sum_main_ = 0.0, sum_side_ = 0.0, sum_nozzle_ = 0.0;
 };
 

@@ -8,8 +8,8 @@
 
 namespace hydestoc {
 
-GuidanceSource pid_source(const PidGains& gains) {
-  auto pid = std::make_shared<Pid>(gains);
+GuidanceSource pid_source(const PidGains& gains, const VehicleConfig& vehicle) {
+  auto pid = std::make_shared<Pid>(gains, vehicle.leg_foot_m);
   return {
       [pid] { pid->reset(); },
       [pid](const Measurement& m) -> std::optional<ActuatorCommand> { return pid->command(m); }};
@@ -28,7 +28,7 @@ GuidanceSource mpc_source(const MpcConfig& config, const VehicleConfig& vehicle)
 
 std::map<std::string, GuidanceSource> make_guidance_sources(const RigSetup& setup) {
   std::map<std::string, GuidanceSource> sources;
-  sources.emplace(kPidSource, pid_source(setup.gains));
+  sources.emplace(kPidSource, pid_source(setup.gains, setup.vehicle));
   if (setup.policy)
     sources.emplace(kDdpgSource, policy_source(*setup.policy));
   if (setup.mpc)

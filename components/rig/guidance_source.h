@@ -23,7 +23,7 @@ struct GuidanceSource {
   std::function<std::optional<ActuatorCommand>(const Measurement&)> command;
 };
 
-GuidanceSource pid_source(const PidGains& gains);
+GuidanceSource pid_source(const PidGains& gains, const VehicleConfig& vehicle);
 GuidanceSource policy_source(const Policy& policy);
 GuidanceSource mpc_source(const MpcConfig& config, const VehicleConfig& vehicle);
 

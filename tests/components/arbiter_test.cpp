@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "sim/base/input_error.h"
+#include "sim/feet_altitude.h"
 #include "tests/test_support.h"
 
 namespace hydestoc {
@@ -127,11 +128,10 @@ TEST(Arbiter, BumplessHandoverBlendsFromTheOldSourceOverItsSteps) {
 
 TEST(Arbiter, AltitudeIsTheLowerFootFromTheMeasurement) {
   const VehicleConfig v = testing::shipped_vehicle();
-  Arbiter arbiter(ArbiterSettings{}, v);
   Measurement m = at_feet_height(v, 8.0);
-  EXPECT_NEAR(arbiter.altitude_m(m), 8.0, 1e-12);
+  EXPECT_NEAR(feet_altitude_m(m, v.leg_foot_m), 8.0, 1e-12);
   m.theta_rad = 0.2;  // tilting lowers one foot
-  EXPECT_LT(arbiter.altitude_m(m), 8.0);
+  EXPECT_LT(feet_altitude_m(m, v.leg_foot_m), 8.0);
 }
 
 TEST(Arbiter, LiveChangesParseAndApplyAndBadOnesAreRefused) {

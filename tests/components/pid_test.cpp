@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include "components/rig/campaign.h"
+#include "sim/feet_altitude.h"
 #include "sim/normalised_state.h"
+#include "tests/test_support.h"
 
 namespace hydestoc {
 namespace {
@@ -16,7 +18,7 @@ PidGains shipped_gains() {
 }
 
 TEST(Pid, ReproducesTheReferenceLoopsOnOneState) {
-  Pid pid(shipped_gains());
+  Pid pid(shipped_gains(), testing::shipped_vehicle().leg_foot_m);
   Measurement m;
   m.x_m = 1.0;
   m.y_m = 5.0;
@@ -39,7 +41,7 @@ TEST(Pid, ReproducesTheReferenceLoopsOnOneState) {
 TEST(Pid, IntegratorIsClampedAndResetClearsIt) {
   PidGains gains = shipped_gains();
   gains.nozzle = PidLoopGains{0.0, 1.0, 0.0, 0.0};  // psi = I alone
-  Pid pid(gains);
+  Pid pid(gains, testing::shipped_vehicle().leg_foot_m);
   Measurement m;
   m.y_m = 5.0;
   m.theta_rad = 0.5;
@@ -53,7 +55,7 @@ TEST(Pid, IntegratorIsClampedAndResetClearsIt) {
 }
 
 TEST(Pid, EveryCommandIsZeroWithAFootDown) {
-  Pid pid(shipped_gains());
+  Pid pid(shipped_gains(), testing::shipped_vehicle().leg_foot_m);
   Measurement m;
   m.x_m = 2.0;
   m.theta_rad = 0.2;
@@ -76,6 +78,43 @@ TEST(Pid, WrittenGainsReadBackToTheSameBits) {
   EXPECT_EQ(back.main_x_gain, g.main_x_gain);
   EXPECT_EQ(back.nozzle_dy_max, g.nozzle_dy_max);
   EXPECT_EQ(back.integral_limit, g.integral_limit);
+  EXPECT_FALSE(back.integrate_below_m);
+  g.integrate_below_m = 8.0;
+  const PidGains held = parse_pid_gains(ConfigNode::load_string(pid_gains_yaml(g, "held"), "test"));
+  EXPECT_EQ(held.integrate_below_m, 8.0);
+}
+
+TEST(Pid, IntegratorsHoldAboveIntegrateBelowM) {
+  const VehicleConfig v = testing::shipped_vehicle();
+  PidGains gains = load_pid_gains(shipped_config_dir() / "pid_gains_hydestoc.yaml");
+  ASSERT_NE(gains.side.ki, 0.0);  // the fitted loops do integrate
+  Measurement high, low;
+  high.y_m = 15.0;
+  high.x_m = low.x_m = 0.8;
+  high.theta_rad = low.theta_rad = 0.03;
+  low.y_m = 3.0;
+  const auto after_a_climb = [&](std::optional<double> below) {
+    gains.integrate_below_m = below;
+    Pid pid(gains, v.leg_foot_m);
+    for (int i = 0; i < 200; ++i)  // the upper source's flight
+      pid.command(high);
+    return pid.command(low);
+  };
+  const auto fresh = [&](std::optional<double> below) {
+    gains.integrate_below_m = below;
+    Pid pid(gains, v.leg_foot_m);
+    return pid.command(low);
+  };
+  // Held above 8 m: at 3 m it commands what a PID that never flew high does.
+  const ActuatorCommand held = after_a_climb(8.0), first = fresh(8.0);
+  EXPECT_EQ(held.fe, first.fe);
+  EXPECT_EQ(held.fs, first.fs);
+  EXPECT_EQ(held.psi_rad, first.psi_rad);
+  // Without it the sums wound up high and the side command differs.
+  EXPECT_NE(after_a_climb(std::nullopt).fs, fresh(std::nullopt).fs);
+  // The bound is the lower foot's height, the arbiter's.
+  ASSERT_GT(feet_altitude_m(low, v.leg_foot_m), 0.0);
+  EXPECT_NE(after_a_climb(feet_altitude_m(high, v.leg_foot_m)).fs, first.fs);
 }
 
 }  // namespace
