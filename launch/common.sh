@@ -7,6 +7,19 @@ export CYCLONEDDS_URI="file://$root/config/cyclonedds-loopback.xml"
 
 die() { echo "$(basename "$0"): $*" >&2; exit 2; }
 
+# dds_uri ROLE: the Cyclone configuration a process of ROLE runs with: its
+# role's secured one from HYDESTOC_CREDENTIALS (launch/credentials.sh) when
+# that is set, else the loopback one.
+dds_uri() {
+  if [ -z "${HYDESTOC_CREDENTIALS:-}" ]; then
+    echo "$CYCLONEDDS_URI"
+    return
+  fi
+  local file="$HYDESTOC_CREDENTIALS/$1.xml"
+  [ -f "$file" ] || die "HYDESTOC_CREDENTIALS: no $file (launch/credentials.sh --out DIR issues one per role)"
+  echo "file://$(cd "$(dirname "$file")" && pwd)/$(basename "$file")"
+}
+
 # need_new_out DIR: refuses an empty --out or one that exists (nothing good
 # is ever overwritten).
 need_new_out() {

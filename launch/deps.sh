@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libsimbody-dev libceres-dev libspdlog-dev libgtest-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libboost-math-dev libbenchmark-dev
   gnuplot-nox fonts-dejavu-core
+  openssl  # issues the DDS Security credentials (launch/credentials.sh)
   chromium  # headless, to check that the HTML reports render (launch/report.sh --check)
 )
 

@@ -22,13 +22,13 @@ while [ $# -gt 0 ]; do
 done
 if [ -z "$replace" ]; then
   [ ${#ctl[@]} -gt 0 ] || die "expected --change or --replace"
-  exec "$bin/hydestoc-ctl" --rig "$rig" "${ctl[@]}"
+  CYCLONEDDS_URI="$(dds_uri ctl)" exec "$bin/hydestoc-ctl" --rig "$rig" "${ctl[@]}"
 fi
 dir="${dir:-$root/runs/rig-$rig}"
 [ -x "$bin/hydestoc-$replace" ] || die "--replace: no guidance component hydestoc-$replace"
 mkdir -p "$dir/logs"
-"$bin/hydestoc-$replace" --rig "$rig" --log-file "$dir/logs/$replace-new.log" "${extra[@]}" \
+CYCLONEDDS_URI="$(dds_uri "$replace")" "$bin/hydestoc-$replace" --rig "$rig" --log-file "$dir/logs/$replace-new.log" "${extra[@]}" \
   > /dev/null 2>> "$dir/logs/$replace-new.stderr" &
 new=$!
 echo "$new $replace" >> "$dir/pids"
-"$bin/hydestoc-ctl" --rig "$rig" --roster --wait-member "$replace-$new" --timeout 20
+CYCLONEDDS_URI="$(dds_uri ctl)" "$bin/hydestoc-ctl" --rig "$rig" --roster --wait-member "$replace-$new" --timeout 20

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Starts a component set in the background.
 #   launch/up.sh SET [--rig N] [--run-dir DIR] [--policy FILE] [--mpc FILE] [-- extra flags for every member]
-# --policy goes to the ddpg member, --mpc to the mpc member.
+# --policy goes to the ddpg member, --mpc to the mpc member. With
+# HYDESTOC_CREDENTIALS=DIR each member runs secured as its role.
 # Logs go to DIR/logs/<member>.log, the processes to DIR/pids (one
 # "pid member" per line). Default DIR: runs/rig-N. Prints DIR.
 set -euo pipefail
@@ -27,6 +28,7 @@ members=$(set_members "$set_name")
 # running and no folder behind.
 for m in $members; do
   [ -x "$bin/hydestoc-$m" ] || die "no $bin/hydestoc-$m: build first (launch/build.sh)"
+  dds_uri "$m" > /dev/null
   if [ "$m" = ddpg ] && [ -z "$policy" ]; then
     die "set '$set_name' has a ddpg member: give --policy FILE"
   fi
@@ -36,7 +38,7 @@ for m in $members; do
   own=()
   [ "$m" = ddpg ] && own=(--policy "$policy")
   [ "$m" = mpc ] && [ -n "$mpc" ] && own=(--mpc "$mpc")
-  "$bin/hydestoc-$m" --rig "$rig" --log-file "$dir/logs/$m.log" --log-level info ${own[@]+"${own[@]}"} ${extra[@]+"${extra[@]}"} \
+  CYCLONEDDS_URI="$(dds_uri "$m")" "$bin/hydestoc-$m" --rig "$rig" --log-file "$dir/logs/$m.log" --log-level info ${own[@]+"${own[@]}"} ${extra[@]+"${extra[@]}"} \
     > /dev/null 2>> "$dir/logs/$m.stderr" &
   echo "$! $m" >> "$dir/pids"
 done

@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Lockstep rate of the DDS rig: the full PID set against a bare chain of the
 # same shape (hydestoc-bench-relay: same topics, QoS and lockstep member, no
-# logic), measured in the same run on the same clock. Prints both rates, the
-# ratio, the real-time factor and the step latency quantiles.
+# logic) and against the same set under DDS Security (launch/credentials.sh),
+# measured in the same run on the same clock. Prints the rates, the ratios,
+# the real-time factor and the step latency quantiles.
 #   tests/bench/dds_bench.sh [EPISODES]
 set -euo pipefail
 source "$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/launch/common.sh"
 episodes="${1:-20}"
 work=$(mktemp -d); trap 'stop_pids "$work/pids"; rm -rf "$work"' EXIT
 rate() {  # rate RIG LABEL: run the clock, print its lockstep line
-  "$bin/hydestoc-clock" --rig "$1" --controller pid --scenario reference --episodes "$episodes" \
+  CYCLONEDDS_URI="$(dds_uri clock)" "$bin/hydestoc-clock" --rig "$1" --controller pid --scenario reference --episodes "$episodes" \
     --seed 1 --out "$work/run-$1" --log-file "$work/clock-$1.log" > /dev/null 2>&1
   echo "$2: $(grep -o 'lockstep: .*' "$work/clock-$1.log")"
 }
@@ -23,7 +24,18 @@ for r in dynamics sensor wind pid arbiter; do
     > /dev/null 2>&1 & echo "$! relay-$r" >> "$work/pids"
 done
 bare=$(rate 222 "bare chain")
-echo "$full"; echo "$bare"
+stop_pids "$work/pids"
+"$root/launch/credentials.sh" --out "$work/cred" > /dev/null
+export HYDESTOC_CREDENTIALS="$work/cred"
+for m in dynamics sensor wind pid arbiter; do
+  CYCLONEDDS_URI="$(dds_uri $m)" "$bin/hydestoc-$m" --rig 223 --log-level warn > /dev/null 2>&1 &
+  echo "$! $m" >> "$work/pids"
+done
+secured=$(rate 223 "secured   ")
+unset HYDESTOC_CREDENTIALS
+echo "$full"; echo "$bare"; echo "$secured"
 f=$(echo "$full" | grep -o '[0-9]* steps/s' | cut -d' ' -f1)
 b=$(echo "$bare" | grep -o '[0-9]* steps/s' | cut -d' ' -f1)
+s=$(echo "$secured" | grep -o '[0-9]* steps/s' | cut -d' ' -f1)
 echo "full / bare = $(( 100 * f / b )) %"
+echo "secured / full = $(( 100 * s / f )) %"

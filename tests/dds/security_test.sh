@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# DDS Security over real processes: a rig launched with credentials
+# (launch/credentials.sh, HYDESTOC_CREDENTIALS) runs its campaign as the
+# local rig does, while from outside it
+#   - a credentialed operator sees its roster (the positive control: the
+#     probes look at the right rig and topic),
+#   - the same probe without credentials sees nothing,
+#   - an operator without credentials, and one with another role's (sensor),
+#     cannot send a change,
+#   - a stray dynamics without credentials joins nothing,
+# and the campaign's rows are the local rig's, byte for byte.
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+rig=214
+"$root/launch/credentials.sh" --out "$work/cred" > /dev/null || fail "credentials.sh failed"
+export HYDESTOC_CREDENTIALS="$work/cred"
+started+=("$work/set")
+"$root/launch/up.sh" pid --rig $rig --run-dir "$work/set" > /dev/null || fail "up.sh refused"
+flags=(--controller pid --scenario reference --episodes 30 --seed 4)
+CYCLONEDDS_URI="$(dds_uri clock)" "$bin/hydestoc-clock" --rig $rig "${flags[@]}" --out "$work/dds" \
+  --log-level warn > /dev/null 2> "$work/clock.err" &
+clock=$!
+echo "$clock clock" >> "$work/set/pids"  # stopped on a failure too
+dynamics="dynamics-$(pid_of "$work/set" dynamics)"
+plain="file://$root/config/cyclonedds-loopback.xml"
+CYCLONEDDS_URI="$plain" "$bin/hydestoc-dynamics" --rig $rig > /dev/null 2>&1 &
+stray=$!
+echo "$stray stray-dynamics" >> "$work/set/pids"
+
+CYCLONEDDS_URI="$(dds_uri ctl)" "$bin/hydestoc-ctl" --rig $rig --roster --wait-member "$dynamics" \
+  --timeout 20 > "$work/roster.txt" 2>&1 || fail "a credentialed operator saw no roster: $(cat "$work/roster.txt")"
+CYCLONEDDS_URI="$plain" "$bin/hydestoc-ctl" --rig $rig --roster --wait-member "$dynamics" \
+  --timeout 3 > "$work/rogue-roster.txt" 2>&1 && fail "a participant without credentials read the roster"
+grep -q "$dynamics" "$work/rogue-roster.txt" && fail "a participant without credentials saw $dynamics"
+for uri in "$plain" "file://$work/cred/sensor.xml"; do
+  CYCLONEDDS_URI="$uri" "$bin/hydestoc-ctl" --rig $rig --change tvc=off --from-episode 25 \
+    --timeout 3 > "$work/rogue-change.txt" 2>&1 && fail "$uri: a change went through: $(cat "$work/rogue-change.txt")"
+done
+
+wait $clock || fail "the secured campaign exited $?: $(cat "$work/clock.err")"
+local_twin "$work/local" "${flags[@]}"
+cmp "$work/dds/episodes.csv" "$work/local/episodes.csv" || fail "the secured campaign differs from the local rig"
+echo "ok: secured rig; no roster, no change and no member from outside its credentials"
