@@ -57,8 +57,8 @@ int main(int argc, char** argv) {
                              [](const auto&) { return true; });
         };
         h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
-          measurements.drop_before({e.campaign, e.episode, 0});
-          commands.drop_before({e.campaign, e.episode, 0, ""});
+          measurements.start_episode(e.campaign, e.episode);
+          commands.start_episode(e.campaign, e.episode);
           std::optional<GuidanceRule> rule;
           try {
             rule = parse_rule(e.rule, "the episode start's rule");

@@ -21,7 +21,7 @@ int run_guidance_node(const NodeConfig& config, NodeRuntime& node, const std::st
                            [](const auto& m) { return std::isfinite(m.x_m); });
   };
   h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
-    measurements.drop_before({e.campaign, e.episode, 0});
+    measurements.start_episode(e.campaign, e.episode);
     law.reset();
   };
   h.step = [&](const hydestoc_msg_Tick& t) {

@@ -31,7 +31,7 @@ int run_state_node(const NodeConfig& config, NodeRuntime& node, const std::strin
                      [](const auto& m) { return std::isfinite(m.x_m) && std::isfinite(m.y_m); });
   };
   h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
-    states.drop_before({e.campaign, e.episode, 0});
+    states.start_episode(e.campaign, e.episode);
     reset(e);
   };
   h.step = [&](const hydestoc_msg_Tick& t) {

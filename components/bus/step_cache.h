@@ -45,8 +45,32 @@ class StepCache {
     const auto it = samples_.find(key);
     return it == samples_.end() ? nullptr : &it->second;
   }
-  /// Drops every sample whose key sorts before `key`.
-  void drop_before(const Key& key) { samples_.erase(samples_.begin(), samples_.lower_bound(key)); }
+  /// At the start of `episode` of `campaign`: drops that campaign's samples
+  /// of earlier episodes. Another campaign's samples stay, since this member
+  /// may yet go over to it: of two clocks started at once, a member can
+  /// begin the one that stops first and then the other, whose first steps
+  /// may have come already (campaign ids are random, so "sorts before" says
+  /// nothing across campaigns). At most kOtherCampaignSamples of them are
+  /// kept, the lowest keys going first.
+  void start_episode(std::uint32_t campaign, std::uint32_t episode) {
+    std::size_t others = 0;
+    std::erase_if(samples_, [&](const auto& entry) {
+      const Key& k = entry.first;
+      if (std::get<0>(k) != campaign)
+        return ++others, false;
+      return std::get<1>(k) < episode;
+    });
+    for (auto it = samples_.begin(); others > kOtherCampaignSamples && it != samples_.end();) {
+      if (std::get<0>(it->first) == campaign) {
+        ++it;
+        continue;
+      }
+      it = samples_.erase(it);
+      --others;
+    }
+  }
+  std::size_t size() const { return samples_.size(); }
+  static constexpr std::size_t kOtherCampaignSamples = 4096;
   void clear() { samples_.clear(); }
   std::int64_t refused() const { return refused_; }
 

@@ -15,7 +15,7 @@ rig=214
 export HYDESTOC_CREDENTIALS="$work/cred"
 started+=("$work/set")
 "$root/launch/up.sh" pid --rig $rig --run-dir "$work/set" > /dev/null || fail "up.sh refused"
-flags=(--controller pid --scenario reference --episodes 30 --seed 4)
+flags=(--controller pid --scenario reference --episodes 60 --seed 4)  # long enough for the probes
 CYCLONEDDS_URI="$(dds_uri clock)" "$bin/hydestoc-clock" --rig $rig "${flags[@]}" --out "$work/dds" \
   --log-level warn > /dev/null 2> "$work/clock.err" &
 clock=$!
@@ -32,7 +32,7 @@ CYCLONEDDS_URI="$plain" "$bin/hydestoc-ctl" --rig $rig --roster --wait-member "$
   --timeout 3 > "$work/rogue-roster.txt" 2>&1 && fail "a participant without credentials read the roster"
 grep -q "$dynamics" "$work/rogue-roster.txt" && fail "a participant without credentials saw $dynamics"
 for uri in "$plain" "file://$work/cred/sensor.xml"; do
-  CYCLONEDDS_URI="$uri" "$bin/hydestoc-ctl" --rig $rig --change tvc=off --from-episode 25 \
+  CYCLONEDDS_URI="$uri" "$bin/hydestoc-ctl" --rig $rig --change tvc=off --from-episode 50 \
     --timeout 3 > "$work/rogue-change.txt" 2>&1 && fail "$uri: a change went through: $(cat "$work/rogue-change.txt")"
 done
 
