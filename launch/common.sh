@@ -7,6 +7,21 @@ export CYCLONEDDS_URI="file://$root/config/cyclonedds-loopback.xml"
 
 die() { echo "$(basename "$0"): $*" >&2; exit 2; }
 
+# usage_on_help "$@": -h or --help (before any --) prints the script's
+# opening comment, its usage, and exits 0.
+usage_on_help() {
+  local a
+  for a in "$@"; do
+    case "$a" in
+      --) return 0 ;;
+      -h | --help)
+        awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"
+        exit 0
+        ;;
+    esac
+  done
+}
+
 # dds_uri ROLE: the Cyclone configuration a process of ROLE runs with: its
 # role's secured one from HYDESTOC_CREDENTIALS (launch/credentials.sh) when
 # that is set, else the loopback one.

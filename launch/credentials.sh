@@ -12,6 +12,7 @@
 # CA, i.e. one run of this script.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+usage_on_help "$@"
 out=""
 roles="dynamics sensor wind arbiter pid ddpg mpc clock ctl recorder replay"
 while [ $# -gt 0 ]; do

@@ -11,7 +11,8 @@
 #   launch/demo.sh [--episodes N] [--seed S] [--scenario SET] [--policy FILE] [--h-switch M]
 #                  [--gains FILE]   (the study's laws' PID gains; default: the reference PID)
 set -euo pipefail
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+usage_on_help "$@"
 episodes=30; seed=1; scenario=reference; h_switch=8
 policy="$root/config/policies/ddpg-reference.json"; gains=()
 tuned=(--gains "$root/config/pid_gains_hydestoc.yaml" --blend-steps 60 --side-modulation sigma-delta)

@@ -2,6 +2,9 @@
 # Installs the Debian packages hydestoc needs, only those missing (a no-op
 # when all are there). Needs root (or sudo) only when something is missing.
 set -euo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+usage_on_help "$@"
+[ $# -eq 0 ] || die "takes no arguments, got '$1' (--help: what it does)"
 
 packages=(
   cmake g++ make pkg-config

@@ -3,6 +3,7 @@
 #   launch/down.sh [--rig N | --run-dir DIR]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+usage_on_help "$@"
 rig=0; dir=""
 while [ $# -gt 0 ]; do
   case "$1" in

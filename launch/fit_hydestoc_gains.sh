@@ -10,6 +10,7 @@
 #   launch/fit_hydestoc_gains.sh --out DIR [--policy FILE] [--jobs 2]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+usage_on_help "$@"
 out=""; jobs=2; policy="$root/config/policies/ddpg-reference.json"
 while [ $# -gt 0 ]; do
   case "$1" in

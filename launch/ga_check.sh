@@ -6,6 +6,7 @@
 #   launch/ga_check.sh GA_DIR --out DIR [--seeds 101,102,103] [--episodes 600] [--landings 100]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+usage_on_help "$@"
 ga=""; out=""; seeds="101,102,103"; episodes=600; landings=100
 while [ $# -gt 0 ]; do
   case "$1" in

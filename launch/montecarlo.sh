@@ -7,6 +7,7 @@
 # never meet (200..230 are left to the tests, which pick their own).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+usage_on_help "$@"
 [ $# -ge 1 ] || die "usage: launch/montecarlo.sh SET [--rig N] CLOCK_FLAGS... --out DIR"
 set_name="$1"; shift
 set_members "$set_name" > /dev/null

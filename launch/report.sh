@@ -10,6 +10,7 @@
 # the report goes to RUN_DIR/report unless --out is given.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+usage_on_help "$@"
 runs=(); out=""; check=0; replace=()
 while [ $# -gt 0 ]; do
   case "$1" in

@@ -10,6 +10,7 @@
 #   launch/reproduce_policy.sh POLICY.json [-- hydestoc-train flags]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+usage_on_help "$@"
 [ $# -ge 1 ] || die "usage: reproduce_policy.sh POLICY.json [-- hydestoc-train flags]"
 policy="$1"; shift
 extra=()

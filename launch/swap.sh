@@ -9,6 +9,7 @@
 # Prints what the clock answered; exit 0 when it took effect.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+usage_on_help "$@"
 rig=0; dir=""; replace=""; ctl=(); extra=()
 while [ $# -gt 0 ]; do
   case "$1" in

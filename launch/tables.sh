@@ -13,6 +13,7 @@
 #                    [--sets "reference wind50 wind50_dir wind50_ground"]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+usage_on_help "$@"
 episodes=1000; seed=9001; out=""; sets="reference wind50 wind50_dir wind50_ground"
 policy="$root/config/policies/ddpg-reference.json"
 fitted="$root/config/pid_gains_fitted.yaml"

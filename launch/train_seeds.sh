@@ -7,6 +7,7 @@
 #   e.g. launch/train_seeds.sh --out runs/seeds -- --episodes 300 --tau 0.005
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+usage_on_help "$@"
 seeds=10; out=""
 while [ $# -gt 0 ]; do
   case "$1" in

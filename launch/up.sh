@@ -7,6 +7,7 @@
 # "pid member" per line). Default DIR: runs/rig-N. Prints DIR.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+usage_on_help "$@"
 [ $# -ge 1 ] || die "usage: launch/up.sh SET [--rig N] [--run-dir DIR] [-- member flags]"
 set_name="$1"; shift
 rig=0; dir=""; extra=(); policy=; mpc=

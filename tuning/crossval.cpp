@@ -134,6 +134,11 @@ std::string crossval_text(const CrossvalResult& r) {
   }
   t += fmt::format("best agent: {} (mean fitness {:.3f})\n", r.agents[r.best_agent],
                    r.fitness[r.best_agent]);
+  // The RSFs' returns have other scales, so a raw maximum would pick the
+  // most generous RSF for every agent.
+  t += "best RSF per agent: the column where the agent's z-score (its return standardised over "
+       "every agent's "
+       "returns under that RSF) is highest\n";
   for (std::size_t i = 0; i < r.agents.size(); ++i)
     t += fmt::format("best RSF for {}: {}\n", r.agents[i], r.rsfs[r.best_rsf[i]]);
   return t;

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
                "hydestoc-clock");
   hydestoc::CampaignOptions options;
   hydestoc::add_campaign_options(app, options);
+  // Not the clock's (refused below, pointing at the local rig): out of --help.
+  app.get_option("--trajectories")->group("");
   std::uint32_t rig = 0;
   std::string campaign_file;
   double startup_s = 20.0, deadline_s = 5.0, rejoin_s = 3.0, realtime = 0.0;

@@ -16,6 +16,8 @@ int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& b
   app.add_option("--log-level", level, "trace, debug, info, warn, error, critical or off")
       ->capture_default_str();
   app.add_option("--log-file", log_file, "also write the log to this file");
+  app.set_version_flag(
+      "--version", std::string(app.get_name()) + " " HYDESTOC_VERSION " (" HYDESTOC_TOOL_BUILD ")");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -87,6 +87,25 @@ launch="$(dirname "$0")/../../launch"
 expect_refused "--out DIR is required" "$launch/tables.sh"
 expect_refused "unknown argument '--episodez'" "$launch/tables.sh" --episodez 3
 expect_refused "--seeds: expected a positive whole number, got 'x'" "$launch/train_seeds.sh" --out "$work/seeds" --seeds x
+expect_refused "takes no arguments, got '--fast'" "$launch/build.sh" --fast
+expect_refused "takes no arguments, got 'all'" "$launch/deps.sh" all
+expect_refused "HYDESTOC_CREDENTIALS: no $work/nocred/clock.xml" env HYDESTOC_CREDENTIALS="$work/nocred" \
+  "$launch/montecarlo.sh" pid --controller pid --episodes 1 --out "$work/mc"
+# Every tool answers --version with its name, version and build.
+for tool in "$bin"/hydestoc-* "$bin"/../tuning/hydestoc-*; do
+  name=$(basename "$tool")
+  if ! "$tool" --version 2>&1 | grep -q "^$name [0-9][0-9.]* (g++ "; then
+    echo "FAIL: $name --version: $("$tool" --version 2>&1 | head -2)"; failures=$((failures + 1))
+  fi
+done
+# Every launch script answers --help with its usage, and starts nothing.
+for script in "$launch"/*.sh; do
+  [ "$(basename "$script")" = common.sh ] && continue
+  if ! "$script" --help > "$work/help" 2>&1 || ! grep -q "[a-z]" "$work/help" ||
+    grep -q "^train_seeds:\|^up.sh:\|^montecarlo:" "$work/help"; then
+    echo "FAIL: $script --help"; cat "$work/help"; failures=$((failures + 1))
+  fi
+done
 expect_refused "usage: reproduce_policy.sh POLICY.json" "$launch/reproduce_policy.sh"
 expect_refused "cut.json: not a usable policy file" "$launch/reproduce_policy.sh" "$work/cut.json"
 expect_refused "unknown argument '--vehicle' (hydestoc-train's flags go after --)" "$launch/reproduce_policy.sh" "$launch/../config/policies/ddpg-reference.json" --vehicle x.yaml
