@@ -24,7 +24,14 @@ done
 [[ "$rig" =~ ^[0-9]+$ ]] && [ "$rig" -le 230 ] || die "--rig: expected 0..230, got '$rig'"
 dir="${dir:-$root/runs/rig-$rig}"
 members=$(set_members "$set_name")
-[ -f "$dir/pids" ] && die "$dir/pids exists: the set seems up already (launch/down.sh --run-dir $dir)"
+if [ -f "$dir/pids" ]; then
+  while read -r pid member; do
+    kill -0 "$pid" 2>/dev/null &&
+      die "$dir/pids: $member (pid $pid) is running: the set is up already (launch/down.sh --run-dir $dir)"
+  done < "$dir/pids"
+  echo "up.sh: $dir/pids lists no live process: removed (a set that was not brought down)" >&2
+  rm -f "$dir/pids"
+fi
 # Every refusal before the first start: a refused set leaves nothing
 # running and no folder behind.
 for m in $members; do

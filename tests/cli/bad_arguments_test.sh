@@ -115,6 +115,20 @@ if pgrep -f -- "--rig 229 " > /dev/null; then
   echo "FAIL: a refused launch/up.sh left members running"; failures=$((failures + 1))
   pkill -f -- "--rig 229 " || true
 fi
+# A pids file of a set still running is refused, naming the live member;
+# one of dead processes (a set never brought down) is removed, not a block.
+mkdir -p "$work/stale"
+sleep 30 & alive=$!
+echo "$alive dynamics" > "$work/stale/pids"
+expect_refused "dynamics (pid $alive) is running" "$up" pid --rig 229 --run-dir "$work/stale"
+kill $alive; wait $alive 2>/dev/null
+if ! "$up" pid --rig 229 --run-dir "$work/stale" > /dev/null 2> "$work/stale.err" ||
+  ! grep -q "lists no live process: removed" "$work/stale.err"; then
+  echo "FAIL: a stale pids file blocked launch/up.sh: $(cat "$work/stale.err")"; failures=$((failures + 1))
+else
+  echo "ok: a stale pids file is removed"
+fi
+"$(dirname "$up")/down.sh" --run-dir "$work/stale" > /dev/null 2>&1
 
 pidfit="$1/tuning/hydestoc-pidfit"
 expect_refused "--ensemble: expected SET:EPISODES" "$pidfit" --ensemble reference

@@ -173,17 +173,22 @@ ReplayBuffer::Batch random_batch(int state_size, int action_size, int n, Rng& rn
   return b;
 }
 
+/// The critic's loss after 300 more updates on one batch, over its first.
+float critic_loss_ratio(DdpgAgent& agent, const ReplayBuffer::Batch& batch) {
+  const float first = agent.update(batch).critic_loss;
+  float last = first;
+  for (int i = 0; i < 300; ++i)
+    last = agent.update(batch).critic_loss;
+  return last / first;
+}
+
 TEST(DdpgAgent, CriticFitsTheTdTargetsOfAFixedBatch) {
   Rng rng(7);
   DdpgSettings s;
   s.batch = 32;
   DdpgAgent agent(3, 2, s, rng);
   const ReplayBuffer::Batch batch = random_batch(3, 2, 32, rng);
-  const float first = agent.update(batch).critic_loss;
-  float last = first;
-  for (int i = 0; i < 300; ++i)
-    last = agent.update(batch).critic_loss;
-  EXPECT_LT(last, 0.1f * first);
+  EXPECT_LT(critic_loss_ratio(agent, batch), 0.1f);
 }
 
 TEST(DdpgAgent, ActorStepRaisesTheCriticsValueOfItsActions) {
@@ -228,11 +233,7 @@ TEST(DdpgAgent, Td3CriticFitsAndItsActorMovesEverySecondUpdate) {
   agent.update(batch);
   EXPECT_NE(agent.actor().layers()[0].w, start);
   // The TD targets move with the smoothing noise, so the loss falls, not to 0.
-  const float first = agent.update(batch).critic_loss;
-  float last = first;
-  for (int i = 0; i < 300; ++i)
-    last = agent.update(batch).critic_loss;
-  EXPECT_LT(last, 0.3f * first);
+  EXPECT_LT(critic_loss_ratio(agent, batch), 0.3f);
 }
 
 TEST(DdpgAgent, Td3SameSeedGivesTheSameBitsAndRestoresItsNoise) {
