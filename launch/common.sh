@@ -22,17 +22,17 @@ usage_on_help() {
   done
 }
 
-# dds_uri ROLE: the Cyclone configuration a process of ROLE runs with: its
-# role's secured one from HYDESTOC_CREDENTIALS (launch/credentials.sh) when
-# that is set, else the loopback one.
-dds_uri() {
-  if [ -z "${HYDESTOC_CREDENTIALS:-}" ]; then
-    echo "$CYCLONEDDS_URI"
-    return
-  fi
+# role_uri ROLE: sets $uri to the Cyclone configuration a process of ROLE
+# runs with: its role's secured one from HYDESTOC_CREDENTIALS
+# (launch/credentials.sh) when that is set, else the loopback one. A role
+# without one stops the script here (not in a $(...), where the command
+# would run on with an empty CYCLONEDDS_URI, i.e. Cyclone's defaults).
+role_uri() {
+  uri="$CYCLONEDDS_URI"
+  [ -z "${HYDESTOC_CREDENTIALS:-}" ] && return 0
   local file="$HYDESTOC_CREDENTIALS/$1.xml"
   [ -f "$file" ] || die "HYDESTOC_CREDENTIALS: no $file (launch/credentials.sh --out DIR issues one per role)"
-  echo "file://$(cd "$(dirname "$file")" && pwd)/$(basename "$file")"
+  uri="file://$(cd "$(dirname "$file")" && pwd)/$(basename "$file")"
 }
 
 # need_new_out DIR: refuses an empty --out or one that exists (nothing good

@@ -89,6 +89,8 @@ cat > "$work/governance.xml" <<'XML'
 XML
 sign "$work/governance.xml" "$work/governance.p7s"
 
+# Where the files will be once $work is renamed: the Cyclone files name them.
+final="$(cd "$(dirname "$out")" && pwd)/$(basename "$out")"
 topics_xml() {
   local t
   for t in "$@"; do printf '<topic>%s</topic>' "$t"; done
@@ -122,7 +124,6 @@ for r in $roles; do
 </dds>
 XML
   sign "$work/$r.permissions.xml" "$work/$r.permissions.p7s"
-  final="$(cd "$(dirname "$out")" && pwd)/$(basename "$out")"
   # The loopback configuration with the Security element added.
   sed "s|</Domain>|$(tr -d '\n' <<XML
     <Security>

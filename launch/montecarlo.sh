@@ -29,13 +29,13 @@ if [ -z "$rig" ]; then  # the first id with no live set of this host on it
   [ -n "$rig" ] || die "no free rig id"
   trap 'rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
 fi
-dds_uri clock > /dev/null  # refused before anything starts
+role_uri clock  # refused before anything starts
 dir=$(mktemp -d "${TMPDIR:-/tmp}/hydestoc-rig$rig-XXXXXX")
 "$root/launch/up.sh" "$set_name" --rig "$rig" --run-dir "$dir" ${sources[@]+"${sources[@]}"} \
   -- ${files[@]+"${files[@]}"} > /dev/null
 trap '"$root/launch/down.sh" --run-dir "$dir"; rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
 status=0
-CYCLONEDDS_URI="$(dds_uri clock)" "$bin/hydestoc-clock" --rig "$rig" --log-file "$dir/logs/clock.log" "${flags[@]}" || status=$?
+CYCLONEDDS_URI="$uri" "$bin/hydestoc-clock" --rig "$rig" --log-file "$dir/logs/clock.log" "${flags[@]}" || status=$?
 if [ $status -ne 0 ]; then
   echo "montecarlo: the clock exited $status; member logs in $dir/logs" >&2
   for f in "$dir"/logs/*.stderr; do [ -s "$f" ] && { echo "== $f" >&2; tail -5 "$f" >&2; }; done

@@ -23,13 +23,16 @@ while [ $# -gt 0 ]; do
 done
 if [ -z "$replace" ]; then
   [ ${#ctl[@]} -gt 0 ] || die "expected --change or --replace"
-  CYCLONEDDS_URI="$(dds_uri ctl)" exec "$bin/hydestoc-ctl" --rig "$rig" "${ctl[@]}"
+  role_uri ctl
+  CYCLONEDDS_URI="$uri" exec "$bin/hydestoc-ctl" --rig "$rig" "${ctl[@]}"
 fi
 dir="${dir:-$root/runs/rig-$rig}"
 [ -x "$bin/hydestoc-$replace" ] || die "--replace: no guidance component hydestoc-$replace"
 mkdir -p "$dir/logs"
-CYCLONEDDS_URI="$(dds_uri "$replace")" "$bin/hydestoc-$replace" --rig "$rig" --log-file "$dir/logs/$replace-new.log" "${extra[@]}" \
+role_uri "$replace"
+CYCLONEDDS_URI="$uri" "$bin/hydestoc-$replace" --rig "$rig" --log-file "$dir/logs/$replace-new.log" "${extra[@]}" \
   > /dev/null 2>> "$dir/logs/$replace-new.stderr" &
 new=$!
 echo "$new $replace" >> "$dir/pids"
-CYCLONEDDS_URI="$(dds_uri ctl)" "$bin/hydestoc-ctl" --rig "$rig" --roster --wait-member "$replace-$new" --timeout 20
+role_uri ctl
+CYCLONEDDS_URI="$uri" "$bin/hydestoc-ctl" --rig "$rig" --roster --wait-member "$replace-$new" --timeout 20

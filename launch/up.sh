@@ -36,7 +36,7 @@ fi
 # running and no folder behind.
 for m in $members; do
   [ -x "$bin/hydestoc-$m" ] || die "no $bin/hydestoc-$m: build first (launch/build.sh)"
-  dds_uri "$m" > /dev/null
+  role_uri "$m"
   if [ "$m" = ddpg ] && [ -z "$policy" ]; then
     die "set '$set_name' has a ddpg member: give --policy FILE"
   fi
@@ -46,7 +46,8 @@ for m in $members; do
   own=()
   [ "$m" = ddpg ] && own=(--policy "$policy")
   [ "$m" = mpc ] && [ -n "$mpc" ] && own=(--mpc "$mpc")
-  CYCLONEDDS_URI="$(dds_uri "$m")" "$bin/hydestoc-$m" --rig "$rig" --log-file "$dir/logs/$m.log" --log-level info ${own[@]+"${own[@]}"} ${extra[@]+"${extra[@]}"} \
+  role_uri "$m"
+  CYCLONEDDS_URI="$uri" "$bin/hydestoc-$m" --rig "$rig" --log-file "$dir/logs/$m.log" --log-level info ${own[@]+"${own[@]}"} ${extra[@]+"${extra[@]}"} \
     > /dev/null 2>> "$dir/logs/$m.stderr" &
   echo "$! $m" >> "$dir/pids"
 done

@@ -10,7 +10,8 @@ source "$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/launch/common.sh"
 episodes="${1:-20}"
 work=$(mktemp -d); trap 'stop_pids "$work/pids"; rm -rf "$work"' EXIT
 rate() {  # rate RIG LABEL: run the clock, print its lockstep line
-  CYCLONEDDS_URI="$(dds_uri clock)" "$bin/hydestoc-clock" --rig "$1" --controller pid --scenario reference --episodes "$episodes" \
+  role_uri clock
+  CYCLONEDDS_URI="$uri" "$bin/hydestoc-clock" --rig "$1" --controller pid --scenario reference --episodes "$episodes" \
     --seed 1 --out "$work/run-$1" --log-file "$work/clock-$1.log" > /dev/null 2>&1
   echo "$2: $(grep -o 'lockstep: .*' "$work/clock-$1.log")"
 }
@@ -28,7 +29,8 @@ stop_pids "$work/pids"
 "$root/launch/credentials.sh" --out "$work/cred" > /dev/null
 export HYDESTOC_CREDENTIALS="$work/cred"
 for m in dynamics sensor wind pid arbiter; do
-  CYCLONEDDS_URI="$(dds_uri $m)" "$bin/hydestoc-$m" --rig 223 --log-level warn > /dev/null 2>&1 &
+  role_uri $m
+  CYCLONEDDS_URI="$uri" "$bin/hydestoc-$m" --rig 223 --log-level warn > /dev/null 2>&1 &
   echo "$! $m" >> "$work/pids"
 done
 secured=$(rate 223 "secured   ")

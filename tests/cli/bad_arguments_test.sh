@@ -91,6 +91,10 @@ expect_refused "takes no arguments, got '--fast'" "$launch/build.sh" --fast
 expect_refused "takes no arguments, got 'all'" "$launch/deps.sh" all
 expect_refused "HYDESTOC_CREDENTIALS: no $work/nocred/clock.xml" env HYDESTOC_CREDENTIALS="$work/nocred" \
   "$launch/montecarlo.sh" pid --controller pid --episodes 1 --out "$work/mc"
+# A role without credentials stops the script before its process runs on
+# Cyclone's defaults.
+expect_refused "HYDESTOC_CREDENTIALS: no $work/nocred/ctl.xml" env HYDESTOC_CREDENTIALS="$work/nocred" \
+  "$launch/swap.sh" --rig 229 --change tvc=off --timeout 1
 # Every tool answers --version with its name, version and build.
 for tool in "$bin"/hydestoc-* "$bin"/../tuning/hydestoc-*; do
   name=$(basename "$tool")

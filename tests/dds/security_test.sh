@@ -16,7 +16,8 @@ export HYDESTOC_CREDENTIALS="$work/cred"
 started+=("$work/set")
 "$root/launch/up.sh" pid --rig $rig --run-dir "$work/set" > /dev/null || fail "up.sh refused"
 flags=(--controller pid --scenario reference --episodes 60 --seed 4)  # long enough for the probes
-CYCLONEDDS_URI="$(dds_uri clock)" "$bin/hydestoc-clock" --rig $rig "${flags[@]}" --out "$work/dds" \
+role_uri clock
+CYCLONEDDS_URI="$uri" "$bin/hydestoc-clock" --rig $rig "${flags[@]}" --out "$work/dds" \
   --log-level warn > /dev/null 2> "$work/clock.err" &
 clock=$!
 echo "$clock clock" >> "$work/set/pids"  # stopped on a failure too
@@ -26,7 +27,8 @@ CYCLONEDDS_URI="$plain" "$bin/hydestoc-dynamics" --rig $rig > /dev/null 2>&1 &
 stray=$!
 echo "$stray stray-dynamics" >> "$work/set/pids"
 
-CYCLONEDDS_URI="$(dds_uri ctl)" "$bin/hydestoc-ctl" --rig $rig --roster --wait-member "$dynamics" \
+role_uri ctl
+CYCLONEDDS_URI="$uri" "$bin/hydestoc-ctl" --rig $rig --roster --wait-member "$dynamics" \
   --timeout 20 > "$work/roster.txt" 2>&1 || fail "a credentialed operator saw no roster: $(cat "$work/roster.txt")"
 CYCLONEDDS_URI="$plain" "$bin/hydestoc-ctl" --rig $rig --roster --wait-member "$dynamics" \
   --timeout 3 > "$work/rogue-roster.txt" 2>&1 && fail "a participant without credentials read the roster"
