@@ -58,6 +58,10 @@ target_compile_options(simbody_debian INTERFACE -UNDEBUG)
 enable_testing()
 include(GoogleTest)
 
+# What a build is, in a tool's --version and a policy's provenance: a
+# policy's bits depend on it.
+set(HYDESTOC_BUILD_DESCRIPTION "g++ ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} isa=${HYDESTOC_ISA}")
+
 add_subdirectory(idl)
 add_subdirectory(sim)
 add_subdirectory(components)

@@ -14,7 +14,7 @@ target_link_libraries(hydestoc_base PUBLIC yaml-cpp spdlog::spdlog Eigen3::Eigen
 add_library(hydestoc_tool STATIC base/tool_main.cpp)
 target_link_libraries(hydestoc_tool PUBLIC hydestoc_base CLI11::CLI11)
 target_compile_definitions(hydestoc_tool PRIVATE HYDESTOC_VERSION="${PROJECT_VERSION}"
-  HYDESTOC_TOOL_BUILD="g++ ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} isa=${HYDESTOC_ISA}")
+  HYDESTOC_BUILD="${HYDESTOC_BUILD_DESCRIPTION}")
 
 add_library(hydestoc_vehicle STATIC
   actuators.cpp

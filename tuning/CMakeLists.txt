@@ -6,8 +6,7 @@ target_link_libraries(hydestoc-policy PRIVATE hydestoc_ddpg hydestoc_tool)
 add_library(hydestoc_training STATIC checkpoint.cpp landing_env.cpp trainer.cpp)
 target_link_libraries(hydestoc_training PUBLIC hydestoc_rig hydestoc_ddpg)
 # Recorded in every policy it trains: a policy's bits depend on the build.
-target_compile_definitions(hydestoc_training PRIVATE
-  HYDESTOC_BUILD="g++ ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE} isa=${HYDESTOC_ISA}")
+target_compile_definitions(hydestoc_training PRIVATE HYDESTOC_BUILD="${HYDESTOC_BUILD_DESCRIPTION}")
 # The hyper-parameter flags of every tool that trains.
 add_library(hydestoc_trainer_options STATIC trainer_options.cpp)
 target_link_libraries(hydestoc_trainer_options PUBLIC hydestoc_training hydestoc_tool)

@@ -137,8 +137,7 @@ std::string crossval_text(const CrossvalResult& r) {
   // The RSFs' returns have other scales, so a raw maximum would pick the
   // most generous RSF for every agent.
   t += "best RSF per agent: the column where the agent's z-score (its return standardised over "
-       "every agent's "
-       "returns under that RSF) is highest\n";
+       "every agent's returns under that RSF) is highest\n";
   for (std::size_t i = 0; i < r.agents.size(); ++i)
     t += fmt::format("best RSF for {}: {}\n", r.agents[i], r.rsfs[r.best_rsf[i]]);
   return t;

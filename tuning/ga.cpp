@@ -229,7 +229,7 @@ void mutate(Offspring& o, bool hyper, Rng& rng) {
 
 struct PolicyTest {
   double fitness = 0.0;  ///< mean potential-based fitness
-  double main_throttle = 0.0, side_share = 0.0, nozzle_deg = 0.0;
+  ActuatorUsage usage;
 };
 
 /// A policy flown alone on `n` seeded landings: its mean fitness and how it
@@ -241,22 +241,23 @@ PolicyTest test_policy(const GaJob& job, const fs::path& policy, std::uint64_t s
   LocalRig rig(setup);
   const VehicleConfig& v = setup.vehicle;
   PolicyTest t;
+  ActuatorUsage& u = t.usage;
   double airborne = 0.0;
   const StepObserver usage = [&](const StepRecord& r) {
     if (r.state.foot_contact[0] || r.state.foot_contact[1])
       return;
     airborne += 1.0;
-    t.main_throttle += main_throttle(v, r.command.fe);
-    t.side_share += side_power(v, r.command.fs) > 0.0 ? 1.0 : 0.0;
-    t.nozzle_deg += std::abs(r.command.psi_rad) * 180.0 / M_PI;
+    u.main_throttle += main_throttle(v, r.command.fe);
+    u.side_share += side_power(v, r.command.fs) > 0.0 ? 1.0 : 0.0;
+    u.nozzle_deg += std::abs(r.command.psi_rad) * 180.0 / M_PI;
   };
   for (int e = 0; e < n; ++e)
     t.fitness += rig.run_episode(seed, static_cast<std::uint64_t>(e), usage).result.fitness;
   t.fitness /= n;
   if (airborne > 0.0) {
-    t.main_throttle /= airborne;
-    t.side_share /= airborne;
-    t.nozzle_deg /= airborne;
+    u.main_throttle /= airborne;
+    u.side_share /= airborne;
+    u.nozzle_deg /= airborne;
   }
   return t;
 }
@@ -285,7 +286,7 @@ std::uint64_t ga_fingerprint(const GaJob& job) {
 /// usage of the first.
 struct Evaluation {
   double mean = 0.0, spread = 0.0;
-  PolicyTest usage;
+  ActuatorUsage usage;
 };
 
 /// Finished evaluations by id, kept in DIR.partial/evaluations.csv after
@@ -308,7 +309,7 @@ class EvaluationLog {
     }
     for (int id; std::getline(in, line);) {
       Evaluation e;
-      PolicyTest& u = e.usage;
+      ActuatorUsage& u = e.usage;
       if (std::sscanf(line.c_str(), "%d,%lf,%lf,%lf,%lf,%lf", &id, &e.mean, &e.spread,
                       &u.main_throttle, &u.side_share, &u.nozzle_deg) != 6)
         throw InputError(
@@ -328,7 +329,7 @@ class EvaluationLog {
     const std::lock_guard lock(mutex_);
     done_[id] = e;
     // %a: the exact bits, so a resumed search ranks exactly as before.
-    const PolicyTest& u = e.usage;
+    const ActuatorUsage& u = e.usage;
     text_ += fmt::format("{},{:a},{:a},{:a},{:a},{:a}\n", id, e.mean, e.spread, u.main_throttle,
                          u.side_share, u.nozzle_deg);
     write_file_atomically(file_, header_ + text_);
@@ -350,9 +351,7 @@ void evaluate(const GaJob& job, const fs::path& work, Individual& ind, Evaluatio
   const auto record = [&ind](const Evaluation& e) {
     ind.fitness_mean = e.mean;
     ind.fitness_std = e.spread;
-    ind.main_throttle = e.usage.main_throttle;
-    ind.side_share = e.usage.side_share;
-    ind.nozzle_deg = e.usage.nozzle_deg;
+    ind.usage = e.usage;
   };
   if (const auto done = log.find(ind.id)) {
     record(*done);
@@ -385,7 +384,7 @@ void evaluate(const GaJob& job, const fs::path& work, Individual& ind, Evaluatio
     if (test.fitness >= s.elite_threshold)
       test = test_policy(job, t.dir / "policy.json", mix_seed(s.seed, 0xe117e), s.elite_landings);
     if (k == 0)
-      e.usage = test;
+      e.usage = test.usage;
     fitness.push_back(test.fitness);
   }
   e.mean = std::accumulate(fitness.begin(), fitness.end(), 0.0) / double(fitness.size());
@@ -424,8 +423,8 @@ std::string individuals_csv(const std::vector<Individual>& all) {
       csv += f == TermForm::kAbs ? ",abs" : ",square";
     const Hyperparameters& h = i.hyper;
     csv += fmt::format(",{},{},{},{},{},{},{},{},{},{}\n", h.actor_lr, h.critic_lr, h.gamma,
-                       h.batch, i.fitness_mean, i.fitness_std, i.main_throttle, i.side_share,
-                       i.nozzle_deg, fmt::join(i.training_seeds, ";"));
+                       h.batch, i.fitness_mean, i.fitness_std, i.usage.main_throttle,
+                       i.usage.side_share, i.usage.nozzle_deg, fmt::join(i.training_seeds, ";"));
   }
   return csv;
 }
@@ -465,7 +464,7 @@ std::string mapping_csv(const std::vector<Individual>& all) {
     }
     csv +=
         fmt::format("{},{},{},{},{},{},{}\n", i.id, term, i.rsf.weights[kMain] > 0.0 ? "on" : "off",
-                    i.fitness_mean, i.main_throttle, i.side_share, i.nozzle_deg);
+                    i.fitness_mean, i.usage.main_throttle, i.usage.side_share, i.usage.nozzle_deg);
   }
   return csv;
 }

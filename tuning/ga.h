@@ -54,6 +54,13 @@ inline constexpr std::array<std::array<double, 4>, 4> kHyperLadders{{{3e-5, 1e-4
                                                                      {0.95, 0.98, 0.99, 0.995},
                                                                      {32, 64, 100, 128}}};
 
+/// How an agent used its actuators over test landings' airborne steps: the
+/// mean main-engine throttle, the share of steps the side thrusters fire,
+/// the mean nozzle angle (deg).
+struct ActuatorUsage {
+  double main_throttle = 0.0, side_share = 0.0, nozzle_deg = 0.0;
+};
+
 struct GaSettings {
   int population = 8;
   int generations = 3;
@@ -82,10 +89,7 @@ struct Individual {
   std::vector<std::uint64_t> training_seeds;
   double fitness_mean = 0.0;  ///< mean over the trainings
   double fitness_std = 0.0;   ///< spread over the trainings
-  /// Over the test landings' airborne steps of the first training: the mean
-  /// main-engine throttle, the share of steps the side thrusters fire, the
-  /// mean nozzle angle (deg).
-  double main_throttle = 0.0, side_share = 0.0, nozzle_deg = 0.0;
+  ActuatorUsage usage;        ///< of its first training's agent
   bool evaluated = false;
 };
 

@@ -69,7 +69,6 @@ class StepCache {
       --others;
     }
   }
-  std::size_t size() const { return samples_.size(); }
   static constexpr std::size_t kOtherCampaignSamples = 4096;
   void clear() { samples_.clear(); }
   std::int64_t refused() const { return refused_; }

@@ -17,7 +17,7 @@ int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& b
       ->capture_default_str();
   app.add_option("--log-file", log_file, "also write the log to this file");
   app.set_version_flag(
-      "--version", std::string(app.get_name()) + " " HYDESTOC_VERSION " (" HYDESTOC_TOOL_BUILD ")");
+      "--version", std::string(app.get_name()) + " " HYDESTOC_VERSION " (" HYDESTOC_BUILD ")");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

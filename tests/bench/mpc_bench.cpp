@@ -25,7 +25,9 @@ int main(int argc, char** argv) {
   o.episodes = 20;
   o.seed = 9101;
   o.out = "unused";
-  app.add_option("--episodes", o.episodes, "reference episodes")->capture_default_str();
+  app.add_option("--episodes", o.episodes, "reference episodes")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   app.add_option("--seed", o.seed, "their base seed")->capture_default_str();
   app.add_option("--mpc", o.mpc_file, "MPC settings file (default: the shipped mpc.yaml)");
   return run_tool(app, argc, argv, [&] {

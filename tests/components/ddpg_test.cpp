@@ -236,24 +236,38 @@ TEST(DdpgAgent, Td3CriticFitsAndItsActorMovesEverySecondUpdate) {
   EXPECT_LT(critic_loss_ratio(agent, batch), 0.3f);
 }
 
-TEST(DdpgAgent, Td3SameSeedGivesTheSameBitsAndRestoresItsNoise) {
-  auto train = [](int first, int second) {
+TEST(DdpgAgent, Td3SameSeedGivesTheSameBitsAndACheckpointGoesOnAlike) {
+  DdpgSettings s = td3(DdpgSettings{});
+  s.batch = 16;
+  const auto train = [&](int first, int second, bool restore) {
     Rng rng(11);
-    DdpgSettings s = td3(DdpgSettings{});
-    s.batch = 16;
     DdpgAgent agent(3, 2, s, rng);
     const ReplayBuffer::Batch batch = random_batch(3, 2, 16, rng);
     for (int i = 0; i < first; ++i)
       agent.update(batch);
-    // A checkpoint's copy, restored: the noise and the delay go on alike.
-    DdpgAgent copy = agent;
-    copy.restore(agent.updates(), agent.noise_state());
+    // What a checkpoint carries, into an agent built afresh: every network and
+    // optimiser, and (or not) the update count and the smoothing stream.
+    Rng other(12);
+    DdpgAgent resumed(3, 2, s, other);
+    for (std::size_t n = 0; n < agent.networks().size(); ++n)
+      resumed.networks()[n]->layers() = agent.networks()[n]->layers();
+    for (std::size_t n = 0; n < agent.optimisers().size(); ++n) {
+      Adam<float>& from = *agent.optimisers()[n];
+      Adam<float>& to = *resumed.optimisers()[n];
+      to.first_moments() = from.first_moments();
+      to.second_moments() = from.second_moments();
+      to.set_steps(from.steps());
+    }
+    if (restore)
+      resumed.restore(agent.updates(), agent.noise_state());
     for (int i = 0; i < second; ++i)
-      copy.update(batch);
-    return copy.actor().layers()[0].w;
+      resumed.update(batch);
+    return resumed.actor().layers()[0].w;
   };
-  EXPECT_EQ(train(20, 0), train(20, 0));
-  EXPECT_EQ(train(7, 13), train(20, 0));
+  EXPECT_EQ(train(20, 0, true), train(20, 0, true));
+  EXPECT_EQ(train(7, 13, true), train(20, 0, true));
+  // Without the count and the stream the delay and the noise go otherwise.
+  EXPECT_NE(train(7, 13, false), train(20, 0, true));
 }
 
 }  // namespace
