@@ -7,7 +7,6 @@
 #include <cmath>
 
 #include "components/mpc/landing_plan_cost.h"
-#include "components/mpc/plan_model.h"
 
 namespace hydestoc {
 namespace {
@@ -82,15 +81,9 @@ double MpcGuidance::realise_throttle(double p) {
   return std::max((flown - minimum) / vehicle_.main_throttle_gain, 1e-9);
 }
 
-std::optional<ActuatorCommand> MpcGuidance::command(const Measurement& m) {
-  if (m.foot_contact[0] || m.foot_contact[1])
-    return ActuatorCommand{};
-  const PlanModel model = plan_model(vehicle_, std::max(0.0, m.propellant_kg));
-  if (!warm_)
-    cold_start(m, model.mass_kg);
-  const PlanState<double> start = plan_state(model, m);
+bool MpcGuidance::solve(const Measurement& m, const PlanModel& model,
+                        const PlanState<double>& start, int max_iterations) {
   const double expected_horizon = plan_.back();  // within its bounds on either path
-
   ceres::Problem problem;
   auto* cost = new ceres::DynamicAutoDiffCostFunction<LandingPlanCost, kStride>(new LandingPlanCost(
       model, config_, vehicle_.main_flow_kgps_per_throttle, start, last_flown_, expected_horizon));
@@ -113,29 +106,49 @@ std::optional<ActuatorCommand> MpcGuidance::command(const Measurement& m) {
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.num_threads = 1;
-  options.max_num_iterations = warm_ ? config_.max_iterations_warm : config_.max_iterations_cold;
+  options.max_num_iterations = max_iterations;
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
 
   const PlanEnd<double> end = roll_out(model, config_, vehicle_.main_flow_kgps_per_throttle, start,
                                        z, [](int, const PlanState<double>&) {});
-  stats_.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  stats_.iterations += static_cast<int>(summary.iterations.size()) - 1;
   stats_.converged = summary.termination_type == ceres::CONVERGENCE;
   stats_.horizon_s = plan_.back();
   stats_.miss_m = std::hypot(end.touchdown.x, end.feet_height);
   stats_.speed_error_mps =
       std::hypot(end.touchdown.vx, end.touchdown.vy - config_.touchdown_vy_mps);
-  const bool usable = summary.termination_type != ceres::FAILURE && finite(plan_) &&
-                      stats_.miss_m <= config_.max_miss_m &&
-                      stats_.speed_error_mps <= config_.max_speed_error_mps;
   spdlog::debug(
       "mpc step {}: {} iterations ({}), horizon {:.3f} s, plan ends {:.3f} m and {:.3f} m/s off "
       "its touchdown",
-      m.step, stats_.iterations, stats_.converged ? "converged" : "at the cap", stats_.horizon_s,
-      stats_.miss_m, stats_.speed_error_mps);
+      m.step, summary.iterations.size() - 1, stats_.converged ? "converged" : "at the cap",
+      stats_.horizon_s, stats_.miss_m, stats_.speed_error_mps);
+  return summary.termination_type != ceres::FAILURE && finite(plan_) &&
+         stats_.miss_m <= config_.max_miss_m &&
+         stats_.speed_error_mps <= config_.max_speed_error_mps;
+}
+
+std::optional<ActuatorCommand> MpcGuidance::command(const Measurement& m) {
+  if (m.foot_contact[0] || m.foot_contact[1])
+    return ActuatorCommand{};
+  const PlanModel model = plan_model(vehicle_, std::max(0.0, m.propellant_kg));
+  const PlanState<double> start = plan_state(model, m);
+  stats_ = {};
+  bool usable = false;
+  if (warm_) {
+    usable = solve(m, model, start, config_.max_iterations_warm);
+    stats_.retried = !usable;
+  }
+  // A warm start that leads nowhere (a gust, or a first plan stopped at its
+  // cap) is retried from the cold guess within the step, so the arbiter
+  // falls back only when that fails too.
   if (!usable) {
-    warm_ = false;  // the next step plans afresh
+    cold_start(m, model.mass_kg);
+    usable = solve(m, model, start, config_.max_iterations_cold);
+  }
+  if (!usable) {
+    warm_ = false;
     return std::nullopt;
   }
   warm_ = true;

@@ -3,7 +3,8 @@
 // Receding-horizon optimal-control guidance ("mpc"). Every step it plans
 // the rest of the descent from the measurement (landing_plan_cost.h: a free
 // horizon, piecewise-constant controls, touchdown at the pad) with Ceres,
-// warm-started from the last step's plan, and flies the plan's first knot:
+// warm-started from the last step's plan (retried from a cold guess within
+// the step when that plan is unusable), and flies the plan's first knot:
 //   - the throttle: at or above the engine's minimum as it is; below it (the
 //     engine cannot burn between off and its minimum) as a pulse train of off
 //     and minimum throttle whose mean is the plan's (sigma-delta);
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "components/mpc/mpc_config.h"
+#include "components/mpc/plan_model.h"
 #include "sim/signals.h"
 #include "sim/vehicle_config.h"
 
@@ -28,8 +30,9 @@ namespace hydestoc {
 
 /// What the last solve did (for benchmarks and logs).
 struct MpcSolveStats {
-  int iterations = 0;
+  int iterations = 0;  ///< of both solves when the warm one was retried
   bool converged = false;
+  bool retried = false;  ///< the warm plan was unusable and the cold guess solved again
   double horizon_s = 0.0;
   double miss_m = 0.0;           ///< of the plan's touchdown from the target
   double speed_error_mps = 0.0;  ///< of the plan's touchdown velocity
@@ -46,6 +49,10 @@ class MpcGuidance {
 
  private:
   void cold_start(const Measurement& m, double mass_kg);
+  /// Improves plan_ from its current value within the budget; whether the
+  /// result is usable (the validity bounds, finite, no solver failure).
+  bool solve(const Measurement& m, const PlanModel& model, const PlanState<double>& start,
+             int max_iterations);
   double realise_throttle(double p);
 
   MpcConfig config_;

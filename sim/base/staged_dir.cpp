@@ -1,13 +1,13 @@
 #include "sim/base/staged_dir.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
-#include <signal.h>
+#include <sys/file.h>
 #include <unistd.h>
-
-#include <cerrno>
 
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "sim/base/input_error.h"
 
@@ -17,10 +17,24 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// An exclusive lock on `folder` (flock on the folder itself, so it follows
+/// the folder through a rename); -1 when another open file holds it or the
+/// folder cannot be opened. The kernel drops it when its holder dies.
+int try_lock_folder(const fs::path& folder) {
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0)
+    return -1;
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
 /// Removes what an owner killed before commit() (SIGKILL) left beside
-/// `final_dir`: "<final>.tmp-<pid>" and "<final>.old-<pid>" of processes
-/// that are gone. A live process's (a run writing the same folder now, or
-/// an unrelated process that got the pid) is left alone.
+/// `final_dir`: "<final>.tmp-<pid>" and "<final>.old-<pid>" that no live
+/// owner holds locked. The lock, not the pid in the name, tells: a pid can
+/// be reused by an unrelated process.
 void remove_stale_staging(const fs::path& final_dir) {
   const fs::path parent = final_dir.has_parent_path() ? final_dir.parent_path() : fs::path(".");
   std::error_code error;
@@ -31,14 +45,14 @@ void remove_stale_staging(const fs::path& final_dir) {
     const std::string other = entry.path().filename().string();
     for (const char* kind : {".tmp-", ".old-"}) {
       const std::string prefix = name + kind;
-      if (!other.starts_with(prefix) || other.size() == prefix.size())
+      if (!other.starts_with(prefix) || other.size() == prefix.size() ||
+          other.find_first_not_of("0123456789", prefix.size()) != std::string::npos)
         continue;
-      const std::string digits = other.substr(prefix.size());
-      if (digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9)
+      const int fd = try_lock_folder(entry.path());
+      if (fd < 0)
         continue;
-      const pid_t pid = static_cast<pid_t>(std::stol(digits));
-      if (pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH)
-        fs::remove_all(entry.path(), error);
+      fs::remove_all(entry.path(), error);
+      ::close(fd);
     }
   }
 }
@@ -68,6 +82,11 @@ StagedDir::StagedDir(fs::path final_dir, bool replace, Staging staging)
     throw InputError(
         fmt::format("{}: cannot create the output folder: {}", staging_.string(), error.message()));
   }
+  lock_fd_ = try_lock_folder(staging_);
+  if (lock_fd_ < 0) {
+    throw InputError(
+        fmt::format("{}: another process is writing this folder now", staging_.string()));
+  }
 }
 
 StagedDir::StagedDir(StagedDir&& other) noexcept
@@ -76,15 +95,23 @@ StagedDir::StagedDir(StagedDir&& other) noexcept
       replace_(other.replace_),
       keep_(other.keep_),
       resumed_(other.resumed_),
-      done_(other.done_) {
+      done_(other.done_),
+      lock_fd_(std::exchange(other.lock_fd_, -1)) {
   other.done_ = true;
 }
 
+void StagedDir::unlock() {
+  if (lock_fd_ >= 0)
+    ::close(lock_fd_);
+  lock_fd_ = -1;
+}
+
 StagedDir::~StagedDir() {
-  if (done_ || keep_)
-    return;
-  std::error_code ignored;
-  fs::remove_all(staging_, ignored);
+  if (!done_ && !keep_) {
+    std::error_code ignored;
+    fs::remove_all(staging_, ignored);
+  }
+  unlock();
 }
 
 void StagedDir::commit() {
@@ -97,6 +124,7 @@ void StagedDir::commit() {
   if (had_old)
     fs::remove_all(old);
   done_ = true;
+  unlock();
 }
 
 void write_file_atomically(const fs::path& file, const std::string& content) {

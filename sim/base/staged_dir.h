@@ -11,13 +11,15 @@ namespace hydestoc {
 /// commit(). An existing <final> is refused unless `replace` is set, in which
 /// case it is swapped out only at commit. If the owner is destroyed without
 /// commit() (an error, an exception), the staging folder is removed and any
-/// earlier <final> is left as it was. A staging folder left by an owner that
-/// was killed (SIGKILL: no destructor ran) is removed by the next owner of
-/// the same <final>, once its process is gone. Move-only.
+/// earlier <final> is left as it was. The owner holds its staging folder
+/// locked (flock) until commit() or its end, so a staging folder left by an
+/// owner that was killed (SIGKILL: no destructor ran) is told by its free
+/// lock, and the next owner of the same <final> removes it. Move-only.
 ///
 /// A resumable one is staged under "<final>.partial" instead, which is kept
 /// when its owner ends without commit() (so work can go on from it) and
-/// reopened, contents and all, by the next owner (see resumed()).
+/// reopened, contents and all, by the next owner (see resumed()); one that a
+/// live owner holds is refused (InputError).
 class StagedDir {
  public:
   enum class Staging { kFresh, kResumable };
@@ -37,12 +39,15 @@ class StagedDir {
   void commit();
 
  private:
+  void unlock();
+
   std::filesystem::path final_;
   std::filesystem::path staging_;
   bool replace_ = false;
   bool keep_ = false;
   bool resumed_ = false;
   bool done_ = false;
+  int lock_fd_ = -1;  ///< holds the staging folder's flock
 };
 
 /// Writes `content` to `file` through a temporary sibling and a rename, so a

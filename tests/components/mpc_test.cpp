@@ -63,12 +63,17 @@ TEST(MpcGuidance, LandsFixedReferenceEpisodesSoftlyAndNearTheTarget) {
   // 20 fixed reference episodes (kick, gusts, actuator and sensor noise).
   // Measured with the shipped settings on 100 episodes of seed 5: 100
   // landed, miss 0.019 m, touchdown speed 0.32 m/s; the bars are far from
-  // those, so another build's last bits cannot cross them.
+  // those, so another build's last bits cannot cross them. A warm start
+  // that leads nowhere is solved again from the cold guess within the step:
+  // without that, every episode's second step fell back (the first plan
+  // stops at its cap), 200 of 200 on seed 5; with it, none did.
   LocalRig rig(make_rig_setup(mpc_campaign()));
-  int landed = 0;
+  int landed = 0, fell_back = 0;
   double miss = 0.0, speed = 0.0;
   for (std::uint64_t i = 0; i < 20; ++i) {
-    const EpisodeResult r = rig.run_episode(7, i).result;
+    const EpisodeRecord record = rig.run_episode(7, i);
+    const EpisodeResult& r = record.result;
+    fell_back += record.fallbacks > 0 ? 1 : 0;
     landed += r.outcome == Outcome::kLanded ? 1 : 0;
     miss += r.miss_m / 20.0;
     speed += std::hypot(r.td_vx_mps, r.td_vy_mps) / 20.0;
@@ -76,6 +81,7 @@ TEST(MpcGuidance, LandsFixedReferenceEpisodesSoftlyAndNearTheTarget) {
   EXPECT_GE(landed, 18);
   EXPECT_LT(miss, 0.3);
   EXPECT_LT(speed, 1.0);
+  EXPECT_LE(fell_back, 4);
 }
 
 TEST(MpcGuidance, WithNoUsablePlanEveryStepFallsBackToPidAndFliesPidsEpisode) {
