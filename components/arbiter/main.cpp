@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
         StepCache<hydestoc_msg_Measurement> measurements;
         StepCache<hydestoc_msg_GuidanceCommand, CommandKey> commands;
         LockstepMember::Handlers h;
-        h.drain = [&] {
+        h.drain = [&](bool /*acting: cached either way*/) {
           measurements.take_from(measurement_reader, node.rig(), step_key<hydestoc_msg_Measurement>,
                                  [](const auto& m) { return std::isfinite(m.y_m); });
           // Non-finite commands are kept: the arbiter's own rule turns them

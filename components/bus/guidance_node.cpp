@@ -16,7 +16,7 @@ int run_guidance_node(const NodeConfig& config, NodeRuntime& node, const std::st
   StepCache<hydestoc_msg_Measurement> measurements;
   std::string member_name;
   LockstepMember::Handlers h;
-  h.drain = [&] {
+  h.drain = [&](bool /*acting: cached either way*/) {
     measurements.take_from(measurement_reader, node.rig(), step_key<hydestoc_msg_Measurement>,
                            [](const auto& m) { return std::isfinite(m.x_m); });
   };

@@ -56,6 +56,19 @@ bool LockstepMember::held_by_other_clock(std::uint32_t campaign) const {
   return episode_ && episode_->campaign != campaign && starts_.writer_alive(clock_);
 }
 
+bool LockstepMember::on_roster_of(std::uint32_t campaign) const {
+  const auto place = places_.find(campaign);
+  return place != places_.end() && place->second.on;
+}
+
+bool LockstepMember::may_act() const {
+  return identity_.role == "guidance" || (episode_ && on_roster_of(episode_->campaign));
+}
+
+bool LockstepMember::may_begin(std::uint32_t campaign) const {
+  return !held_by_other_clock(campaign) && (identity_.role == "guidance" || on_roster_of(campaign));
+}
+
 void LockstepMember::begin_episode(const hydestoc_msg_EpisodeStart& start,
                                    dds_instance_handle_t clock) {
   episode_ = start;
@@ -68,28 +81,39 @@ void LockstepMember::begin_episode(const hydestoc_msg_EpisodeStart& start,
 }
 
 void LockstepMember::on_wake() {
-  handlers_.drain();
+  handlers_.drain(may_act());
   for (const auto& r : rosters_.take_all()) {
     if (!r.valid || r.sample.rig != participant_.rig() || held_by_other_clock(r.sample.campaign))
       continue;
-    if (r.sample.campaign != roster_campaign_) {  // a new clock: a new roster history
-      roster_campaign_ = r.sample.campaign;
-      listed_ = false;
-    }
+    // Rosters of clocks that have gone are forgotten; of two clocks started
+    // at once, each campaign's roster history is its own.
+    std::erase_if(places_, [&](const auto& entry) {
+      return entry.first != r.sample.campaign && !rosters_.writer_alive(entry.second.clock);
+    });
+    RosterPlace& place = places_[r.sample.campaign];
+    place.clock = r.writer;
     bool on = false;
     for (std::uint32_t i = 0; i < std::min<std::uint32_t>(r.sample.count, 16); ++i) {
       on = on || name_ == r.sample.members[i];
     }
-    if (on)
-      listed_ = true;
+    if (on && !place.on && place.listed)
+      spdlog::info("{}: back on rig {}'s roster", name_, participant_.rig());
+    if (!on && place.on && identity_.role != "guidance") {
+      // Dropped (it was late: frozen, or starved): announce again, so that
+      // the clock can readmit it at the next episode start.
+      spdlog::warn("{}: dropped from rig {}'s roster; announcing again", name_, participant_.rig());
+      say_hello(false);
+    }
+    place.listed = place.listed || on;
+    place.on = on;
     // Only a guidance source is ever handed to another process (a swap).
-    if (listed_ && !on && identity_.role == "guidance")
+    if (place.listed && !on && identity_.role == "guidance")
       retired_ = true;
   }
   if (waiting_start_) {
     if (!starts_.writer_alive(waiting_start_->writer)) {
       waiting_start_.reset();  // its clock has gone too
-    } else if (!held_by_other_clock(waiting_start_->sample.campaign)) {
+    } else if (may_begin(waiting_start_->sample.campaign)) {
       begin_episode(waiting_start_->sample, waiting_start_->writer);
       waiting_start_.reset();
     }
@@ -97,11 +121,15 @@ void LockstepMember::on_wake() {
   for (const auto& s : starts_.take_all()) {
     if (!s.valid || s.sample.rig != participant_.rig())
       continue;
-    if (!held_by_other_clock(s.sample.campaign)) {
+    if (may_begin(s.sample.campaign)) {
       begin_episode(s.sample, s.writer);
       continue;
     }
-    if (!waiting_start_ || waiting_start_->sample.campaign != s.sample.campaign) {
+    if (!held_by_other_clock(s.sample.campaign)) {
+      if (!waiting_start_)
+        spdlog::info("{}: not on rig {}'s roster: waiting to be admitted", name_,
+                     participant_.rig());
+    } else if (!waiting_start_ || waiting_start_->sample.campaign != s.sample.campaign) {
       spdlog::warn(
           "{}: campaign {:08x} waits: this member is in campaign {:08x}, whose clock still runs "
           "rig {} (one clock per rig)",
@@ -111,7 +139,8 @@ void LockstepMember::on_wake() {
   }
   for (const auto& t : ticks_.take_all()) {
     if (!t.valid || t.sample.rig != participant_.rig() || !episode_ ||
-        t.sample.campaign != episode_->campaign || t.sample.episode != episode_->episode) {
+        t.sample.campaign != episode_->campaign || t.sample.episode != episode_->episode ||
+        !may_act()) {
       continue;
     }
     if (t.sample.step <= last_done_) {

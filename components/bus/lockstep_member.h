@@ -9,7 +9,10 @@
 // changed) only repeats StepDone: no step is computed twice, so random
 // streams stay where the local rig has them. A member that joined
 // mid-episode (a swap) starts at the step of the first Tick it sees. A member the
-// roster no longer lists (it was replaced) retires. A member stays with the
+// roster no longer lists (it was replaced) retires; a dynamics, sensor, wind
+// or arbiter acts only while the roster lists it, and one dropped from it
+// (late: frozen) announces itself again to be readmitted at an episode
+// start. A member stays with the
 // campaign it is in while that campaign's clock runs: another clock's
 // EpisodeStart waits until the first clock has gone, and its rosters are
 // ignored, so a second clock on a rig never takes members from the first.
@@ -38,8 +41,10 @@ enum class StepStatus { kWaiting, kDone, kEpisodeOver };
 class LockstepMember {
  public:
   struct Handlers {
-    /// Takes the node's own input readers (called on every wake-up).
-    std::function<void()> drain;
+    /// Takes the node's own input readers (called on every wake-up);
+    /// `acting` is false while the member is not on its roster (a second
+    /// member of a role, or one dropped), when inputs are not its to judge.
+    std::function<void(bool acting)> drain;
     /// A new episode: reset the logic, publish any initial output.
     std::function<void(const hydestoc_msg_EpisodeStart&)> reset;
     /// Step k if its inputs are there; kWaiting otherwise.
@@ -63,6 +68,13 @@ class LockstepMember {
   /// Whether a sample of `campaign` must wait: this member is in another
   /// campaign whose clock still runs.
   bool held_by_other_clock(std::uint32_t campaign) const;
+  /// A dynamics, sensor, wind or arbiter acts only while the roster of its
+  /// campaign lists it (one per role: a second one waits, never mixes in);
+  /// a guidance source resets before it is admitted (a swap), and the
+  /// arbiter takes only the listed member's commands.
+  bool may_act() const;
+  bool on_roster_of(std::uint32_t campaign) const;
+  bool may_begin(std::uint32_t campaign) const;
 
   const Participant& participant_;
   WaitSet& waitset_;
@@ -82,8 +94,13 @@ class LockstepMember {
   std::int64_t last_done_ = -1;
   bool last_over_ = false;
   std::optional<hydestoc_msg_Tick> pending_;
-  std::uint32_t roster_campaign_ = 0;
-  bool listed_ = false;  ///< has appeared on a roster of this campaign
+  /// This member's place on a campaign's roster.
+  struct RosterPlace {
+    dds_instance_handle_t clock = 0;  ///< the roster's writer
+    bool listed = false;              ///< has appeared on it
+    bool on = false;                  ///< on its latest version
+  };
+  std::map<std::uint32_t, RosterPlace> places_;  ///< by campaign, of live clocks
   bool retired_ = false;
 };
 

@@ -26,7 +26,7 @@ int run_state_node(const NodeConfig& config, NodeRuntime& node, const std::strin
   node.waitset().attach(state_reader.condition());
   StepCache<hydestoc_msg_VehicleState> states;
   LockstepMember::Handlers h;
-  h.drain = [&] {
+  h.drain = [&](bool /*acting: cached either way*/) {
     states.take_from(state_reader, node.rig(), step_key<hydestoc_msg_VehicleState>,
                      [](const auto& m) { return std::isfinite(m.x_m) && std::isfinite(m.y_m); });
   };

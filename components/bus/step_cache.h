@@ -40,6 +40,11 @@ class StepCache {
       }
       samples_[key_of(t.sample)] = t.sample;
     }
+    // A member that is not on the roster never starts an episode, so it
+    // never drops samples: bound what it keeps (an acting member's episode
+    // is far below this).
+    while (samples_.size() > kMaxSamples)
+      samples_.erase(samples_.begin());
   }
   const T* find(const Key& key) const {
     const auto it = samples_.find(key);
@@ -70,6 +75,7 @@ class StepCache {
     }
   }
   static constexpr std::size_t kOtherCampaignSamples = 4096;
+  static constexpr std::size_t kMaxSamples = 4 * kOtherCampaignSamples;
   void clear() { samples_.clear(); }
   std::int64_t refused() const { return refused_; }
 

@@ -226,9 +226,16 @@ void LockstepClock::admit(bool episode_boundary, bool publish) {
       }
       sources_[m.source] = name;
       changed = true;
-    } else if (!roles_.count(m.role) && (episode_boundary || m.role == kWind)) {
+    } else if (roles_.count(m.role)) {
+      if (second_members_.insert(name).second) {
+        spdlog::warn("{}: a second {} on rig {}, not admitted while {} serves it (one per role)",
+                     name, m.role, node_.rig(), roles_.at(m.role));
+      }
+    } else if (episode_boundary || m.role == kWind) {
       if (m.role == kWind && !wind_needed_)
         continue;
+      if (dropped_.erase(name))
+        spdlog::info("{} readmitted as {} (it was lost, and came back)", name, m.role);
       roles_[m.role] = name;
       changed = true;
     }
@@ -371,9 +378,16 @@ bool LockstepClock::drop_lost(std::int64_t step, std::chrono::milliseconds waite
     const auto it = roles_.find(role);
     return it != roles_.end() && late_in(it->second);
   };
+  // A lost dynamics, sensor or arbiter may come back (it was frozen, not
+  // dead): announced again, it is readmitted at an episode start. A lost
+  // wind stays lost, as the campaign's rows say.
   auto lose_role = [&](const char* role) {
-    retired_.insert(roles_.at(role));
-    known_.erase(roles_.at(role));
+    const std::string& member = roles_.at(role);
+    if (std::string_view(role) == kWind)
+      retired_.insert(member);
+    else
+      dropped_.insert(member);
+    known_.erase(member);
     roles_.erase(role);
   };
   std::string blamed;

@@ -11,7 +11,9 @@
 // barrier re-run with the smaller roster (the arbiter falls back); a
 // required one (dynamics, sensor, arbiter), or the last guidance source,
 // aborts the episode as a rig fault, and the campaign goes on if a
-// replacement joins within the rejoin time, or stops naming it. New members
+// replacement joins within the rejoin time (the lost member itself, come
+// back from a freeze, counts), or stops naming it. One member per role: a
+// second one is not admitted (and acts on nothing). New members
 // are admitted at step boundaries; one serving a source already on the
 // roster takes it over and the old one retires. Operator requests
 // (hydestoc-ctl) are answered and scheduled. Results are written exactly as
@@ -123,9 +125,11 @@ class LockstepClock {
   /// second clock; the one that started later stops.
   bus::Reader<hydestoc_msg_Roster> rival_roster_reader_;
 
-  std::map<std::string, Member> known_;  ///< announced and not gone
-  std::set<std::string> retired_;        ///< handed over or lost: never re-admitted
-  std::set<std::string> refused_;        ///< refused for another configuration
+  std::map<std::string, Member> known_;   ///< announced and not gone
+  std::set<std::string> retired_;         ///< handed over or lost: never re-admitted
+  std::set<std::string> refused_;         ///< refused for another configuration
+  std::set<std::string> dropped_;         ///< a lost dynamics, sensor or arbiter: may come back
+  std::set<std::string> second_members_;  ///< announced for a role that is served (warned once)
   std::uint64_t config_digest_ = 0;
   std::map<std::uint64_t, hydestoc_msg_ControlAck> answered_;  ///< by request id
   bool wind_lost_ = false;

@@ -47,7 +47,12 @@ int main(int argc, char** argv) {
         };
         std::int64_t refused_seen = 0;
         LockstepMember::Handlers h;
-        h.drain = [&] {
+        h.drain = [&](bool acting) {
+          if (!acting) {  // not on the roster: no episode of its own, and reset clears them
+            command_reader.take_all();
+            wind_reader.take_all();
+            return;
+          }
           commands.take_from(command_reader, node.rig(), step_key<hydestoc_msg_ActuatorCommand>,
                              [&](const hydestoc_msg_ActuatorCommand& c) {
                                const bool in_range = std::isfinite(c.fe) && std::isfinite(c.fs) &&

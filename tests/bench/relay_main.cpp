@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
       node.waitset().attach(winds->condition());
     std::string name;
     LockstepMember::Handlers h;
-    h.drain = [&] {
+    h.drain = [&](bool /*acting: cached either way*/) {
       if (states)
         state_cache.take_from(*states, rig, step_key<hydestoc_msg_VehicleState>, all);
       if (measurements) {

@@ -1,7 +1,8 @@
 // Bad input on the wire: the dynamics node refuses and counts an actuator
 // command that is not finite, out of range, of another episode or of a
 // stale step, and never applies it; a good one is applied at once. This
-// test plays the clock and the arbiter against a real hydestoc-dynamics.
+// test plays the clock (it admits the node to its roster) and the arbiter
+// against a real hydestoc-dynamics.
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -74,6 +75,7 @@ std::optional<hydestoc_msg_VehicleState> state_of(Reader<hydestoc_msg_VehicleSta
 TEST_F(WireRefusal, BadCommandsAreRefusedCountedAndNeverApplied) {
   Participant p(kRig);
   WaitSet ws(p);
+  Writer<hydestoc_msg_Roster> rosters(p);
   Writer<hydestoc_msg_EpisodeStart> starts(p);
   Writer<hydestoc_msg_Tick> ticks(p);
   Writer<hydestoc_msg_ActuatorCommand> commands(p);
@@ -82,14 +84,23 @@ TEST_F(WireRefusal, BadCommandsAreRefusedCountedAndNeverApplied) {
   ws.attach(states.condition());
   ws.attach(hellos.condition());
 
-  // Wait for the node to announce itself, then start an episode.
-  bool joined = false;
-  for (int i = 0; i < 200 && !joined; ++i) {
+  // Wait for the node to announce itself, admit it, then start an episode.
+  std::string member;
+  for (int i = 0; i < 200 && member.empty(); ++i) {
     ws.wait(std::chrono::milliseconds(50));
-    for (const auto& h : hellos.take_all())
-      joined = joined || (h.valid && !h.sample.leaving);
+    for (const auto& h : hellos.take_all()) {
+      if (h.valid && !h.sample.leaving)
+        member = h.sample.member;
+    }
   }
-  ASSERT_TRUE(joined) << "hydestoc-dynamics did not join";
+  ASSERT_FALSE(member.empty()) << "hydestoc-dynamics did not join";
+  hydestoc_msg_Roster roster{};
+  roster.rig = kRig;
+  roster.campaign = kCampaign;
+  roster.version = 1;
+  roster.count = 1;
+  copy_text(roster.members[0], member);
+  rosters.write(roster);
   hydestoc_msg_EpisodeStart start{};
   start.rig = kRig;
   start.campaign = kCampaign;
