@@ -101,6 +101,40 @@ TEST(PolicyFile, VersionOneFileIsReadWithoutAStateClip) {
   EXPECT_EQ(p.actor.input_size(), kPolicyStateSize);
 }
 
+// The checksum is over the content (the values as parsed), not the bytes: a
+// file re-indented or with a number written another way (a trailing 0)
+// reads as the same policy, bit for bit; a changed value is refused (below).
+TEST(PolicyFile, TheChecksumCoversTheValuesNotTheLayout) {
+  const auto dir = testing::temp_dir("policy-layout");
+  Policy p = random_policy();
+  save_policy(p, dir / "p.json");
+  std::string text = read(dir / "p.json");
+  std::string reindented;
+  for (const char c : text) {
+    reindented += c;
+    if (c == '\n')
+      reindented += "  ";
+  }
+  const auto at = reindented.find("\"biases\"");
+  const auto digits_end = reindented.find_first_of(",]", reindented.find('.', at));
+  reindented.insert(digits_end, "0");
+  write(dir / "q.json", reindented);
+  ASSERT_NE(reindented, text);
+  Policy q = load_policy(dir / "q.json");
+  Rng rng(5);
+  for (int i = 0; i < 20; ++i) {
+    Measurement m;
+    m.x_m = rng.uniform(-5, 5);
+    m.y_m = rng.uniform(0, 20);
+    m.vy_mps = rng.uniform(-12, 1);
+    const ActuatorCommand a = p.command(m), b = q.command(m);
+    EXPECT_EQ(a.fe, b.fe);
+    EXPECT_EQ(a.fs, b.fs);
+    EXPECT_EQ(a.psi_rad, b.psi_rad);
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(PolicyFile, TruncatedCorruptedAndMismatchedFilesAreRefused) {
   const auto dir = testing::temp_dir("policy-bad");
   save_policy(random_policy(), dir / "good.json");
