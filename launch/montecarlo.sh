@@ -5,9 +5,23 @@
 #   launch/montecarlo.sh SET [--rig N] --controller pid --scenario reference --episodes 20 --seed 3 --out DIR
 # Without --rig a free rig id in 10..199 is chosen, so campaigns side by side
 # never meet (200..230 are left to the tests, which pick their own).
+#   --isolated: the whole set and its clock run in a network namespace of
+#   their own with only a loopback interface, so nothing on any other
+#   address can send to the rig's sockets (Cyclone binds them to 0.0.0.0);
+#   operators reach it with nsenter (README, "What reaches the sockets").
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 usage_on_help "$@"
+for arg in "$@"; do
+  [ "$arg" = --isolated ] || continue
+  [ -n "${HYDESTOC_ISOLATED:-}" ] && break  # already inside
+  # As root a plain network namespace; otherwise one inside a user namespace.
+  as=(--net); [ "$(id -u)" -eq 0 ] || as=(--user --map-root-user --net)
+  unshare "${as[@]}" true 2> /dev/null ||
+    die "--isolated: cannot make a network namespace here (unshare ${as[*]} failed)"
+  exec unshare "${as[@]}" env HYDESTOC_ISOLATED=1 bash -c 'ip link set lo up && exec "$@"' \
+    isolated "$0" "$@"
+done
 [ $# -ge 1 ] || die "usage: launch/montecarlo.sh SET [--rig N] CLOCK_FLAGS... --out DIR"
 set_name="$1"; shift
 set_members "$set_name" > /dev/null
@@ -17,6 +31,7 @@ while [ $# -gt 0 ]; do
     --rig) rig="$2"; shift 2 ;;
     --vehicle|--scenarios|--gains) files+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
     --policy|--mpc) sources+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
+    --isolated) shift ;;  # done above
     *) flags+=("$1"); shift ;;
   esac
 done

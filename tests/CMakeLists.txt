@@ -48,7 +48,7 @@ hydestoc_test(wire_tests dds/wire_refusal_test.cpp)
 target_link_libraries(wire_tests PRIVATE hydestoc_bus)
 target_compile_definitions(wire_tests PRIVATE HYDESTOC_BIN_DIR="${PROJECT_BINARY_DIR}/components")
 foreach(t matches_local_rig operator_change faults two_rigs guidance_swap second_campaign
-    two_clocks security integrity)
+    two_clocks security integrity isolated)
   add_test(NAME dds.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}_test.sh)
   set_tests_properties(dds.${t} PROPERTIES TIMEOUT 120)
 endforeach()
