@@ -27,6 +27,19 @@ if(HYDESTOC_ISA)
   add_compile_options(-march=${HYDESTOC_ISA})
 endif()
 
+# libFuzzer targets with ASan and UBSan (tests/fuzz): a build of its own,
+# made by tests/fuzz/run_fuzzers.sh with clang; every library is
+# instrumented for it.
+option(HYDESTOC_FUZZ "Build the libFuzzer targets (clang, ASan, UBSan) of tests/fuzz" OFF)
+if(HYDESTOC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HYDESTOC_FUZZ=ON needs clang (CC=clang-14 CXX=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Imported targets are directory-scoped, so every dependency is found here.
 find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(Eigen3 3.4 REQUIRED CONFIG)

@@ -13,6 +13,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libboost-math-dev libbenchmark-dev
   gnuplot-nox fonts-dejavu-core
   openssl  # issues the DDS Security credentials (launch/credentials.sh)
+  clang-14 libclang-rt-14-dev  # the fuzzers (tests/fuzz/run_fuzzers.sh: libFuzzer, ASan, UBSan)
   chromium  # headless, to check that the HTML reports render (launch/report.sh --check)
 )
 

@@ -52,3 +52,12 @@ foreach(t matches_local_rig operator_change faults two_rigs guidance_swap second
   add_test(NAME dds.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}_test.sh)
   set_tests_properties(dds.${t} PROPERTIES TIMEOUT 120)
 endforeach()
+
+# The fuzzers build with clang into build-fuzz/ (tests/fuzz/run_fuzzers.sh);
+# alone, so that its compiler does not starve the DDS tests' deadlines.
+if(HYDESTOC_FUZZ)
+  add_subdirectory(fuzz)
+else()
+  add_test(NAME fuzz.parsers_and_wire COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh)
+  set_tests_properties(fuzz.parsers_and_wire PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
+endif()

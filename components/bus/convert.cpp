@@ -1,6 +1,10 @@
 #include "components/bus/convert.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+
+#include "sim/base/input_error.h"
 
 namespace hydestoc::bus {
 
@@ -94,7 +98,11 @@ hydestoc_msg_EpisodeResult to_msg(const EpisodeResult& r) {
 
 EpisodeResult from_msg(const hydestoc_msg_EpisodeResult& m) {
   EpisodeResult r;
-  r.outcome = kAllOutcomes.at(m.outcome);
+  if (m.outcome >= kAllOutcomes.size()) {
+    throw InputError(fmt::format("an episode result's outcome {} is none of the {} known",
+                                 m.outcome, kAllOutcomes.size()));
+  }
+  r.outcome = kAllOutcomes[m.outcome];
   r.reason = m.reason;
   r.steps = m.steps;
   r.time_s = m.time_s;

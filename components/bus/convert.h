@@ -41,8 +41,10 @@ hydestoc_msg_Measurement to_msg(const Measurement& m);
 Measurement from_msg(const hydestoc_msg_Measurement& m);
 ActuatorCommand command_of(const hydestoc_msg_GuidanceCommand& m);
 hydestoc_msg_EpisodeResult to_msg(const EpisodeResult& r);
+/// Refuses (InputError) an outcome that is none of the known ones.
 EpisodeResult from_msg(const hydestoc_msg_EpisodeResult& m);
 hydestoc_msg_ArbiterChange to_msg(const ArbiterChange& c);
+/// Refuses (InputError) an unknown rule.
 ArbiterChange from_msg(const hydestoc_msg_ArbiterChange& m);
 
 }  // namespace hydestoc::bus

@@ -102,10 +102,12 @@ void save_policy(const Policy& policy, const std::filesystem::path& file) {
   write_file_atomically(file, j.dump(1) + "\n");
 }
 
-Policy load_policy(const std::filesystem::path& file) {
+Policy load_policy(const std::filesystem::path& file) { return parse_policy(read_file(file), file); }
+
+Policy parse_policy(const std::string& text, const std::filesystem::path& file) {
   Json j;
   try {
-    j = Json::parse(read_file(file));
+    j = Json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     refuse(file, fmt::format("truncated or malformed ({})", e.what()));
   }

@@ -59,5 +59,7 @@ void save_policy(const Policy& policy, const std::filesystem::path& file);
 /// Reads versions 1 and 2; refuses (InputError) a missing, truncated,
 /// corrupted or mismatched file.
 Policy load_policy(const std::filesystem::path& file);
+/// The same for a file's text; `file` names it in a refusal.
+Policy parse_policy(const std::string& text, const std::filesystem::path& file);
 
 }  // namespace hydestoc
