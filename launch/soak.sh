@@ -47,6 +47,7 @@ for ((i = 1; i <= faults; ++i)); do
   kill -0 "$clock" 2> /dev/null || break
   victim=$(awk '$2 == "ddpg" {p = $1} END {print p}' "$dir/pids")
   kill -9 "$victim" && kills=$((kills + 1))
+  wait "$victim" 2> /dev/null || true  # reaped here, so bash does not report it
   echo "soak: fault $i: killed ddpg (pid $victim)"
   sleep "$((RANDOM % 3)).$((RANDOM % 10))"
   CYCLONEDDS_URI="$uri" "$bin/hydestoc-ddpg" --rig "$rig" --policy "$policy" \

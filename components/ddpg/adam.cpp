@@ -34,7 +34,6 @@ void Adam<Scalar>::step(Mlp<Scalar>& network) {
     update(layers[l].w, grads[l].w, m_[l].w, v_[l].w);
     update(layers[l].b, grads[l].b, m_[l].b, v_[l].b);
   }
-  network.zero_gradients();
 }
 
 template class Adam<float>;

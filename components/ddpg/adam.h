@@ -24,7 +24,7 @@ template <typename Scalar>
 class Adam {
  public:
   Adam(const Mlp<Scalar>& network, const AdamSettings& settings);
-  /// One step with the network's accumulated gradients (then zeroed).
+  /// One step with the network's gradients (of its last backward()).
   void step(Mlp<Scalar>& network);
   std::int64_t steps() const { return t_; }
 

@@ -90,7 +90,6 @@ void DdpgAgent::critic_step(Mlp<float>& critic, Adam<float>& adam, DdpgUpdate& o
     dl_dq_ = dl_dq_.cwiseMax(-delta).cwiseMin(delta);
   }
   dl_dq_ *= 2.0f / batch;
-  critic.zero_gradients();
   critic.backward(dl_dq_);
   adam.step(critic);
 }
@@ -133,9 +132,9 @@ DdpgUpdate DdpgAgent::update(const ReplayBuffer::Batch& b) {
   critic_input_.bottomRows(action_size_) = actor_.forward(b.states);
   out.actor_loss = -critic_.forward(critic_input_).mean();
   dl_dq_.setConstant(-1.0f / batch);
-  dl_da_ = critic_.backward(dl_dq_).bottomRows(action_size_);
-  critic_.zero_gradients();  // the critic is not trained on the actor's loss
-  actor_.zero_gradients();
+  // Through the critic to its action inputs only: the critic is not trained
+  // on the actor's loss, so its parameter gradients are not computed.
+  dl_da_ = critic_.input_gradient(dl_dq_).bottomRows(action_size_);
   actor_.backward(dl_da_);
   actor_adam_.step(actor_);
 

@@ -93,8 +93,7 @@ Mlp<Scalar>::Mlp(const std::vector<int>& sizes, const std::vector<Activation>& a
     layer.activation = activations[l];
     layers_.push_back(layer);
   }
-  gradients_ = layers_;
-  zero_gradients();
+  gradients_ = layers_;  // shaped like the parameters; set by backward()
 }
 
 template <typename Scalar>
@@ -112,29 +111,35 @@ const typename Mlp<Scalar>::Matrix& Mlp<Scalar>::forward(const Matrix& x) {
 }
 
 template <typename Scalar>
-const typename Mlp<Scalar>::Matrix& Mlp<Scalar>::backward(const Matrix& dl_dy) {
+void Mlp<Scalar>::backward(const Matrix& dl_dy) {
   deltas_.resize(layers_.size());
-  Matrix* upstream = nullptr;
   for (std::size_t i = layers_.size(); i-- > 0;) {
     Matrix& delta = deltas_[i];
-    delta = upstream ? *upstream : dl_dy;
+    if (i + 1 == layers_.size())
+      delta = dl_dy;
     times_derivative(layers_[i].activation, outputs_[i + 1], delta);
-    gradients_[i].w.noalias() += delta * outputs_[i].transpose();
-    gradients_[i].b.noalias() += delta.rowwise().sum();
-    Matrix& below = i > 0 ? deltas_[i - 1] : input_grad_;
-    below.resize(layers_[i].w.cols(), delta.cols());
-    below.noalias() = layers_[i].w.transpose() * delta;
-    upstream = &below;
+    gradients_[i].w.noalias() = delta * outputs_[i].transpose();
+    gradients_[i].b = delta.rowwise().sum();
+    if (i > 0) {  // dL/dx itself is not wanted here
+      deltas_[i - 1].resize(layers_[i].w.cols(), delta.cols());
+      deltas_[i - 1].noalias() = layers_[i].w.transpose() * delta;
+    }
   }
-  return input_grad_;
 }
 
 template <typename Scalar>
-void Mlp<Scalar>::zero_gradients() {
-  for (Layer& g : gradients_) {
-    g.w.setZero();
-    g.b.setZero();
+const typename Mlp<Scalar>::Matrix& Mlp<Scalar>::input_gradient(const Matrix& dl_dy) {
+  deltas_.resize(layers_.size());
+  for (std::size_t i = layers_.size(); i-- > 0;) {
+    Matrix& delta = deltas_[i];
+    if (i + 1 == layers_.size())
+      delta = dl_dy;
+    times_derivative(layers_[i].activation, outputs_[i + 1], delta);
+    Matrix& below = i > 0 ? deltas_[i - 1] : input_grad_;
+    below.resize(layers_[i].w.cols(), delta.cols());
+    below.noalias() = layers_[i].w.transpose() * delta;
   }
+  return input_grad_;
 }
 
 template <typename Scalar>

@@ -3,9 +3,10 @@
 // A multilayer perceptron on Eigen, written once for any layer stack:
 //   a_0 = x,  z_l = W_l a_{l-1} + b_l,  a_l = f_l(z_l)
 // with samples as columns (features x batch). backward() takes dL/da_L and
-// accumulates dL/dW_l = delta_l a_{l-1}^T and dL/db_l = sum_cols delta_l,
-// with delta_l = dL/da_l .* f_l'(z_l) and dL/da_{l-1} = W_l^T delta_l, and
-// returns dL/dx (which the DDPG actor update needs of the critic).
+// sets dL/dW_l = delta_l a_{l-1}^T and dL/db_l = sum_cols delta_l, with
+// delta_l = dL/da_l .* f_l'(z_l) and dL/da_{l-1} = W_l^T delta_l;
+// input_gradient() only propagates, to dL/dx (what the DDPG actor update
+// needs of the critic): each computes only what its caller uses.
 // Buffers are sized once per batch size, so repeated passes at one batch
 // size allocate nothing.
 
@@ -45,10 +46,12 @@ class Mlp {
 
   /// Forward pass of a batch; keeps what backward() needs.
   const Matrix& forward(const Matrix& x);
-  /// Accumulates the parameter gradients of the last forward() for dL/dy
-  /// and returns dL/dx.
-  const Matrix& backward(const Matrix& dl_dy);
-  void zero_gradients();
+  /// Sets the parameter gradients of the last forward() for dL/dy
+  /// (replacing the last ones: nothing accumulates, so nothing is zeroed).
+  void backward(const Matrix& dl_dy);
+  /// dL/dx of the last forward() for dL/dy; the parameter gradients are
+  /// left as they are.
+  const Matrix& input_gradient(const Matrix& dl_dy);
 
   std::vector<Layer>& layers() { return layers_; }
   const std::vector<Layer>& layers() const { return layers_; }
@@ -60,7 +63,7 @@ class Mlp {
   std::vector<Layer> layers_;
   std::vector<Layer> gradients_;
   std::vector<Matrix> outputs_;  ///< a_0 .. a_L of the last forward()
-  std::vector<Matrix> deltas_;   ///< per layer, of the last backward()
+  std::vector<Matrix> deltas_;   ///< per layer, of the last backward pass
   Matrix input_grad_;
 };
 

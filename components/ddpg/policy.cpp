@@ -102,7 +102,9 @@ void save_policy(const Policy& policy, const std::filesystem::path& file) {
   write_file_atomically(file, j.dump(1) + "\n");
 }
 
-Policy load_policy(const std::filesystem::path& file) { return parse_policy(read_file(file), file); }
+Policy load_policy(const std::filesystem::path& file) {
+  return parse_policy(read_file(file), file);
+}
 
 Policy parse_policy(const std::string& text, const std::filesystem::path& file) {
   Json j;

@@ -33,9 +33,9 @@ TEST(Mlp, GradientsOfEveryParameterAndOfTheInputMatchFiniteDifferences) {
   for (Eigen::Index i = 0; i < c.size(); ++i)
     c.data()[i] = rng.uniform(-1.0, 1.0);
 
-  net.zero_gradients();
   loss(net, x, c);
-  const MlpD::Matrix dx = net.backward(c);
+  net.backward(c);
+  const MlpD::Matrix dx = net.input_gradient(c);
   const double h = 1e-6;
   int checked = 0;
   auto check = [&](double& p, double analytic) {
@@ -62,6 +62,23 @@ TEST(Mlp, GradientsOfEveryParameterAndOfTheInputMatchFiniteDifferences) {
   EXPECT_EQ(checked, (6 * 4 + 6) + (5 * 6 + 5) + (2 * 5 + 2) + 12);
 }
 
+// backward() sets the gradients (a second pass gives the same, not twice
+// them: nothing needs zeroing); input_gradient() leaves them alone.
+TEST(Mlp, BackwardReplacesTheGradientsAndInputGradientLeavesThem) {
+  Rng rng(6);
+  MlpD net({3, 5, 2}, {Activation::kTanh, Activation::kIdentity}, rng, 0.5);
+  MlpD::Matrix x = MlpD::Matrix::Random(3, 4), c = MlpD::Matrix::Random(2, 4);
+  net.forward(x);
+  net.backward(c);
+  const auto once = net.gradients();
+  net.backward(c);
+  net.input_gradient(2.0 * c);
+  for (std::size_t l = 0; l < once.size(); ++l) {
+    EXPECT_EQ(net.gradients()[l].w, once[l].w) << l;
+    EXPECT_EQ(net.gradients()[l].b, once[l].b) << l;
+  }
+}
+
 TEST(Adam, TwoStepsMatchTheHandComputation) {
   Rng rng(1);
   MlpD net({1, 1}, {Activation::kIdentity}, rng, 1.0);
@@ -72,7 +89,6 @@ TEST(Adam, TwoStepsMatchTheHandComputation) {
   adam.step(net);
   // t = 1: the bias-corrected moments are g and g^2, so the step is lr * sign(g).
   EXPECT_NEAR(net.layers()[0].w(0, 0), 0.5 - lr * 2.0 / (2.0 + eps), 1e-15);
-  EXPECT_EQ(net.gradients()[0].w(0, 0), 0.0);  // zeroed after the step
   net.gradients()[0].w(0, 0) = 1.0;
   adam.step(net);
   const double m = b1 * (1 - b1) * 2.0 + (1 - b1) * 1.0;
