@@ -35,6 +35,30 @@ role_uri() {
   uri="file://$(cd "$(dirname "$file")" && pwd)/$(basename "$file")"
 }
 
+# secure_rig DIR: DDS Security is on by default for a rig the scripts start.
+# HYDESTOC_CREDENTIALS set: those credentials; HYDESTOC_INSECURE=1: none
+# (benchmarks, debugging, ROS 2 tools); else DIR/credentials, issued there
+# now (launch/credentials.sh). Exports HYDESTOC_CREDENTIALS for role_uri.
+secure_rig() {
+  [ -n "${HYDESTOC_CREDENTIALS:-}" ] && return 0
+  [ "${HYDESTOC_INSECURE:-}" = 1 ] && return 0
+  if [ ! -f "$1/credentials/clock.xml" ]; then
+    rm -rf "$1/credentials"
+    "$root/launch/credentials.sh" --out "$1/credentials" > /dev/null ||
+      die "could not issue the rig's credentials in $1/credentials"
+  fi
+  export HYDESTOC_CREDENTIALS="$1/credentials"
+}
+
+# join_rig DIR: a process joining a running rig takes that rig's
+# credentials: HYDESTOC_CREDENTIALS if set, else DIR/credentials if the rig
+# has them (secure_rig issued them), else none.
+join_rig() {
+  [ -n "${HYDESTOC_CREDENTIALS:-}" ] && return 0
+  [ -f "$1/credentials/clock.xml" ] && export HYDESTOC_CREDENTIALS="$1/credentials"
+  return 0
+}
+
 # need_new_out DIR: refuses an empty --out or one that exists (nothing good
 # is ever overwritten).
 need_new_out() {

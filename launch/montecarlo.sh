@@ -3,6 +3,7 @@
 # brings the set down and prints the table. Clock flags as hydestoc-clock
 # (the local rig's hydestoc-mc flags); --out is required.
 #   launch/montecarlo.sh SET [--rig N] --controller pid --scenario reference --episodes 20 --seed 3 --out DIR
+# The rig runs under DDS Security (launch/up.sh; HYDESTOC_INSECURE=1: without).
 # Without --rig a free rig id in 10..199 is chosen, so campaigns side by side
 # never meet (200..230 are left to the tests, which pick their own).
 #   --isolated: the whole set and its clock run in a network namespace of
@@ -46,9 +47,13 @@ if [ -z "$rig" ]; then  # the first id with no live set of this host on it
 fi
 role_uri clock  # refused before anything starts
 dir=$(mktemp -d "${TMPDIR:-/tmp}/hydestoc-rig$rig-XXXXXX")
+secure_rig "$dir"  # the set and the clock: one rig's credentials
+role_uri clock
 "$root/launch/up.sh" "$set_name" --rig "$rig" --run-dir "$dir" ${sources[@]+"${sources[@]}"} \
   -- ${files[@]+"${files[@]}"} > /dev/null
-trap '"$root/launch/down.sh" --run-dir "$dir"; rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
+# Down, the rig's own keys go (the logs stay for a look).
+trap '"$root/launch/down.sh" --run-dir "$dir"; [ "${HYDESTOC_CREDENTIALS:-}" = "$dir/credentials" ] &&
+  rm -rf "$dir/credentials"; rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
 status=0
 CYCLONEDDS_URI="$uri" "$bin/hydestoc-clock" --rig "$rig" --log-file "$dir/logs/clock.log" "${flags[@]}" || status=$?
 if [ $status -ne 0 ]; then

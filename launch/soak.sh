@@ -34,6 +34,7 @@ cleanup() {
   "$root/launch/down.sh" --run-dir "$dir"
 }
 trap cleanup EXIT
+secure_rig "$dir"
 "$root/launch/up.sh" hydestoc --rig "$rig" --run-dir "$dir" --policy "$policy" > /dev/null
 role_uri clock
 CYCLONEDDS_URI="$uri" "$bin/hydestoc-clock" --rig "$rig" "${flags[@]}" --step-deadline 1 \

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Changes guidance live on a running rig.
-#   launch/swap.sh --rig N --change mode=pid+tvc=off [--at-step K | --from-episode E]
+#   launch/swap.sh --rig N --change mode=pid+tvc=off [--at-step K | --from-episode E] [--run-dir DIR]
 #       the arbiter's mode, h_switch or TVC: at the next step boundary (and
 #       from then on), at step K of every episode, or from episode E on;
 #   launch/swap.sh --rig N --replace SOURCE [--run-dir DIR] [-- member flags]
+# A rig that runs secured (its DIR/credentials, default DIR runs/rig-N) is
+# joined with its credentials.
 #       starts a new guidance process for SOURCE (hydestoc-SOURCE); the clock
 #       hands the source over at a step boundary and the old one retires.
 # Prints what the clock answered; exit 0 when it took effect.
@@ -21,12 +23,13 @@ while [ $# -gt 0 ]; do
     *) die "unknown argument '$1'" ;;
   esac
 done
+dir="${dir:-$root/runs/rig-$rig}"
+join_rig "$dir"  # the rig's own credentials, if it runs secured
 if [ -z "$replace" ]; then
   [ ${#ctl[@]} -gt 0 ] || die "expected --change or --replace"
   role_uri ctl
   CYCLONEDDS_URI="$uri" exec "$bin/hydestoc-ctl" --rig "$rig" "${ctl[@]}"
 fi
-dir="${dir:-$root/runs/rig-$rig}"
 [ -x "$bin/hydestoc-$replace" ] || die "--replace: no guidance component hydestoc-$replace"
 mkdir -p "$dir/logs"
 role_uri "$replace"

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Starts a component set in the background.
 #   launch/up.sh SET [--rig N] [--run-dir DIR] [--policy FILE] [--mpc FILE] [-- extra flags for every member]
-# --policy goes to the ddpg member, --mpc to the mpc member. With
-# HYDESTOC_CREDENTIALS=DIR each member runs secured as its role.
+# --policy goes to the ddpg member, --mpc to the mpc member. Each member
+# runs secured as its role (DDS Security): with the credentials in
+# HYDESTOC_CREDENTIALS, or ones issued into DIR/credentials;
+# HYDESTOC_INSECURE=1 runs the set without security.
 # Logs go to DIR/logs/<member>.log, the processes to DIR/pids (one
 # "pid member" per line). Default DIR: runs/rig-N. Prints DIR.
 set -euo pipefail
@@ -42,6 +44,7 @@ for m in $members; do
   fi
 done
 mkdir -p "$dir/logs"
+secure_rig "$dir"
 for m in $members; do
   own=()
   [ "$m" = ddpg ] && own=(--policy "$policy")

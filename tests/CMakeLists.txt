@@ -50,7 +50,7 @@ target_compile_definitions(wire_tests PRIVATE HYDESTOC_BIN_DIR="${PROJECT_BINARY
 foreach(t matches_local_rig operator_change faults two_rigs guidance_swap second_campaign
     two_clocks security integrity isolated)
   add_test(NAME dds.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}_test.sh)
-  set_tests_properties(dds.${t} PROPERTIES TIMEOUT 120)
+  set_tests_properties(dds.${t} PROPERTIES TIMEOUT 240)
 endforeach()
 
 # The fuzzers build with clang into build-fuzz/ (tests/fuzz/run_fuzzers.sh);

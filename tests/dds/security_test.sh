@@ -8,7 +8,10 @@
 #   - an operator without credentials, and one with another role's (sensor),
 #     cannot send a change,
 #   - a stray dynamics without credentials joins nothing,
-# and the campaign's rows are the local rig's, byte for byte.
+# and the campaign's rows are the local rig's, byte for byte. Then security
+# is on by default: launch/montecarlo.sh with no HYDESTOC_CREDENTIALS issues
+# the rig's own, and a probe without them sees no roster (with them, and
+# with HYDESTOC_INSECURE=1 without, it does).
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 rig=214
 "$root/launch/credentials.sh" --out "$work/cred" > /dev/null || fail "credentials.sh failed"
@@ -41,4 +44,45 @@ done
 wait $clock || fail "the secured campaign exited $?: $(cat "$work/clock.err")"
 local_twin "$work/local" "${flags[@]}"
 cmp "$work/dds/episodes.csv" "$work/local/episodes.csv" || fail "the secured campaign differs from the local rig"
-echo "ok: secured rig; no roster, no change and no member from outside its credentials"
+
+unset HYDESTOC_CREDENTIALS
+# probe_roster RIG URI RUN_DIR: succeeds if a participant with URI sees
+# RIG's dynamics (of RUN_DIR/pids) on its clock's roster.
+probe_roster() {
+  local member
+  for _ in $(seq 50); do
+    member=$(awk '$2 == "dynamics" {print "dynamics-" $1}' "$3/pids" 2> /dev/null)
+    [ -n "$member" ] && break
+    sleep 0.2
+  done
+  CYCLONEDDS_URI="$2" "$bin/hydestoc-ctl" --rig "$1" --roster --wait-member "$member" \
+    --timeout 15 > /dev/null 2>&1
+}
+short=(--controller pid --scenario reference --episodes 2 --seed 4 --realtime 2)
+TMPDIR="$work" "$root/launch/montecarlo.sh" pid --rig 219 "${short[@]}" --out "$work/default" \
+  --log-level warn > /dev/null 2>&1 &
+campaign=$!
+for _ in $(seq 50); do
+  cred=$(ls -d "$work"/hydestoc-rig219-*/credentials 2> /dev/null || true)
+  [ -n "$cred" ] && [ -f "$cred/ctl.xml" ] && break
+  sleep 0.2
+done
+[ -f "$cred/ctl.xml" ] || fail "montecarlo.sh issued no credentials of its own"
+probe_roster 219 "file://$cred/ctl.xml" "$(dirname "$cred")" ||
+  fail "the default rig's own credentials saw no roster"
+probe_roster 219 "$plain" "$(dirname "$cred")" &&
+  fail "a default (secured) rig showed its roster without credentials"
+wait $campaign || fail "the default secured campaign exited $?"
+HYDESTOC_INSECURE=1 TMPDIR="$work" "$root/launch/montecarlo.sh" pid --rig 220 "${short[@]}" \
+  --out "$work/insecure" --log-level warn > /dev/null 2>&1 &
+campaign=$!
+for _ in $(seq 50); do
+  open_dir=$(ls -d "$work"/hydestoc-rig220-* 2> /dev/null || true)
+  [ -n "$open_dir" ] && break
+  sleep 0.2
+done
+probe_roster 220 "$plain" "$open_dir" || fail "HYDESTOC_INSECURE=1: a plain probe saw no roster"
+[ -e "$open_dir/credentials" ] && fail "HYDESTOC_INSECURE=1 issued credentials"
+wait $campaign || fail "the insecure campaign exited $?"
+echo "ok: secured rig; no roster, no change and no member from outside its credentials;" \
+  "security on by default, off with HYDESTOC_INSECURE=1"
