@@ -61,6 +61,7 @@ endforeach()
 add_executable(hydestoc-clock
   clock/campaign_file.cpp
   clock/change_schedule.cpp
+  clock/latency_histogram.cpp
   clock/lockstep_clock.cpp
   clock/main.cpp)
 target_link_libraries(hydestoc-clock PRIVATE hydestoc_bus)

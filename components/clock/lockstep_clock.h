@@ -31,6 +31,7 @@
 #include "components/bus/node_runtime.h"
 #include "components/bus/topic_traits.h"
 #include "components/clock/change_schedule.h"
+#include "components/clock/latency_histogram.h"
 #include "components/rig/campaign.h"
 #include "components/rig/results.h"
 
@@ -41,21 +42,6 @@ struct ClockTiming {
   std::chrono::milliseconds step_deadline{5000};
   std::chrono::milliseconds rejoin_timeout{3000};
   double realtime_factor = 0.0;  ///< 0: as fast as possible
-};
-
-/// Step latencies in 10 us bins up to 100 ms (the last bin takes the rest),
-/// so that a campaign of any length needs the same memory.
-class LatencyHistogram {
- public:
-  void add(double us);
-  std::uint64_t count() const { return count_; }
-  /// The upper edge of the bin holding quantile q, in microseconds.
-  double quantile(double q) const;
-
- private:
-  static constexpr double kBinUs = 10.0;
-  std::vector<std::uint64_t> bins_ = std::vector<std::uint64_t>(10000, 0);
-  std::uint64_t count_ = 0;
 };
 
 class LockstepClock {
