@@ -112,34 +112,33 @@ const typename Mlp<Scalar>::Matrix& Mlp<Scalar>::forward(const Matrix& x) {
 
 template <typename Scalar>
 void Mlp<Scalar>::backward(const Matrix& dl_dy) {
-  deltas_.resize(layers_.size());
-  for (std::size_t i = layers_.size(); i-- > 0;) {
-    Matrix& delta = deltas_[i];
-    if (i + 1 == layers_.size())
-      delta = dl_dy;
-    times_derivative(layers_[i].activation, outputs_[i + 1], delta);
-    gradients_[i].w.noalias() = delta * outputs_[i].transpose();
-    gradients_[i].b = delta.rowwise().sum();
-    if (i > 0) {  // dL/dx itself is not wanted here
-      deltas_[i - 1].resize(layers_[i].w.cols(), delta.cols());
-      deltas_[i - 1].noalias() = layers_[i].w.transpose() * delta;
-    }
-  }
+  propagate(dl_dy, /*parameter_gradients=*/true, /*input_gradient=*/false);
 }
 
 template <typename Scalar>
 const typename Mlp<Scalar>::Matrix& Mlp<Scalar>::input_gradient(const Matrix& dl_dy) {
+  propagate(dl_dy, /*parameter_gradients=*/false, /*input_gradient=*/true);
+  return input_grad_;
+}
+
+template <typename Scalar>
+void Mlp<Scalar>::propagate(const Matrix& dl_dy, bool parameter_gradients, bool input_gradient) {
   deltas_.resize(layers_.size());
   for (std::size_t i = layers_.size(); i-- > 0;) {
     Matrix& delta = deltas_[i];
     if (i + 1 == layers_.size())
       delta = dl_dy;
     times_derivative(layers_[i].activation, outputs_[i + 1], delta);
+    if (parameter_gradients) {
+      gradients_[i].w.noalias() = delta * outputs_[i].transpose();
+      gradients_[i].b = delta.rowwise().sum();
+    }
+    if (i == 0 && !input_gradient)
+      break;
     Matrix& below = i > 0 ? deltas_[i - 1] : input_grad_;
     below.resize(layers_[i].w.cols(), delta.cols());
     below.noalias() = layers_[i].w.transpose() * delta;
   }
-  return input_grad_;
 }
 
 template <typename Scalar>

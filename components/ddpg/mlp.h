@@ -60,6 +60,9 @@ class Mlp {
   int output_size() const { return static_cast<int>(layers_.back().w.rows()); }
 
  private:
+  /// The backward pass from dL/dy, computing only what is asked for.
+  void propagate(const Matrix& dl_dy, bool parameter_gradients, bool input_gradient);
+
   std::vector<Layer> layers_;
   std::vector<Layer> gradients_;
   std::vector<Matrix> outputs_;  ///< a_0 .. a_L of the last forward()

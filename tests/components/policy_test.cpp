@@ -53,6 +53,17 @@ std::string refusal(const std::filesystem::path& f) {
   return "";
 }
 
+Measurement random_measurement(Rng& rng) {
+  Measurement m;
+  m.x_m = rng.uniform(-5, 5);
+  m.y_m = rng.uniform(0, 20);
+  m.vx_mps = rng.uniform(-3, 3);
+  m.vy_mps = rng.uniform(-12, 1);
+  m.theta_rad = rng.uniform(-0.3, 0.3);
+  m.omega_radps = rng.uniform(-1, 1);
+  return m;
+}
+
 TEST(PolicyFile, RoundTripKeepsEveryBit) {
   const auto dir = testing::temp_dir("policy");
   Policy p = random_policy();
@@ -65,13 +76,7 @@ TEST(PolicyFile, RoundTripKeepsEveryBit) {
   EXPECT_EQ(q.build, "g++ test");
   Rng rng(4);
   for (int i = 0; i < 50; ++i) {
-    Measurement m;
-    m.x_m = rng.uniform(-5, 5);
-    m.y_m = rng.uniform(0, 20);
-    m.vx_mps = rng.uniform(-3, 3);
-    m.vy_mps = rng.uniform(-12, 1);
-    m.theta_rad = rng.uniform(-0.3, 0.3);
-    m.omega_radps = rng.uniform(-1, 1);
+    const Measurement m = random_measurement(rng);
     const ActuatorCommand a = p.command(m), b = q.command(m);
     EXPECT_EQ(a.fe, b.fe);
     EXPECT_EQ(a.fs, b.fs);
@@ -123,10 +128,7 @@ TEST(PolicyFile, TheChecksumCoversTheValuesNotTheLayout) {
   Policy q = load_policy(dir / "q.json");
   Rng rng(5);
   for (int i = 0; i < 20; ++i) {
-    Measurement m;
-    m.x_m = rng.uniform(-5, 5);
-    m.y_m = rng.uniform(0, 20);
-    m.vy_mps = rng.uniform(-12, 1);
+    const Measurement m = random_measurement(rng);
     const ActuatorCommand a = p.command(m), b = q.command(m);
     EXPECT_EQ(a.fe, b.fe);
     EXPECT_EQ(a.fs, b.fs);
