@@ -83,7 +83,7 @@ void LockstepMember::begin_episode(const hydestoc_msg_EpisodeStart& start,
 void LockstepMember::on_wake() {
   handlers_.drain(may_act());
   for (const auto& r : rosters_.take_all()) {
-    if (!r.valid || r.sample.rig != participant_.rig() || held_by_other_clock(r.sample.campaign))
+    if (!r.valid || r.sample.rig != participant_.rig())
       continue;
     // Rosters of clocks that have gone are forgotten; of two clocks started
     // at once, each campaign's roster history is its own.
@@ -96,9 +96,13 @@ void LockstepMember::on_wake() {
     for (std::uint32_t i = 0; i < std::min<std::uint32_t>(r.sample.count, 16); ++i) {
       on = on || name_ == r.sample.members[i];
     }
-    if (on && !place.on && place.listed)
+    // Another clock's roster is kept too (its episode start waits until
+    // this member's clock has gone, and needs to know this member is on
+    // it), but only this member's own campaign readmits or retires it.
+    const bool own = !held_by_other_clock(r.sample.campaign);
+    if (own && on && !place.on && place.listed)
       spdlog::info("{}: back on rig {}'s roster", name_, participant_.rig());
-    if (!on && place.on && identity_.role != "guidance") {
+    if (own && !on && place.on && identity_.role != "guidance") {
       // Dropped (it was late: frozen, or starved): announce again, so that
       // the clock can readmit it at the next episode start.
       spdlog::warn("{}: dropped from rig {}'s roster; announcing again", name_, participant_.rig());
@@ -107,7 +111,7 @@ void LockstepMember::on_wake() {
     place.listed = place.listed || on;
     place.on = on;
     // Only a guidance source is ever handed to another process (a swap).
-    if (place.listed && !on && identity_.role == "guidance")
+    if (own && place.listed && !on && identity_.role == "guidance")
       retired_ = true;
   }
   if (waiting_start_) {
