@@ -50,6 +50,13 @@ secure_rig() {
   export HYDESTOC_CREDENTIALS="$1/credentials"
 }
 
+# forget_rig_credentials DIR: deletes the keys secure_rig issued into
+# DIR/credentials (none given by the user), when the rig is down.
+forget_rig_credentials() {
+  [ "${HYDESTOC_CREDENTIALS:-}" = "$1/credentials" ] && rm -rf "$1/credentials"
+  return 0
+}
+
 # join_rig DIR: a process joining a running rig takes that rig's
 # credentials: HYDESTOC_CREDENTIALS if set, else DIR/credentials if the rig
 # has them (secure_rig issued them), else none.
@@ -57,6 +64,20 @@ join_rig() {
   [ -n "${HYDESTOC_CREDENTIALS:-}" ] && return 0
   [ -f "$1/credentials/clock.xml" ] && export HYDESTOC_CREDENTIALS="$1/credentials"
   return 0
+}
+
+# pick_rig: sets $rig to the first rig id in 10..199 with no live set of
+# this host on it (200..230 are the tests'), holding runs/rig-N.lock until
+# the script exits, so that campaigns side by side never meet.
+pick_rig() {
+  rig=""
+  for id in $(seq $((10 + $$ % 150)) 199) $(seq 10 199); do
+    [ -f "$root/runs/rig-$id/pids" ] && continue
+    mkdir -p "$root/runs" && mkdir "$root/runs/rig-$id.lock" 2>/dev/null || continue
+    rig=$id; break
+  done
+  [ -n "$rig" ] || die "no free rig id"
+  trap 'rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
 }
 
 # need_new_out DIR: refuses an empty --out or one that exists (nothing good

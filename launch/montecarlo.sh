@@ -36,15 +36,7 @@ while [ $# -gt 0 ]; do
     *) flags+=("$1"); shift ;;
   esac
 done
-if [ -z "$rig" ]; then  # the first id with no live set of this host on it
-  for id in $(seq $((10 + $$ % 150)) 199) $(seq 10 199); do
-    [ -f "$root/runs/rig-$id/pids" ] && continue
-    mkdir -p "$root/runs" && mkdir "$root/runs/rig-$id.lock" 2>/dev/null || continue
-    rig=$id; break
-  done
-  [ -n "$rig" ] || die "no free rig id"
-  trap 'rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
-fi
+[ -n "$rig" ] || pick_rig
 role_uri clock  # refused before anything starts
 dir=$(mktemp -d "${TMPDIR:-/tmp}/hydestoc-rig$rig-XXXXXX")
 secure_rig "$dir"  # the set and the clock: one rig's credentials
@@ -52,8 +44,8 @@ role_uri clock
 "$root/launch/up.sh" "$set_name" --rig "$rig" --run-dir "$dir" ${sources[@]+"${sources[@]}"} \
   -- ${files[@]+"${files[@]}"} > /dev/null
 # Down, the rig's own keys go (the logs stay for a look).
-trap '"$root/launch/down.sh" --run-dir "$dir"; [ "${HYDESTOC_CREDENTIALS:-}" = "$dir/credentials" ] &&
-  rm -rf "$dir/credentials"; rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
+trap '"$root/launch/down.sh" --run-dir "$dir"; forget_rig_credentials "$dir"
+  rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
 status=0
 CYCLONEDDS_URI="$uri" "$bin/hydestoc-clock" --rig "$rig" --log-file "$dir/logs/clock.log" "${flags[@]}" || status=$?
 if [ $status -ne 0 ]; then

@@ -2,9 +2,10 @@
 # A soak of the DDS rig: a HYDESTOC campaign (the shipped policy) over DDS
 # while a seeded schedule kills the DDPG guidance process with kill -9 and
 # starts a new one, again and again. Then it checks that no row was lost or
-# duplicated, that no episode became a rig fault, that every kill shows in
-# the results (an episode with fallbacks: the arbiter flew PID meanwhile)
-# and that every episode without one equals the local rig's row, bit for bit.
+# duplicated, that no episode became a rig fault, that the clock dropped
+# the process at every kill (its log names each drop; an episode flown
+# meanwhile above h_switch counts fallbacks: PID flew it) and that every
+# episode without a fallback equals the local rig's row, bit for bit.
 #   launch/soak.sh [--episodes 1000] [--seed 1] [--faults 20] [--out DIR]
 # Exit 0: all held; 1: a check failed (named); 2: bad arguments.
 set -euo pipefail
@@ -26,12 +27,18 @@ out="${out:-runs/soak-$(date +%Y%m%d-%H%M%S)}"
 policy="$root/config/policies/ddpg-reference.json"
 flags=(--controller hydestoc --h-switch 8 --policy "$policy" --scenario reference
        --episodes "$episodes" --seed "$seed")
-rig=$((10 + (seed + $$) % 150))
+pick_rig
 dir=$(mktemp -d "${TMPDIR:-/tmp}/hydestoc-soak-XXXXXX")
 clock=""
 cleanup() {
   [ -n "$clock" ] && kill "$clock" 2> /dev/null
   "$root/launch/down.sh" --run-dir "$dir"
+  forget_rig_credentials "$dir"
+  rmdir "$root/runs/rig-$rig.lock" 2> /dev/null || true
+}
+# The episodes the clock has reported done (its progress lines).
+episodes_done() {
+  grep -o "episodes: [0-9]*/" "$dir/logs/clock.log" 2> /dev/null | tail -n 1 | tr -dc 0-9 || true
 }
 trap cleanup EXIT
 secure_rig "$dir"
@@ -45,7 +52,10 @@ kills=0
 role_uri ddpg
 for ((i = 1; i <= faults; ++i)); do
   sleep "$((2 + RANDOM % 6)).$((RANDOM % 10))"
-  kill -0 "$clock" 2> /dev/null || break
+  # A kill needs episodes after it for the clock to notice (its step
+  # deadline is 1 s): none once fewer than 5 are left.
+  done_now=$(episodes_done)
+  kill -0 "$clock" 2> /dev/null && [ "${done_now:-0}" -le $((episodes - 5)) ] || break
   victim=$(awk '$2 == "ddpg" {p = $1} END {print p}' "$dir/pids")
   kill -9 "$victim" && kills=$((kills + 1))
   wait "$victim" 2> /dev/null || true  # reaped here, so bash does not report it
@@ -74,6 +84,5 @@ echo "soak: $kills kills of ddpg during $episodes episodes, $drops drops by the 
 [ "$rows" -eq "$episodes" ] && [ "$unique" -eq "$episodes" ] || { echo "soak: rows lost or duplicated" >&2; exit 1; }
 [ "$faulted" -eq 0 ] || { echo "soak: a kill of an optional member made a rig fault" >&2; exit 1; }
 [ "$drops" -eq "$kills" ] || { echo "soak: $kills kills but $drops drops logged" >&2; exit 1; }
-[ "$hit" -ge 1 ] || [ "$kills" -eq 0 ] || { echo "soak: no kill shows in the results" >&2; exit 1; }
 [ "$differ" -eq 0 ] || { echo "soak: episodes without a fallback differ from the local rig's" >&2; exit 1; }
 echo "soak: ok ($out)"

@@ -4,10 +4,10 @@
 #       the arbiter's mode, h_switch or TVC: at the next step boundary (and
 #       from then on), at step K of every episode, or from episode E on;
 #   launch/swap.sh --rig N --replace SOURCE [--run-dir DIR] [-- member flags]
-# A rig that runs secured (its DIR/credentials, default DIR runs/rig-N) is
-# joined with its credentials.
 #       starts a new guidance process for SOURCE (hydestoc-SOURCE); the clock
 #       hands the source over at a step boundary and the old one retires.
+# A rig that runs secured (its DIR/credentials, default DIR runs/rig-N) is
+# joined with its credentials.
 # Prints what the clock answered; exit 0 when it took effect.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"

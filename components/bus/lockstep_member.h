@@ -14,8 +14,9 @@
 // (late: frozen) announces itself again to be readmitted at an episode
 // start. A member stays with the
 // campaign it is in while that campaign's clock runs: another clock's
-// EpisodeStart waits until the first clock has gone, and its rosters are
-// ignored, so a second clock on a rig never takes members from the first.
+// EpisodeStart waits until the first clock has gone, and its rosters neither
+// readmit nor retire the member (they only say whether it is on them), so a
+// second clock on a rig never takes members from the first.
 // Waits use the waitset, never sleeps.
 
 #include <cstdint>

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     LocalRig rig(setup);
     MpcGuidance mpc(*setup.mpc, setup.vehicle);
     std::vector<double> us;
-    std::int64_t iterations = 0, invalid = 0;
+    std::int64_t iterations = 0, invalid = 0, retried = 0;
     for (std::uint64_t i = 0; i < o.episodes; ++i) {
       std::vector<Measurement> measured;
       rig.run_episode(o.seed, i, [&](const StepRecord& r) { measured.push_back(r.measurement); });
@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
             std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
                 .count());
         iterations += mpc.last_solve().iterations;
+        retried += mpc.last_solve().retried ? 1 : 0;
         invalid += usable ? 0 : 1;
       }
     }
@@ -60,10 +61,11 @@ int main(int argc, char** argv) {
     const double n = static_cast<double>(us.size());
     fmt::print(
         "mpc: {} solves over {} reference episodes (seed {}): per step p50 {:.0f} us, p90 {:.0f} "
-        "us, p99 {:.0f} us, max {:.0f} us; {:.1f} iterations per solve; {:.2f} % without a usable "
-        "plan\n",
+        "us, p99 {:.0f} us, max {:.0f} us; {:.1f} iterations per solve; {:.2f} % solved again "
+        "from the cold guess; {:.2f} % without a usable plan\n",
         us.size(), o.episodes, o.seed, quantile(0.5), quantile(0.9), quantile(0.99), us.back(),
-        static_cast<double>(iterations) / n, 100.0 * static_cast<double>(invalid) / n);
+        static_cast<double>(iterations) / n, 100.0 * static_cast<double>(retried) / n,
+        100.0 * static_cast<double>(invalid) / n);
     return 0;
   });
 }
