@@ -64,6 +64,20 @@ Measurement random_measurement(Rng& rng) {
   return m;
 }
 
+/// p and q command the same bits on `n` random measurements of `seed`
+/// (each within the nozzle's limit).
+void expect_same_commands(Policy& p, Policy& q, std::uint64_t seed, int n) {
+  Rng rng(seed);
+  for (int i = 0; i < n; ++i) {
+    const Measurement m = random_measurement(rng);
+    const ActuatorCommand a = p.command(m), b = q.command(m);
+    EXPECT_EQ(a.fe, b.fe);
+    EXPECT_EQ(a.fs, b.fs);
+    EXPECT_EQ(a.psi_rad, b.psi_rad);
+    EXPECT_LE(std::abs(a.psi_rad), 0.2618);
+  }
+}
+
 TEST(PolicyFile, RoundTripKeepsEveryBit) {
   const auto dir = testing::temp_dir("policy");
   Policy p = random_policy();
@@ -74,15 +88,7 @@ TEST(PolicyFile, RoundTripKeepsEveryBit) {
   EXPECT_EQ(q.state_clip, 2.5f);
   EXPECT_EQ(q.config_digest, 0xfedcba9876543210ULL);
   EXPECT_EQ(q.build, "g++ test");
-  Rng rng(4);
-  for (int i = 0; i < 50; ++i) {
-    const Measurement m = random_measurement(rng);
-    const ActuatorCommand a = p.command(m), b = q.command(m);
-    EXPECT_EQ(a.fe, b.fe);
-    EXPECT_EQ(a.fs, b.fs);
-    EXPECT_EQ(a.psi_rad, b.psi_rad);
-    EXPECT_LE(std::abs(a.psi_rad), 0.2618);
-  }
+  expect_same_commands(p, q, 4, 50);
   std::filesystem::remove_all(dir);
 }
 
@@ -126,14 +132,7 @@ TEST(PolicyFile, TheChecksumCoversTheValuesNotTheLayout) {
   write(dir / "q.json", reindented);
   ASSERT_NE(reindented, text);
   Policy q = load_policy(dir / "q.json");
-  Rng rng(5);
-  for (int i = 0; i < 20; ++i) {
-    const Measurement m = random_measurement(rng);
-    const ActuatorCommand a = p.command(m), b = q.command(m);
-    EXPECT_EQ(a.fe, b.fe);
-    EXPECT_EQ(a.fs, b.fs);
-    EXPECT_EQ(a.psi_rad, b.psi_rad);
-  }
+  expect_same_commands(p, q, 5, 20);
   std::filesystem::remove_all(dir);
 }
 
