@@ -11,10 +11,12 @@
 # DDPG (ddpg/mpc), with the side modulation it is flown with.
 #   launch/tables.sh --out DIR [--episodes 1000] [--seed 9001] [--policy FILE]
 #                    [--sets "reference wind50 wind50_dir wind50_ground"]
+#                    [--laws "hydestoc-tuned pid-tuned ..."]  (a subset of the laws below,
+#                     flown in the order below: the first is the one the others are paired with)
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 usage_on_help "$@"
-episodes=1000; seed=9001; out=""; sets="reference wind50 wind50_dir wind50_ground"
+episodes=1000; seed=9001; out=""; sets="reference wind50 wind50_dir wind50_ground"; wanted=""
 policy="$root/config/policies/ddpg-reference.json"
 fitted="$root/config/pid_gains_fitted.yaml"
 tuned="$root/config/pid_gains_hydestoc.yaml"
@@ -26,13 +28,13 @@ while [ $# -gt 0 ]; do
     --seed) seed="$2"; shift 2 ;;
     --policy) policy="$2"; shift 2 ;;
     --sets) sets="$2"; shift 2 ;;
+    --laws) wanted="$2"; shift 2 ;;
     *) die "unknown argument '$1'" ;;
   esac
 done
 need_new_out "$out"
 [ -f "$policy" ] || die "--policy: $policy: no such file"
 "$root/launch/build.sh" > /dev/null
-mkdir -p "$out"
 
 # law name, then its hydestoc-mc flags
 laws=(
@@ -47,6 +49,19 @@ laws=(
   "mpc|--controller mpc --side-modulation sigma-delta"
   "ddpg-mpc|--controller ddpg/mpc --h-switch 8 --policy $policy $engineered"
 )
+if [ -n "$wanted" ]; then
+  chosen=()
+  for name in $wanted; do
+    found=""
+    for entry in "${laws[@]}"; do [ "${entry%%|*}" = "$name" ] && found=1; done
+    [ -n "$found" ] || die "--laws: unknown law '$name' (one of: ${laws[*]%%|*})"
+  done
+  for entry in "${laws[@]}"; do
+    for name in $wanted; do [ "${entry%%|*}" = "$name" ] && chosen+=("$entry"); done
+  done
+  laws=("${chosen[@]}")
+fi
+mkdir -p "$out"
 
 pids=()
 stop() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; }

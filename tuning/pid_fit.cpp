@@ -4,9 +4,12 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
+#include <string_view>
+#include <tuple>
 
 #include "sim/base/input_error.h"
 #include "sim/base/parallel_for.h"
@@ -24,9 +27,11 @@ constexpr double kFailedResidual = 10.0;
 /// starting gain must lie strictly inside (the integral gains may go
 /// negative for that).
 struct GainParameter {
-  const char* name;
+  std::string_view name;
   double& (*ref)(PidGains&);
   double lo, hi;
+  /// Fitted only when the starting gains have it (an optional key).
+  bool (*present)(const PidGains&) = [](const PidGains&) { return true; };
   double mid() const { return 0.5 * (lo + hi); }
   double half() const { return 0.5 * (hi - lo); }
   double gain(double u) const { return mid() + half() * std::tanh(u); }
@@ -34,7 +39,7 @@ struct GainParameter {
 };
 
 // clang-format off
-const std::array<GainParameter, 14> kParameters{{
+const std::array<GainParameter, 15> kParameters{{
   {"main_engine.kp",         [](PidGains& g) -> double& { return g.main.kp; }, 1.0, 40.0},
   {"main_engine.ki",         [](PidGains& g) -> double& { return g.main.ki; }, -0.5, 0.5},
   {"main_engine.kd",         [](PidGains& g) -> double& { return g.main.kd; }, 1.0, 40.0},
@@ -49,6 +54,8 @@ const std::array<GainParameter, 14> kParameters{{
   {"nozzle.ki",              [](PidGains& g) -> double& { return g.nozzle.ki; }, -0.01, 0.01},
   {"nozzle.kd",              [](PidGains& g) -> double& { return g.nozzle.kd; }, 0.0, 30.0},
   {"nozzle.x_coupling",      [](PidGains& g) -> double& { return g.nozzle.x_coupling; }, 0.0, 2.0},
+  {"main_engine.descent_knee", [](PidGains& g) -> double& { return *g.main_descent_knee; }, 0.0, 10.0,
+   [](const PidGains& g) { return g.main_descent_knee.has_value(); }},
 }};
 // clang-format on
 
@@ -61,10 +68,27 @@ std::uint64_t ensemble_size(const PidFitOptions& o) {
   return n;
 }
 
-PidGains gains_of(const PidGains& base, const double* u) {
+using Parameters = std::vector<GainParameter>;
+
+/// The gains fitted from `start` (those it has), with the options' bounds
+/// in place of the defaults.
+Parameters parameters_of(const PidFitOptions& options, const PidGains& start) {
+  Parameters p;
+  for (GainParameter g : kParameters) {
+    if (!g.present(start))
+      continue;
+    const auto bound = options.bounds.find(std::string(g.name));
+    if (bound != options.bounds.end())
+      std::tie(g.lo, g.hi) = bound->second;
+    p.push_back(g);
+  }
+  return p;
+}
+
+PidGains gains_of(const Parameters& parameters, const PidGains& base, const double* u) {
   PidGains g = base;
-  for (std::size_t i = 0; i < kParameters.size(); ++i)
-    kParameters[i].ref(g) = kParameters[i].gain(u[i]);
+  for (std::size_t i = 0; i < parameters.size(); ++i)
+    parameters[i].ref(g) = parameters[i].gain(u[i]);
   return g;
 }
 
@@ -147,6 +171,33 @@ void set_residual_scale(ResidualScales& scales, const std::string& text, const s
   *it->second = v;
 }
 
+void set_gain_bound(PidFitOptions& options, const std::string& text, const std::string& what) {
+  const std::size_t eq = text.find('=');
+  const std::size_t colon = text.find(':', eq == std::string::npos ? 0 : eq);
+  const std::string name = text.substr(0, std::min(eq, text.size()));
+  const bool known = std::any_of(kParameters.begin(), kParameters.end(),
+                                 [&](const GainParameter& p) { return p.name == name; });
+  double lo = 0.0, hi = 0.0;
+  bool numbers = eq != std::string::npos && colon != std::string::npos;
+  if (numbers) {
+    const std::string lo_text = text.substr(eq + 1, colon - eq - 1),
+                      hi_text = text.substr(colon + 1);
+    char *lo_end = nullptr, *hi_end = nullptr;
+    lo = std::strtod(lo_text.c_str(), &lo_end);
+    hi = std::strtod(hi_text.c_str(), &hi_end);
+    numbers = !lo_text.empty() && !hi_text.empty() && *lo_end == '\0' && *hi_end == '\0';
+  }
+  if (!known || !numbers || !std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi)) {
+    std::string names;
+    for (const GainParameter& p : kParameters)
+      names += fmt::format("{}{}", names.empty() ? "" : ", ", p.name);
+    throw InputError(
+        fmt::format("{}: expected GAIN=LO:HI with finite LO < HI and GAIN one of {}; got '{}'",
+                    what, names, text));
+  }
+  options.bounds[name] = {lo, hi};
+}
+
 std::vector<double> pid_fit_residuals(const RigSetup& base, const PidFitOptions& options,
                                       const PidGains& gains) {
   // Episode i of the ensemble, flat over the parts.
@@ -185,17 +236,17 @@ class EnsembleCost final : public ceres::CostFunction {
   EnsembleCost(const RigSetup& base, const PidFitOptions& options)
       : base_(base), options_(options) {
     set_num_residuals(static_cast<int>(ensemble_size(options) * kResidualsPerEpisode));
-    mutable_parameter_block_sizes()->push_back(static_cast<int>(kParameters.size()));
+    mutable_parameter_block_sizes()->push_back(static_cast<int>(parameters_.size()));
   }
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override {
-    std::vector<double> x(parameters[0], parameters[0] + kParameters.size());
+    std::vector<double> x(parameters[0], parameters[0] + parameters_.size());
     const std::vector<double> r = residuals_at(x);
     std::copy(r.begin(), r.end(), residuals);
     if (jacobians == nullptr || jacobians[0] == nullptr)
       return true;
-    const std::size_t n = kParameters.size();
+    const std::size_t n = parameters_.size();
     const double h = options_.step;
     for (std::size_t j = 0; j < n; ++j) {
       std::vector<double> xj = x;
@@ -209,11 +260,12 @@ class EnsembleCost final : public ceres::CostFunction {
 
  private:
   std::vector<double> residuals_at(const std::vector<double>& x) const {
-    return pid_fit_residuals(base_, options_, gains_of(base_.gains, x.data()));
+    return pid_fit_residuals(base_, options_, gains_of(parameters_, base_.gains, x.data()));
   }
 
   const RigSetup& base_;
   const PidFitOptions& options_;
+  const Parameters parameters_ = parameters_of(options_, base_.gains);
 };
 
 }  // namespace
@@ -223,10 +275,11 @@ PidFitResult fit_pid_gains(const RigSetup& base, const PidFitOptions& options) {
     throw InputError("--ensemble: expected at least one episode");
   for (const EnsemblePart& part : options.ensemble)
     base.scenarios.set(part.scenario, "--ensemble");  // refuses an unknown name
-  std::vector<double> x(kParameters.size());
+  const Parameters parameters = parameters_of(options, base.gains);
+  std::vector<double> x(parameters.size());
   PidGains start = base.gains;
-  for (std::size_t i = 0; i < kParameters.size(); ++i) {
-    const GainParameter& p = kParameters[i];
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    const GainParameter& p = parameters[i];
     const double v = p.ref(start);
     if (!(v > p.lo && v < p.hi)) {
       throw InputError(
@@ -257,13 +310,13 @@ PidFitResult fit_pid_gains(const RigSetup& base, const PidFitOptions& options) {
   ceres::Solve(solver, &problem, &summary);
 
   PidFitResult out;
-  out.gains = gains_of(base.gains, x.data());
+  out.gains = gains_of(parameters, base.gains, x.data());
   out.initial_cost = summary.initial_cost;
   out.final_cost = summary.final_cost;
   out.summary = summary.FullReport();
-  for (std::size_t i = 0; i < kParameters.size(); ++i) {
-    out.summary += fmt::format("\n{:26} {:>14.8g} -> {:>14.8g}", kParameters[i].name,
-                               kParameters[i].ref(start), kParameters[i].ref(out.gains));
+  for (const GainParameter& p : parameters) {
+    out.summary += fmt::format("\n{:26} {:>14.8g} -> {:>14.8g}  in ({}, {})", p.name, p.ref(start),
+                               p.ref(out.gains), p.lo, p.hi);
   }
   out.summary += "\n";
   return out;

@@ -16,7 +16,9 @@
 // (toolchain.md).
 
 #include <cstdint>
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "components/pid/pid.h"
@@ -51,7 +53,13 @@ struct PidFitOptions {
   double step = 0.1;             ///< forward-difference step in u (gain = mid + half tanh(u))
   double initial_radius = 10.0;  ///< Ceres' initial trust-region radius
   int jobs = 1;  ///< threads over the ensemble's episodes; the result is the same for any
+  /// Bounds (lo, hi) in place of a gain's default ones, by the gain's name
+  /// ("side_thrusters.x_coupling"); the defaults are in pid_fit.cpp.
+  std::map<std::string, std::pair<double, double>> bounds;
 };
+
+/// Sets one gain's bounds from "GAIN=LO:HI"; refused naming `what`.
+void set_gain_bound(PidFitOptions& options, const std::string& text, const std::string& what);
 
 struct PidFitResult {
   PidGains gains;

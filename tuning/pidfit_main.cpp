@@ -57,6 +57,10 @@ int main(int argc, char** argv) {
   app.add_option("--scale", scales,
                  "NAME=VALUE: one unit of a residual (lateral_rms 0.5 m, tilt_rms 0.05 rad, miss "
                  "0.1 m, td_vx 0.2 m/s, td_vy 0.5 m/s, td_tilt 0.035 rad, fuel 1 kg)");
+  std::vector<std::string> bounds;
+  app.add_option("--bound", bounds,
+                 "GAIN=LO:HI: the fit's bounds of a gain instead of its defaults (e.g. "
+                 "side_thrusters.x_coupling=0:16)");
   app.add_option("--jobs", fit.jobs, "threads over the ensemble (same result for any)")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
@@ -76,6 +80,8 @@ int main(int argc, char** argv) {
     fit.ensemble = parse_ensemble(ensemble, "--ensemble");
     for (const std::string& scale : scales)
       set_residual_scale(fit.scales, scale, "--scale");
+    for (const std::string& bound : bounds)
+      set_gain_bound(fit, bound, "--bound");
     const std::vector<std::string> sets = evaluate > 0 ? eval_sets : std::vector<std::string>{};
     const RigSetup base = make_rig_setup(campaign);
     for (const std::string& set : sets)

@@ -30,6 +30,8 @@ PidGains parse_pid_gains(const ConfigNode& root) {
   g.main = parse_loop(main);
   g.main_target_dy = main.number("target_dy", -10.0, 10.0);
   g.main_x_gain = main.number("x_gain", 0.0, 1e4);
+  if (main.has("descent_knee"))
+    g.main_descent_knee = main.number("descent_knee", 1e-6, 1e3);
   g.side = parse_loop(root.child("side_thrusters"));
   const ConfigNode nozzle = root.child("nozzle");
   g.nozzle = parse_loop(nozzle);
@@ -59,6 +61,8 @@ std::string pid_gains_yaml(const PidGains& g, const std::string& header) {
   out += fmt::format("integral_limit: {}\n", g.integral_limit);
   out += loop("main_engine", g.main);
   out += fmt::format("  target_dy: {}\n  x_gain: {}\n", g.main_target_dy, g.main_x_gain);
+  if (g.main_descent_knee)
+    out += fmt::format("  descent_knee: {}\n", *g.main_descent_knee);
   out += loop("side_thrusters", g.side);
   out += loop("nozzle", g.nozzle);
   out += fmt::format("  dx_min: {}\n  dy_max: {}\n", g.nozzle_dx_min, g.nozzle_dy_max);
@@ -85,8 +89,11 @@ ActuatorCommand Pid::command(const Measurement& m) {
   const bool integrate =
       !g.integrate_below_m || feet_altitude_m(m, foot_m_) <= *g.integrate_below_m;
 
-  const double main_out = loop(g.main, g.main_target_dy - s.dy + g.main.x_coupling * s.dx,
-                               -s.vy + g.main.x_coupling * s.vx, sum_main_, integrate);
+  double main_e = g.main_target_dy - s.dy + g.main.x_coupling * s.dx;
+  if (g.main_descent_knee && main_e < 0.0)
+    main_e = -std::sqrt(*g.main_descent_knee * -main_e);
+  const double main_out =
+      loop(g.main, main_e, -s.vy + g.main.x_coupling * s.vx, sum_main_, integrate);
   const double side_out = loop(g.side, -s.theta + g.side.x_coupling * s.dx,
                                -s.omega + g.side.x_coupling * s.vx, sum_side_, integrate);
   const bool couple = std::abs(s.dx) > g.nozzle_dx_min && s.dy < g.nozzle_dy_max;

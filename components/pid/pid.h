@@ -35,6 +35,11 @@ struct PidGains {
   PidLoopGains main;
   double main_target_dy = 0.0;
   double main_x_gain = 0.0;
+  /// Set: the main loop's error above its target becomes -sqrt(knee * |e|),
+  /// a descent whose speed grows with the square root of the height (a
+  /// constant deceleration) instead of in proportion to it; none: the
+  /// original's linear loop.
+  std::optional<double> main_descent_knee;
   PidLoopGains side;
   PidLoopGains nozzle;
   double nozzle_dx_min = 0.0;

@@ -86,6 +86,7 @@ expect_refused "--gamma: expected a value in [0, 1), got 2" "$learncheck" --gamm
 launch="$(dirname "$0")/../../launch"
 expect_refused "--out DIR is required" "$launch/tables.sh"
 expect_refused "unknown argument '--episodez'" "$launch/tables.sh" --episodez 3
+expect_refused "--laws: unknown law 'pdi'" "$launch/tables.sh" --out "$work/run" --laws "pid pdi"
 expect_refused "--seeds: expected a positive whole number, got 'x'" "$launch/train_seeds.sh" --out "$work/seeds" --seeds x
 expect_refused "takes no arguments, got '--fast'" "$launch/build.sh" --fast
 expect_refused "takes no arguments, got 'all'" "$launch/deps.sh" all
@@ -141,6 +142,9 @@ expect_refused "--eval-sets: expected one of" "$pidfit" --eval-sets reference,wi
 expect_refused "/no/such/gains.yaml: cannot open the file" "$pidfit" --gains /no/such/gains.yaml
 expect_refused "--scale: expected NAME=VALUE with VALUE > 0" "$pidfit" --scale miss=0
 expect_refused "--scale: expected NAME=VALUE with VALUE > 0" "$pidfit" --scale speed=1
+expect_refused "--bound: expected GAIN=LO:HI with finite LO < HI" "$pidfit" --bound side.kp=0:1
+expect_refused "main_engine.kp: the starting gain 10 is not strictly inside the fit's bounds (20, 30)" \
+  "$pidfit" --ensemble reference:1 --bound main_engine.kp=20:30
 expect_refused "--side-modulation: expected off or sigma-delta" "$pidfit" --side-modulation on
 expect_refused "needs the DDPG source: give --policy FILE" "$pidfit" --controller hydestoc
 ga="$1/tuning/hydestoc-ga"

@@ -1,11 +1,15 @@
 // The reference PID: the loops of vehicle.md's table, the integrator's
-// clamp, reset, and silence with a foot down.
+// clamp, reset, and silence with a foot down; the optional descent knee.
 
 #include "components/pid/pid.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "components/rig/campaign.h"
+#include "components/rig/local_rig.h"
+#include "sim/base/input_error.h"
 #include "sim/feet_altitude.h"
 #include "sim/normalised_state.h"
 #include "tests/test_support.h"
@@ -82,6 +86,65 @@ TEST(Pid, WrittenGainsReadBackToTheSameBits) {
   g.integrate_below_m = 8.0;
   const PidGains held = parse_pid_gains(ConfigNode::load_string(pid_gains_yaml(g, "held"), "test"));
   EXPECT_EQ(held.integrate_below_m, 8.0);
+  EXPECT_FALSE(held.main_descent_knee);
+  g.main_descent_knee = 1.0 / 3.0;
+  const PidGains knee = parse_pid_gains(ConfigNode::load_string(pid_gains_yaml(g, "knee"), "test"));
+  EXPECT_EQ(knee.main_descent_knee, g.main_descent_knee);
+}
+
+TEST(Pid, DescentKneeShapesTheMainLoopAboveItsTargetOnly) {
+  PidGains gains = shipped_gains();
+  gains.main_descent_knee = 0.5;
+  Pid shaped(gains, testing::shipped_vehicle().leg_foot_m);
+  Pid linear(shipped_gains(), testing::shipped_vehicle().leg_foot_m);
+  Measurement m;
+  m.x_m = 1.0;
+  m.y_m = 5.0;
+  m.vx_mps = 0.5;
+  m.vy_mps = -3.0;
+  const NormalisedState s = normalise(m);
+  const double e = -0.1 - s.dy + 0.1 * s.dx;  // above the target: e < 0
+  ASSERT_LT(e, 0.0);
+  const double shaped_e = -std::sqrt(0.5 * -e);
+  EXPECT_DOUBLE_EQ(shaped.command(m).fe,
+                   (10.0 * shaped_e + 10.0 * (-s.vy + 0.1 * s.vx)) * (50.0 * std::abs(s.dx) + 1.0));
+  // Below the target (e > 0) the loop is the linear one; the other loops
+  // never change.
+  m.y_m = -3.0;
+  shaped.reset();
+  ASSERT_GT(-0.1 - normalise(m).dy + 0.1 * s.dx, 0.0);
+  const ActuatorCommand below = shaped.command(m), reference = linear.command(m);
+  EXPECT_EQ(below.fe, reference.fe);
+  EXPECT_EQ(below.fs, reference.fs);
+  EXPECT_EQ(below.psi_rad, reference.psi_rad);
+  const std::string text = pid_gains_yaml(gains, "knee");
+  for (const char* bad : {"descent_knee: 0", "descent_knee: -1"}) {
+    std::string wrong = text;
+    wrong.replace(wrong.find("descent_knee: 0.5"), 17, bad);
+    EXPECT_THROW(parse_pid_gains(ConfigNode::load_string(wrong, "test")), InputError) << bad;
+  }
+}
+
+TEST(Pid, DescentKneeLandsACalmStartOnLessPropellant) {
+  // The reason for the knee: a linear loop slows in proportion to the
+  // height and hovers down the last metres; the square-root profile brakes
+  // at a constant rate. The shipped HYDESTOC gains fly the calm start (no
+  // randomness) on the local rig with and without it.
+  CampaignOptions o;
+  o.out = "unused";
+  o.scenario = "calm";
+  o.gains_file = shipped_config_dir() / "pid_gains_hydestoc.yaml";
+  RigSetup with_knee = make_rig_setup(o);
+  ASSERT_TRUE(with_knee.gains.main_descent_knee);
+  RigSetup without = with_knee;
+  without.gains.main_descent_knee.reset();
+  const EpisodeResult a = LocalRig(with_knee).run_episode(1, 0).result;
+  const EpisodeResult b = LocalRig(without).run_episode(1, 0).result;
+  EXPECT_EQ(a.outcome, Outcome::kLanded);
+  EXPECT_EQ(b.outcome, Outcome::kLanded);
+  EXPECT_LT(a.fuel_kg, 0.8 * b.fuel_kg);
+  EXPECT_LT(a.td_time_s, b.td_time_s);
+  EXPECT_LT(std::abs(a.td_vy_mps), 1.0);  // still a soft touchdown
 }
 
 TEST(Pid, IntegratorsHoldAboveIntegrateBelowM) {

@@ -1,6 +1,7 @@
 // The PID fit: on a tiny ensemble Ceres lowers the cost, the written gains
 // load unchanged, the residuals are finite even for gains that crash, and
-// the thread count does not change them.
+// the thread count does not change them; bounds given in place of the
+// defaults hold.
 
 #include "tuning/pid_fit.h"
 
@@ -77,6 +78,32 @@ TEST(PidFit, FliesTheSetupsGuidanceAndWeighsByItsScales) {
     EXPECT_DOUBLE_EQ(r[i], i % 7 == 2 ? 2.0 * flown_pid[i] : flown_pid[i]) << i;
   EXPECT_THROW(set_residual_scale(halved.scales, "miss=-1", "--scale"), InputError);
   EXPECT_THROW(set_residual_scale(halved.scales, "speed=1", "--scale"), InputError);
+}
+
+TEST(PidFit, FitsWithinTheBoundsItIsGiven) {
+  // The shipped gains' side x coupling (0.2) sits inside its default
+  // bounds; bounds that leave it out refuse the start, by name.
+  const RigSetup setup = shipped_setup();
+  PidFitOptions o = tiny_fit();
+  set_gain_bound(o, "side_thrusters.x_coupling=0.5:16", "--bound");
+  try {
+    fit_pid_gains(setup, o);
+    FAIL() << "a start outside the given bounds was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("side_thrusters.x_coupling"), std::string::npos);
+  }
+  // Bounds tight around the start hold every fitted gain inside them.
+  set_gain_bound(o, "side_thrusters.x_coupling=0.19:0.21", "--bound");
+  set_gain_bound(o, "main_engine.kp=9.9:10.1", "--bound");
+  const PidFitResult r = fit_pid_gains(setup, o);
+  EXPECT_GT(r.gains.side.x_coupling, 0.19);
+  EXPECT_LT(r.gains.side.x_coupling, 0.21);
+  EXPECT_GT(r.gains.main.kp, 9.9);
+  EXPECT_LT(r.gains.main.kp, 10.1);
+  EXPECT_NE(r.gains.side.kd, setup.gains.side.kd);  // the other gains still move
+  for (const char* bad : {"side_thrusters.x_coupling=2:1", "side_thrusters.x_coupling=0:",
+                          "side.kp=0:1", "main_engine.kp=0:1x", "main_engine.kp"})
+    EXPECT_THROW(set_gain_bound(o, bad, "--bound"), InputError) << bad;
 }
 
 TEST(PidFit, RefusesABadEnsemble) {
