@@ -45,13 +45,11 @@ find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(Eigen3 3.4 REQUIRED CONFIG)
 find_package(Ceres 2.1 REQUIRED CONFIG)
 find_package(spdlog REQUIRED CONFIG)
-find_package(GTest 1.12 REQUIRED CONFIG)
 find_package(CycloneDDS 0.10 REQUIRED CONFIG)
 find_package(Boost 1.74 REQUIRED)  # Boost.Math: the statistical distributions
 find_package(yaml-cpp REQUIRED CONFIG)
 find_package(CLI11 CONFIG QUIET)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
-find_package(benchmark REQUIRED CONFIG)
 if(NOT CLI11_FOUND)
   find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
   add_library(CLI11::CLI11 INTERFACE IMPORTED)
@@ -68,8 +66,15 @@ add_library(simbody_debian INTERFACE)
 target_link_libraries(simbody_debian INTERFACE SimTKsimbody)
 target_compile_options(simbody_debian INTERFACE -UNDEBUG)
 
-enable_testing()
-include(GoogleTest)
+# The tests and benchmarks need GoogleTest and google-benchmark; a user's
+# build of the tools alone needs neither.
+option(HYDESTOC_BUILD_TESTS "Build the tests and the benchmarks" ON)
+if(HYDESTOC_BUILD_TESTS)
+  find_package(GTest 1.12 REQUIRED CONFIG)
+  find_package(benchmark REQUIRED CONFIG)
+  enable_testing()
+  include(GoogleTest)
+endif()
 
 # What a build is, in a tool's --version and a policy's provenance: a
 # policy's bits depend on it.
@@ -79,4 +84,28 @@ add_subdirectory(idl)
 add_subdirectory(sim)
 add_subdirectory(components)
 add_subdirectory(tuning)
-add_subdirectory(tests)
+if(HYDESTOC_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+
+# cmake --install: the tools into bin/, the shipped configuration (and its
+# policies) into share/hydestoc/config, where an installed tool looks for it
+# (sim/base/config_dir.h). cpack -G DEB packs the same.
+install(TARGETS
+  hydestoc-mc hydestoc-sim hydestoc-compare hydestoc-clock
+  hydestoc-dynamics hydestoc-sensor hydestoc-wind hydestoc-pid hydestoc-ddpg hydestoc-mpc
+  hydestoc-arbiter hydestoc-ctl
+  hydestoc-policy hydestoc-train hydestoc-pidfit hydestoc-hswitch hydestoc-report hydestoc-ga
+  hydestoc-crossval hydestoc-learncheck
+  RUNTIME DESTINATION bin)
+install(DIRECTORY config/ DESTINATION share/hydestoc/config)
+install(FILES README.md DESTINATION share/doc/hydestoc)
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME hydestoc)
+set(CPACK_PACKAGE_CONTACT "hydestoc developers <hydestoc@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Landing guidance of a reusable rocket stage: PID, DDPG, HYDESTOC, MPC on a Simbody vehicle, over Cyclone DDS")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, openssl")  # the reports' plots; DDS Security's keys
+include(CPack)

@@ -36,7 +36,6 @@ add_library(hydestoc_rig STATIC
   rig/results.cpp
   rig/trajectory_csv.cpp)
 target_link_libraries(hydestoc_rig PUBLIC hydestoc_components hydestoc_ddpg hydestoc_mpc hydestoc_tool nlohmann_json::nlohmann_json)
-target_compile_definitions(hydestoc_rig PRIVATE HYDESTOC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
 add_executable(hydestoc-mc rig/mc_main.cpp)
 target_link_libraries(hydestoc-mc PRIVATE hydestoc_rig)
@@ -52,7 +51,6 @@ add_library(hydestoc_bus STATIC
   bus/node_setup.cpp
   bus/stop_signal.cpp)
 target_link_libraries(hydestoc_bus PUBLIC hydestoc_rig lander_types CycloneDDS::ddsc)
-target_compile_definitions(hydestoc_bus PRIVATE HYDESTOC_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
 foreach(node dynamics sensor wind pid ddpg mpc arbiter ctl)
   add_executable(hydestoc-${node} ${node}/main.cpp)

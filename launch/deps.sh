@@ -12,6 +12,7 @@ packages=(
   libeigen3-dev libsimbody-dev libceres-dev libspdlog-dev libgtest-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libboost-math-dev libbenchmark-dev
   gnuplot-nox fonts-dejavu-core
+  dpkg-dev  # dpkg-shlibdeps: the .deb's dependencies (cpack -G DEB)
   openssl  # issues the DDS Security credentials (launch/credentials.sh)
   clang-14 libclang-rt-14-dev  # the fuzzers (tests/fuzz/run_fuzzers.sh: libFuzzer, ASan, UBSan)
   chromium  # headless, to check that the HTML reports render (launch/report.sh --check)

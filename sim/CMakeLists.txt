@@ -1,4 +1,5 @@
 add_library(hydestoc_base STATIC
+  base/config_dir.cpp
   base/config_reader.cpp
   base/csv_table.cpp
   base/eigen_blocking.cpp
@@ -9,6 +10,8 @@ add_library(hydestoc_base STATIC
   base/staged_dir.cpp)
 target_include_directories(hydestoc_base PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hydestoc_base PUBLIC yaml-cpp spdlog::spdlog Eigen3::Eigen)
+set_property(SOURCE base/config_dir.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  HYDESTOC_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
 # The frame of every executable (command line, logging, exit codes).
 add_library(hydestoc_tool STATIC base/tool_main.cpp)

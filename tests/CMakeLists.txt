@@ -42,6 +42,8 @@ add_test(NAME cli.ga_resumes_after_a_kill
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/ga_resume_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli.train_resumes_after_a_kill
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_resume_test.sh ${PROJECT_BINARY_DIR})
+add_test(NAME cli.install_and_deb_find_their_configuration
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_test.sh ${PROJECT_BINARY_DIR})
 
 # Integration tests over real DDS processes (loopback only).
 hydestoc_test(wire_tests dds/wire_refusal_test.cpp)

@@ -16,7 +16,7 @@ using namespace hydestoc;  // NOLINT: a tool's main
 
 int main(int argc, char** argv) {
   CLI::App app("Trains a DDPG landing policy on the local rig.", "hydestoc-train");
-  std::filesystem::path rsf_file = shipped_config_dir() / "rsf" / "reference.yaml";
+  std::filesystem::path rsf_file;
   std::string profile = "small", tvc = "on";
   CampaignOptions campaign;
   const TrainerSettings defaults;
@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
   int validation_episodes = defaults.validation_episodes;
   bool resume = false;
   TrainerOverrides overrides;
-  app.add_option("--rsf", rsf_file, "reward-shaping individual")->capture_default_str();
+  app.add_option("--rsf", rsf_file,
+                 "reward-shaping individual (default: the shipped rsf/reference.yaml)");
   app.add_option("--profile", profile, "small or paper")->capture_default_str();
   app.add_option("--episodes", episodes, "training episodes")->capture_default_str();
   app.add_option("--seed", seed, "training seed")->capture_default_str();
@@ -71,7 +72,7 @@ int main(int argc, char** argv) {
           fmt::format("--exploration: expected ou or original, got '{}'", exploration));
     validate_settings(s);
     job.setup = make_rig_setup(campaign);
-    job.rsf = load_reward_shaping(rsf_file);
+    job.rsf = load_reward_shaping(or_shipped(rsf_file, "rsf/reference.yaml"));
     job.config_digest = config_digest(campaign.vehicle_file, campaign.scenarios_file, {});
     job.dir = campaign.out;
     job.resume = resume;

@@ -5,9 +5,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#ifndef HYDESTOC_CONFIG_DIR
-#error "HYDESTOC_CONFIG_DIR must name the shipped config folder"
-#endif
+#include "sim/base/config_dir.h"
 
 namespace hydestoc::bus {
 
@@ -32,8 +30,7 @@ Entity& Entity::operator=(Entity&& other) noexcept {
 }
 
 void ensure_loopback_config() {
-  const std::string file =
-      std::string("file://") + HYDESTOC_CONFIG_DIR + "/cyclonedds-loopback.xml";
+  const std::string file = "file://" + (shipped_config_dir() / "cyclonedds-loopback.xml").string();
   setenv("CYCLONEDDS_URI", file.c_str(), /*overwrite=*/0);
 }
 

@@ -14,17 +14,9 @@
 #include "sim/base/parallel_for.h"
 #include "sim/base/staged_dir.h"
 
-#ifndef HYDESTOC_CONFIG_DIR
-#error "HYDESTOC_CONFIG_DIR must name the shipped config folder"
-#endif
-
 namespace hydestoc {
 
 namespace fs = std::filesystem;
-
-fs::path shipped_config_dir() {
-  return fs::path(HYDESTOC_CONFIG_DIR);
-}
 
 void add_arbiter_options(CLI::App& app, CampaignOptions& o) {
   app.add_flag("--latch", o.latch, "HYDESTOC: once PID takes over it keeps the vehicle");

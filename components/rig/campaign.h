@@ -15,6 +15,7 @@
 
 #include "components/rig/local_rig.h"
 #include "components/rig/results.h"
+#include "sim/base/config_dir.h"
 
 namespace hydestoc {
 
@@ -43,8 +44,6 @@ struct CampaignOptions {
   int jobs = 1;  ///< local-rig worker threads; the same files for any count
 };
 
-/// The folder of the shipped configuration files.
-std::filesystem::path shipped_config_dir();
 /// `file`, or the shipped file `name` where `file` is empty.
 std::filesystem::path or_shipped(const std::filesystem::path& file, const char* name);
 /// FNV-1a over the bytes of the vehicle, scenarios and gains files (the

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# cmake --install and the .deb: the installed tools find the configuration
+# under their prefix, not in the source tree (a campaign flown from another
+# folder equals the build tree's byte for byte, and fails naming the
+# prefix's file once that file is gone); HYDESTOC_CONFIG_DIR overrides it
+# and a bad one is refused (exit 2); cpack's .deb holds the tools and the
+# configuration, and its extracted tools run the same campaign.
+#   install_test.sh BUILD_DIR
+set -uo pipefail
+build="$1"
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+prefix="$work/prefix"
+cmake --install "$build" --prefix "$prefix" > "$work/install.log" 2>&1 || { cat "$work/install.log"; fail "cmake --install"; }
+config="$prefix/share/hydestoc/config"
+[ -f "$config/vehicle.yaml" ] && [ -f "$config/policies/ddpg-reference.json" ] || fail "no configuration in $config"
+
+campaign() {  # MC OUT [env...]: a small HYDESTOC campaign flown from $work/elsewhere
+  local mc="$1" out="$2"; shift 2
+  (cd "$work/elsewhere" && env "$@" "$mc" --controller hydestoc --h-switch 8 \
+     --policy "$(dirname "$mc")/../share/hydestoc/config/policies/ddpg-reference.json" \
+     --episodes 3 --seed 5 --out "$out" --log-level warn > /dev/null 2> "$work/err")
+}
+mkdir -p "$work/elsewhere"
+# The build tree's tool reads the source tree's config; its own policy path.
+(cd "$work/elsewhere" && "$build/components/hydestoc-mc" --controller hydestoc --h-switch 8 \
+   --policy "$root/config/policies/ddpg-reference.json" --episodes 3 --seed 5 \
+   --out "$work/built" --log-level warn > /dev/null) || fail "build-tree campaign"
+campaign "$prefix/bin/hydestoc-mc" "$work/installed" || { cat "$work/err"; fail "installed campaign"; }
+cmp -s "$work/built/episodes.csv" "$work/installed/episodes.csv" || fail "installed campaign differs from the build tree's"
+echo "ok: the installed hydestoc-mc flies the build tree's campaign byte for byte"
+
+cp -r "$config" "$work/own-config"
+campaign "$prefix/bin/hydestoc-mc" "$work/own" HYDESTOC_CONFIG_DIR="$work/own-config" || fail "HYDESTOC_CONFIG_DIR campaign"
+campaign "$prefix/bin/hydestoc-mc" "$work/bad" HYDESTOC_CONFIG_DIR="$work/no-such"
+[ $? -eq 2 ] && grep -q "HYDESTOC_CONFIG_DIR: $work/no-such is not a folder" "$work/err" || fail "a bad HYDESTOC_CONFIG_DIR was not refused"
+[ ! -e "$work/bad" ] || fail "a refused campaign left a folder"
+mv "$config/vehicle.yaml" "$work/vehicle.yaml"
+campaign "$prefix/bin/hydestoc-mc" "$work/gone"
+[ $? -eq 2 ] && grep -qF "$config/vehicle.yaml" "$work/err" || fail "the installed tool did not read the prefix's vehicle.yaml"
+echo "ok: the configuration is the prefix's, or HYDESTOC_CONFIG_DIR's"
+
+cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/deb" > "$work/cpack.log" 2>&1 || { cat "$work/cpack.log"; fail "cpack"; }
+deb="$(ls "$work"/deb/hydestoc_*_amd64.deb)" || fail "no .deb"
+dpkg-deb -c "$deb" > "$work/deb.list"
+grep -q "\./usr/bin/hydestoc-clock$" "$work/deb.list" || fail ".deb lacks hydestoc-clock"
+dpkg-deb -f "$deb" Depends | grep -q "libsimbody" || fail ".deb does not depend on Simbody"
+dpkg-deb -x "$deb" "$work/root"
+campaign "$work/root/usr/bin/hydestoc-mc" "$work/from-deb" || { cat "$work/err"; fail ".deb campaign"; }
+cmp -s "$work/built/episodes.csv" "$work/from-deb/episodes.csv" || fail "the .deb's campaign differs"
+echo "ok: the .deb holds the tools and the configuration and flies the same campaign"
