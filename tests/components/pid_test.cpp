@@ -21,8 +21,8 @@ PidGains shipped_gains() {
   return load_pid_gains(shipped_config_dir() / "pid_gains.yaml");
 }
 
-TEST(Pid, ReproducesTheReferenceLoopsOnOneState) {
-  Pid pid(shipped_gains(), testing::shipped_vehicle().leg_foot_m);
+/// 5 m up, 1 m off the pad, descending at 3 m/s, tilted and turning.
+Measurement descending() {
   Measurement m;
   m.x_m = 1.0;
   m.y_m = 5.0;
@@ -30,6 +30,12 @@ TEST(Pid, ReproducesTheReferenceLoopsOnOneState) {
   m.vy_mps = -3.0;
   m.theta_rad = 0.05;
   m.omega_radps = -0.1;
+  return m;
+}
+
+TEST(Pid, ReproducesTheReferenceLoopsOnOneState) {
+  Pid pid(shipped_gains(), testing::shipped_vehicle().leg_foot_m);
+  const Measurement m = descending();
   const NormalisedState s = normalise(m);
   const ActuatorCommand c = pid.command(m);
   // The table of vehicle.md, by hand (first step: I = e).
@@ -97,11 +103,7 @@ TEST(Pid, DescentKneeShapesTheMainLoopAboveItsTargetOnly) {
   gains.main_descent_knee = 0.5;
   Pid shaped(gains, testing::shipped_vehicle().leg_foot_m);
   Pid linear(shipped_gains(), testing::shipped_vehicle().leg_foot_m);
-  Measurement m;
-  m.x_m = 1.0;
-  m.y_m = 5.0;
-  m.vx_mps = 0.5;
-  m.vy_mps = -3.0;
+  Measurement m = descending();
   const NormalisedState s = normalise(m);
   const double e = -0.1 - s.dy + 0.1 * s.dx;  // above the target: e < 0
   ASSERT_LT(e, 0.0);
