@@ -127,11 +127,14 @@ TEST(Pid, DescentKneeShapesTheMainLoopAboveItsTargetOnly) {
   }
 }
 
-TEST(Pid, DescentKneeLandsACalmStartOnLessPropellant) {
-  // The reason for the knee: a linear loop slows in proportion to the
-  // height and hovers down the last metres; the square-root profile brakes
-  // at a constant rate. The shipped HYDESTOC gains fly the calm start (no
-  // randomness) on the local rig with and without it.
+TEST(Pid, DescentKneeLandsACalmStartThatTheLinearLoopHovers) {
+  // The shipped HYDESTOC gains put the main loop's target at the touchdown
+  // height, which only the square-root descent reaches in time: it brakes
+  // at a constant rate where the linear loop slows in proportion to the
+  // height. Flown alone from the calm start (no randomness) on the local
+  // rig: with the knee a soft landing on about 1.8 kg (twice the 0.94 kg
+  // optimum is 1.9), without it the linear loop hovers down until the tank
+  // runs dry.
   CampaignOptions o;
   o.out = "unused";
   o.scenario = "calm";
@@ -143,10 +146,10 @@ TEST(Pid, DescentKneeLandsACalmStartOnLessPropellant) {
   const EpisodeResult a = LocalRig(with_knee).run_episode(1, 0).result;
   const EpisodeResult b = LocalRig(without).run_episode(1, 0).result;
   EXPECT_EQ(a.outcome, Outcome::kLanded);
-  EXPECT_EQ(b.outcome, Outcome::kLanded);
-  EXPECT_LT(a.fuel_kg, 0.8 * b.fuel_kg);
-  EXPECT_LT(a.td_time_s, b.td_time_s);
-  EXPECT_LT(std::abs(a.td_vy_mps), 1.0);  // still a soft touchdown
+  EXPECT_LT(a.fuel_kg, 2.2);
+  EXPECT_LT(std::abs(a.td_vy_mps), 1.0);
+  EXPECT_GT(b.fuel_kg, 2.0 * a.fuel_kg);
+  EXPECT_GT(b.td_time_s, 2.0 * a.td_time_s);
 }
 
 TEST(Pid, IntegratorsHoldAboveIntegrateBelowM) {
