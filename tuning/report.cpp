@@ -4,12 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <utility>
+#include <vector>
 
+#include "sim/base/config_dir.h"
 #include "sim/base/csv_table.h"
 #include "sim/base/gnuplot.h"
 #include "sim/base/input_error.h"
 #include "sim/base/staged_dir.h"
 #include "sim/normalised_state.h"
+#include "sim/vehicle_config.h"
 
 namespace hydestoc {
 namespace {
@@ -73,6 +78,18 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
+/// Silverman's rule of thumb, 1.06 sigma n^(-1/5), stated on the plot
+/// rather than left to gnuplot's own choice (a floor for equal values).
+double silverman_bandwidth(const std::vector<double>& values) {
+  const double n = static_cast<double>(values.size());
+  double mean = 0.0, square = 0.0;
+  for (double v : values)
+    mean += v / n;
+  for (double v : values)
+    square += (v - mean) * (v - mean) / (n - 1.0);
+  return std::max(1.06 * std::sqrt(square) * std::pow(n, -0.2), 1e-6);
+}
+
 /// Density (kernel) and box plots of one quantity per campaign.
 std::string distribution_script(const std::vector<Campaign>& campaigns, const std::string& name,
                                 const std::string& axis) {
@@ -83,8 +100,12 @@ std::string distribution_script(const std::vector<Campaign>& campaigns, const st
     if (values.size() < 2)
       continue;
     const std::string dat = fmt::format("{}_{}.dat", name, i);
-    density += fmt::format("{}\"{}\" using 1:2 smooth kdensity with lines lw 2 title {}",
-                           density.empty() ? "" : ", \\\n  ", dat, quoted(campaigns[i].label));
+    const double bandwidth = silverman_bandwidth(values);
+    density +=
+        fmt::format("{}\"{}\" using 1:2 smooth kdensity bandwidth {} with lines lw 2 title {}",
+                    density.empty() ? "" : ", \\\n  ", dat, bandwidth,
+                    quoted(fmt::format("{} (n = {}, bandwidth {:.3g})", campaigns[i].label,
+                                       values.size(), bandwidth)));
     ++k;
     box += fmt::format("{}\"{}\" using ({}):1 with boxplot notitle", box.empty() ? "" : ", \\\n  ",
                        dat, k);
@@ -112,35 +133,63 @@ plot {5}
                      name, axis, density, xtics, k, box);
 }
 
-std::string trajectory_script(const std::string& stem, const std::string& title) {
+/// What the trajectory panels draw beside the flight: the vehicle's pad and
+/// limits.
+struct Limits {
+  double pad_half_length_m, max_touchdown_vy_mps, tilt_limit_deg;
+};
+
+std::string trajectory_script(const std::string& stem, const std::string& title,
+                              const Limits& limits, bool touched_down) {
+  const std::string touchdown =
+      touched_down
+          ? fmt::format(
+                R"gp("{}_touchdown.dat" using 1:2 with points pt 7 ps 1.5 title "first foot contact", \
+  )gp",
+                stem)
+          : std::string();
   return fmt::format(R"gp(set terminal pngcairo size 1100,900 font "sans,9"
 set termoption noenhanced
 set output "{0}.png"
 set multiplot layout 3,2 title {1}
 set grid
-set xlabel "x (m)"
+set xlabel "x (m), equal scale"
 set ylabel "height of the body bottom (m)"
-plot "{0}.dat" using 2:3 with lines lw 2 notitle
+set size ratio -1
+set xrange [-{2}-1:{2}+1]
+set key below
+set arrow 1 from -{2},0 to {2},0 nohead lw 4 lc rgb "#555555"
+plot "{0}.dat" using 2:3 with lines lw 2 title "path", \
+  {5}NaN with lines lw 4 lc rgb "#555555" title "pad"
+unset arrow 1
+set size noratio
+set autoscale x
+set key inside bottom right
 set xlabel "t (s)"
 set ylabel "vy (m/s)"
-plot "{0}.dat" using 1:4 with lines lw 2 notitle
+plot "{0}.dat" using 1:4 with lines lw 2 notitle, -{3} with lines dt 2 lc rgb "red" title "legs' limit"
 set ylabel "tilt (deg)"
-plot "{0}.dat" using 1:5 with lines lw 2 notitle
+plot "{0}.dat" using 1:5 with lines lw 2 notitle, {4} with lines dt 2 lc rgb "red" title "tilt limit", \
+  -{4} with lines dt 2 lc rgb "red" notitle
 set ylabel "propellant (kg)"
 plot "{0}.dat" using 1:6 with lines lw 2 notitle
 set ylabel "main engine Fe"
-plot "{0}.dat" using 1:7 with steps lw 1 notitle
+plot "{0}.dat" using 1:7 with steps lw 1 lc rgb "#bbbbbb" title "per step", \
+  "{0}.dat" using 1:9 with lines lw 2 lc rgb "#1f5fbf" title "mean over 0.25 s"
 set ylabel "Lyapunov V = s's"
 set logscale y
 plot "{0}.dat" using 1:8 with lines lw 2 notitle
 unset multiplot
 )gp",
-                     stem, quoted(title));
+                     stem, quoted(title), limits.pad_half_length_m, limits.max_touchdown_vy_mps,
+                     limits.tilt_limit_deg, touchdown);
 }
 
-/// The flight of a trajectory: t, x, y, vy, tilt, propellant, fe, V per
-/// step until the first foot contact; fills the figures.
-std::string trajectory_data(const fs::path& file, TrajectoryFigures& f) {
+/// The flight of a trajectory: t, x, y, vy, tilt, propellant, fe, V and
+/// Fe's mean over the last 0.25 s per step until the first foot contact;
+/// fills the figures and `touchdown` (x, y at the first contact, if any).
+std::string trajectory_data(const fs::path& file, TrajectoryFigures& f,
+                            std::string* touchdown = nullptr) {
   const CsvTable csv = read_csv_table(file);
   const std::size_t t = csv.at("t_s"), x = csv.at("x_m"), y = csv.at("y_m"), vx = csv.at("vx_mps"),
                     vy = csv.at("vy_mps"), th = csv.at("theta_deg"), om = csv.at("omega_dps"),
@@ -149,9 +198,14 @@ std::string trajectory_data(const fs::path& file, TrajectoryFigures& f) {
   std::string dat;
   double previous_v = NAN, previous_fe = NAN, variation = 0.0, t0 = NAN, t1 = 0.0;
   std::size_t steps = 0, decreasing = 0;
+  std::deque<std::pair<double, double>> engine_window;  // (t, fe) of the last 0.25 s
+  double engine_sum = 0.0;
   for (const auto& row : csv.rows) {
-    if (row[left] == "1" || row[right] == "1")
+    if (row[left] == "1" || row[right] == "1") {
+      if (touchdown != nullptr)
+        *touchdown = fmt::format("{} {}\n", row[x], row[y]);
       break;
+    }
     Measurement m;
     m.x_m = csv.number(row[x]);
     m.y_m = csv.number(row[y]);
@@ -175,8 +229,14 @@ std::string trajectory_data(const fs::path& file, TrajectoryFigures& f) {
     previous_v = v;
     previous_fe = engine;
     t1 = time;
-    dat += fmt::format("{} {} {} {} {} {} {} {}\n", time, m.x_m, m.y_m, m.vy_mps, row[th],
-                       row[prop], engine, v);
+    engine_window.emplace_back(time, engine);
+    engine_sum += engine;
+    while (engine_window.front().first <= time - 0.25) {
+      engine_sum -= engine_window.front().second;
+      engine_window.pop_front();
+    }
+    dat += fmt::format("{} {} {} {} {} {} {} {} {}\n", time, m.x_m, m.y_m, m.vy_mps, row[th],
+                       row[prop], engine, v, engine_sum / double(engine_window.size()));
   }
   f.lyapunov_decreasing_share = steps > 0 ? double(decreasing) / double(steps) : 0.0;
   f.chattering_per_s = t1 > t0 ? variation / (t1 - t0) : 0.0;
@@ -228,6 +288,9 @@ std::vector<TrajectoryFigures> write_report(const std::vector<fs::path>& paths, 
   std::vector<Campaign> campaigns;
   for (const fs::path& p : paths)
     campaigns.push_back(load_campaign(p));
+  const VehicleConfig vehicle = load_vehicle_config(shipped_config_dir() / "vehicle.yaml");
+  const Limits limits{vehicle.pad_half_length_m, vehicle.max_touchdown_vy_mps,
+                      vehicle.tilt_limit_rad * 180.0 / M_PI};
   StagedDir out(dir, replace);
   std::string html = R"(<!DOCTYPE html>
 <html><head><meta charset="utf-8"><title>hydestoc report</title>
@@ -241,6 +304,10 @@ table{border-collapse:collapse} td,th{border:1px solid #bbb;padding:4px 8px;text
                         fs::exists(c.dir / "summary.txt")
                             ? html_escape(read_file(c.dir / "summary.txt"))
                             : "(no summary.txt)");
+    html += fmt::format("<p>Configuration (<code>campaign.json</code>):</p>\n<pre>{}</pre>\n",
+                        fs::exists(c.dir / "campaign.json")
+                            ? html_escape(read_file(c.dir / "campaign.json"))
+                            : "(no campaign.json)");
   }
   for (std::size_t i = 0; i < campaigns.size(); ++i) {
     write_values(out.path() / fmt::format("miss_{}.dat", i), campaigns[i].miss_m);
@@ -271,9 +338,13 @@ table{border-collapse:collapse} td,th{border:1px solid #bbb;padding:4px 8px;text
       f.campaign = campaigns[i].label;
       f.file = file.filename().string();
       const std::string stem = fmt::format("trajectory_{}_{}", i, file.stem().string());
-      write_file_atomically(out.path() / (stem + ".dat"), trajectory_data(file, f));
-      render_gnuplot(out.path() / (stem + ".gp"),
-                     trajectory_script(stem, f.campaign + ": " + f.file));
+      std::string touchdown;
+      write_file_atomically(out.path() / (stem + ".dat"), trajectory_data(file, f, &touchdown));
+      if (!touchdown.empty())
+        write_file_atomically(out.path() / (stem + "_touchdown.dat"), touchdown);
+      render_gnuplot(
+          out.path() / (stem + ".gp"),
+          trajectory_script(stem, f.campaign + ": " + f.file, limits, !touchdown.empty()));
       html += fmt::format("<h3>{}: {}</h3>\n<img src=\"{}.png\" alt=\"{}\">\n",
                           html_escape(f.campaign), f.file, stem, stem);
       rows += fmt::format(

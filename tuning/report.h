@@ -2,12 +2,16 @@
 
 // Campaign reports (hydestoc-report, launch/report.sh): one HTML page over
 // one or more campaign folders (as hydestoc-mc / hydestoc-clock write
-// them), with the summary tables, density and box plots of miss distance
-// and touchdown speed per campaign, and for each recorded trajectory
-// (--trajectories) the x-y path, descent rate, tilt, propellant and
-// main-engine command, the quadratic Lyapunov function V = s's of the
-// normalised state along the descent, and the main-engine chattering (total
-// variation of Fe per second of flight). Plots are PNG through gnuplot.
+// them), with the summary tables and each campaign's configuration
+// (campaign.json), density (n and Silverman's bandwidth stated) and box
+// plots of miss distance and touchdown speed per campaign, and for each
+// recorded trajectory (--trajectories) the x-y path on an equal scale with
+// the pad and the first foot contact, descent rate and tilt against the
+// legs' and tilt limits (of the shipped vehicle.yaml), propellant, the
+// main-engine command with its 0.25 s mean, the quadratic Lyapunov
+// function V = s's of the normalised state along the descent, and the
+// main-engine chattering (total variation of Fe per second of flight).
+// Plots are PNG through gnuplot.
 
 #include <filesystem>
 #include <string>

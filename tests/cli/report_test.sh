@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # launch/report.sh over two small campaigns: every plot the report names is
-# drawn (distributions per campaign, a trajectory figure per recorded
-# episode, the Lyapunov and chattering table) and headless Chromium renders
+# drawn (distributions per campaign with n and bandwidth, a trajectory
+# figure per recorded episode with the pad, the touchdown and the limits on
+# an equal-scale path, the Lyapunov and chattering table), each campaign's
+# configuration is on the page, and headless Chromium renders
 # the page; a folder with no campaign is refused (exit 2) with no report.
 #   report_test.sh BUILD_DIR
 set -uo pipefail
@@ -22,6 +24,13 @@ for f in miss_density miss_box tdspeed_density tdspeed_box trajectory_0_episode_
   [ "$(head -c 4 "$report/$f.png" | od -An -c | tr -d ' ')" = "211PNG" ] || fail "$f.png is no PNG"
 done
 grep -q "Lyapunov" "$report/index.html" || fail "no Lyapunov table"
+grep -q "n = 6, bandwidth" "$report/miss.gp" || fail "the density does not state n and its bandwidth"
+grep -q '"controller": "ddpg"' "$report/index.html" || fail "the page lacks the campaign's configuration"
+gp="$report/trajectory_1_episode_000004.gp"
+grep -q "set size ratio -1" "$gp" || fail "the path is not drawn on an equal scale"
+grep -q "arrow 1 from -4.95,0 to 4.95,0" "$gp" || fail "the pad is not drawn"
+grep -q "legs' limit" "$gp" && grep -q "tilt limit" "$gp" || fail "the limits are not drawn"
+[ -s "$report/trajectory_1_episode_000004_touchdown.dat" ] || fail "no touchdown point"
 grep -q "Fe total variation per s" "$report/index.html" || fail "no chattering column"
 [ -s "$report/screenshot.png" ] || fail "no screenshot"
 echo "ok: report drawn and rendered"
