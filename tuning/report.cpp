@@ -44,22 +44,23 @@ std::string html_escape(const std::string& text) {
 struct Campaign {
   fs::path dir;
   std::string label;
-  std::vector<double> miss_m, td_speed_mps;  ///< of the episodes at rest
+  std::vector<double> miss_m, td_speed_mps, td_vx_mps;  ///< of the episodes at rest
   std::vector<fs::path> trajectories;
 };
 
 Campaign load_campaign(const fs::path& dir) {
-  Campaign c{dir, dir.filename().string(), {}, {}, {}};
+  Campaign c{dir, dir.filename().string(), {}, {}, {}, {}};
   const fs::path file = dir / "episodes.csv";
   const CsvTable csv = read_csv_table(file);
   const std::size_t outcome = csv.at("outcome"), miss = csv.at("miss_m"), td_vy = csv.at("td_vy"),
-                    controller = csv.at("controller");
+                    td_vx = csv.at("td_vx"), controller = csv.at("controller");
   if (!csv.rows.empty())
     c.label = fmt::format("{} ({})", c.label, csv.rows.front()[controller]);
   for (const auto& row : csv.rows) {
     if (row[outcome] == "landed" || row[outcome] == "landed_off_pad") {
       c.miss_m.push_back(csv.number(row[miss]));
       c.td_speed_mps.push_back(std::abs(csv.number(row[td_vy])));
+      c.td_vx_mps.push_back(csv.number(row[td_vx]));
     }
   }
   if (fs::is_directory(dir / "trajectories")) {
@@ -93,7 +94,7 @@ double silverman_bandwidth(const std::vector<double>& values) {
 /// Density (kernel) and box plots of one quantity per campaign.
 std::string distribution_script(const std::vector<Campaign>& campaigns, const std::string& name,
                                 const std::string& axis) {
-  std::string density, box, xtics;
+  std::string density, box, xtics, cdf;
   int k = 0;
   for (std::size_t i = 0; i < campaigns.size(); ++i) {
     const auto& values = name == "miss" ? campaigns[i].miss_m : campaigns[i].td_speed_mps;
@@ -106,6 +107,9 @@ std::string distribution_script(const std::vector<Campaign>& campaigns, const st
                     density.empty() ? "" : ", \\\n  ", dat, bandwidth,
                     quoted(fmt::format("{} (n = {}, bandwidth {:.3g})", campaigns[i].label,
                                        values.size(), bandwidth)));
+    cdf += fmt::format("{}\"{}\" using 1:2 smooth cumulative with steps lw 2 title {}",
+                       cdf.empty() ? "" : ", \\\n  ", dat,
+                       quoted(fmt::format("{} (n = {})", campaigns[i].label, values.size())));
     ++k;
     box += fmt::format("{}\"{}\" using ({}):1 with boxplot notitle", box.empty() ? "" : ", \\\n  ",
                        dat, k);
@@ -129,8 +133,45 @@ set style fill solid 0.3
 set xtics ({3})
 set xrange [0.5:{4}.5]
 plot {5}
+set output "{0}_cdf.png"
+set title "{1}: share of the episodes at rest at or below"
+set xlabel "{1}"
+set ylabel "share"
+set style fill empty
+set xtics autofreq
+set autoscale x
+set yrange [0:1]
+plot {6}
 )gp",
-                     name, axis, density, xtics, k, box);
+                     name, axis, density, xtics, k, box, cdf);
+}
+
+/// Every touchdown at rest of every campaign: vx against |vy|, with the
+/// legs' limit.
+std::string touchdown_script(const std::vector<Campaign>& campaigns, double max_vy_mps) {
+  std::string plot;
+  for (std::size_t i = 0; i < campaigns.size(); ++i) {
+    if (campaigns[i].td_vx_mps.empty())
+      continue;
+    plot += fmt::format(
+        "{}\"touchdown_{}.dat\" using 1:2 with points pt 7 ps 0.6 title {}",
+        plot.empty() ? "" : ", \\\n  ", i,
+        quoted(fmt::format("{} (n = {})", campaigns[i].label, campaigns[i].td_vx_mps.size())));
+  }
+  if (plot.empty())
+    return {};
+  return fmt::format(R"gp(set terminal pngcairo size 900,500 font "sans,10"
+set termoption noenhanced
+set output "touchdown_scatter.png"
+set title "touchdown velocity of the episodes at rest"
+set xlabel "td_vx (m/s)"
+set ylabel "|td_vy| (m/s)"
+set grid
+set yrange [0:1.1*{1}]
+plot {0}, \
+  {1} with lines dt 2 lc rgb "red" title "legs' limit"
+)gp",
+                     plot, max_vy_mps);
 }
 
 /// What the trajectory panels draw beside the flight: the vehicle's pad and
@@ -312,6 +353,10 @@ table{border-collapse:collapse} td,th{border:1px solid #bbb;padding:4px 8px;text
   for (std::size_t i = 0; i < campaigns.size(); ++i) {
     write_values(out.path() / fmt::format("miss_{}.dat", i), campaigns[i].miss_m);
     write_values(out.path() / fmt::format("tdspeed_{}.dat", i), campaigns[i].td_speed_mps);
+    std::string touchdowns;
+    for (std::size_t e = 0; e < campaigns[i].td_vx_mps.size(); ++e)
+      touchdowns += fmt::format("{} {}\n", campaigns[i].td_vx_mps[e], campaigns[i].td_speed_mps[e]);
+    write_file_atomically(out.path() / fmt::format("touchdown_{}.dat", i), touchdowns);
   }
   html += "<h2>Miss distance and touchdown speed</h2>\n";
   for (const auto& [name, axis] :
@@ -325,8 +370,14 @@ table{border-collapse:collapse} td,th{border:1px solid #bbb;padding:4px 8px;text
     render_gnuplot(out.path() / (name + ".gp"), script);
     html += fmt::format(
         "<img src=\"{0}_density.png\" alt=\"{0} density\">\n"
-        "<img src=\"{0}_box.png\" alt=\"{0} box plot\">\n",
+        "<img src=\"{0}_box.png\" alt=\"{0} box plot\">\n"
+        "<img src=\"{0}_cdf.png\" alt=\"{0} cumulative distribution\">\n",
         name);
+  }
+  if (const std::string script = touchdown_script(campaigns, limits.max_touchdown_vy_mps);
+      !script.empty()) {
+    render_gnuplot(out.path() / "touchdown.gp", script);
+    html += "<img src=\"touchdown_scatter.png\" alt=\"touchdown scatter\">\n";
   }
 
   std::vector<TrajectoryFigures> figures;

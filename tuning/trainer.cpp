@@ -176,7 +176,9 @@ void load_checkpoint(TrainingRun& run, const std::filesystem::path& file,
   r.finish();
 }
 
-std::string learning_curve_script(int validation_episodes) {
+/// The curve of a run: returns with their 20-episode moving mean and the
+/// landing rate; validations with the kept policy's marked.
+std::string learning_curve_script(int validation_episodes, std::uint64_t kept_episode) {
   return fmt::format(
       R"gp(# The learning curve of a hydestoc-train run (re-render: gnuplot learning_curve.gp).
 set terminal pngcairo size 1000,800 font "sans,10"
@@ -190,8 +192,16 @@ set y2label "landed, last 100 training episodes (%)"
 set y2range [0:100]
 set y2tics
 set ytics nomirror
+N = 20
+array ring[N]
+total = 0.0
+moving_mean(x, i) = (k = int(i) % N + 1, total = total - (i >= N ? ring[k] : 0) + x, ring[k] = x, \
+                     total / (i < N ? i + 1 : N))
 plot "train.csv" skip 1 using 1:2 with points pt 7 ps 0.3 lc rgb "#999999" title "return", \
+     "" skip 1 using 1:(moving_mean($2, $0)) with lines lw 2 lc rgb "#333333" title "return, mean of 20", \
      "" skip 1 using 1:($6*100) axes x1y2 with lines lw 2 lc rgb "#1f77b4" title "landed (%)"
+set arrow 1 from {1}, graph 0 to {1}, graph 1 nohead dt 2 lw 2 lc rgb "black"
+set label 1 "kept policy (episode {1})" at {1}, graph 0.08 offset 1,0
 set ylabel "validation mean fitness (0..5)"
 set yrange [0:5]
 set y2label "validation landings (of {0})"
@@ -200,7 +210,7 @@ plot "validation.csv" skip 1 using 1:2 with linespoints lw 2 lc rgb "#d62728" ti
      "" skip 1 using 1:3 axes x1y2 with linespoints lw 1 lc rgb "#2ca02c" title "landed"
 unset multiplot
 )gp",
-      validation_episodes);
+      validation_episodes, kept_episode);
 }
 
 }  // namespace
@@ -381,7 +391,8 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
     progress.update(run.next_episode, fmt::format("return {:.1f}, landed {:.0f}% of the last {}",
                                                   ret, 100.0 * success, run.recent.size()));
   }
-  render_gnuplot(out.path() / "learning_curve.gp", learning_curve_script(s.validation_episodes));
+  render_gnuplot(out.path() / "learning_curve.gp",
+                 learning_curve_script(s.validation_episodes, run.best.best_episode));
   std::filesystem::remove(checkpoint);
   out.commit();
   return run.best;

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # launch/report.sh over two small campaigns: every plot the report names is
-# drawn (distributions per campaign with n and bandwidth, a trajectory
-# figure per recorded episode with the pad, the touchdown and the limits on
-# an equal-scale path, the Lyapunov and chattering table), each campaign's
-# configuration is on the page, and headless Chromium renders
-# the page; a folder with no campaign is refused (exit 2) with no report.
+# drawn (distributions per campaign with n and bandwidth, their CDFs, the
+# touchdown scatter, a trajectory figure per recorded episode with the pad,
+# the touchdown and the limits on an equal-scale path, the Lyapunov and
+# chattering table), each campaign's configuration is on the page, and
+# headless Chromium renders the page; a folder with no campaign is refused
+# (exit 2) with no report.
 #   report_test.sh BUILD_DIR
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
@@ -18,7 +19,8 @@ for law in pid ddpg; do
 done
 "$root/launch/report.sh" "$work/runs" --check > "$work/out" 2>&1 || { cat "$work/out"; fail "report"; }
 report="$work/runs/report"
-for f in miss_density miss_box tdspeed_density tdspeed_box trajectory_0_episode_000001 \
+for f in miss_density miss_box miss_cdf tdspeed_density tdspeed_box tdspeed_cdf touchdown_scatter \
+         trajectory_0_episode_000001 \
          trajectory_0_episode_000004 trajectory_1_episode_000001 trajectory_1_episode_000004; do
   grep -q "src=\"$f.png\"" "$report/index.html" || fail "index.html lacks $f.png"
   [ "$(head -c 4 "$report/$f.png" | od -An -c | tr -d ' ')" = "211PNG" ] || fail "$f.png is no PNG"
