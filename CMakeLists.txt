@@ -90,7 +90,8 @@ endif()
 
 # cmake --install: the tools into bin/, the shipped configuration (and its
 # policies) into share/hydestoc/config, where an installed tool looks for it
-# (sim/base/config_dir.h). cpack -G DEB packs the same.
+# (sim/base/config_dir.h), and the launch scripts. cpack -G DEB packs the
+# same.
 install(TARGETS
   hydestoc-mc hydestoc-sim hydestoc-compare hydestoc-clock
   hydestoc-dynamics hydestoc-sensor hydestoc-wind hydestoc-pid hydestoc-ddpg hydestoc-mpc
@@ -99,6 +100,16 @@ install(TARGETS
   hydestoc-crossval hydestoc-learncheck
   RUNTIME DESTINATION bin)
 install(DIRECTORY config/ DESTINATION share/hydestoc/config)
+# The launch scripts, run as `hydestoc SCRIPT` (launch/hydestoc): installed,
+# they find the tools in bin/ and write run folders under ./runs.
+install(PROGRAMS launch/hydestoc DESTINATION bin)
+install(PROGRAMS
+  launch/common.sh launch/credentials.sh launch/demo.sh launch/down.sh
+  launch/fit_hydestoc_gains.sh launch/ga_check.sh launch/montecarlo.sh launch/report.sh
+  launch/reproduce_policy.sh launch/soak.sh launch/swap.sh launch/tables.sh
+  launch/train_seeds.sh launch/up.sh
+  DESTINATION share/hydestoc/launch)
+install(FILES launch/sets.conf DESTINATION share/hydestoc/launch)
 install(FILES README.md DESTINATION share/doc/hydestoc)
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME hydestoc)

@@ -1,11 +1,25 @@
 # Sourced by the launch scripts: paths, the loopback-only DDS configuration
-# and the helpers they share.
+# and the helpers they share. In a source tree the tools are in build/ and
+# run folders go to runs/ there; installed (PREFIX/share/hydestoc/launch,
+# run as `hydestoc SCRIPT`) the tools are in PREFIX/bin and run folders go
+# to runs/ under the current folder.
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-bin="$root/build/components"
+in_source_tree() { [ -f "$root/CMakeLists.txt" ]; }
+if in_source_tree; then
+  bin="$root/build/components"; tuning="$root/build/tuning"; runs="$root/runs"
+else
+  bin="$(cd "$root/../../bin" && pwd)"; tuning="$bin"; runs="$PWD/runs"
+fi
 # No DDS packet may leave 127.0.0.1 (config/cyclonedds-loopback.xml).
 export CYCLONEDDS_URI="file://$root/config/cyclonedds-loopback.xml"
 
 die() { echo "$(basename "$0"): $*" >&2; exit 2; }
+
+# ensure_built: in a source tree, builds what is missing (launch/build.sh);
+# installed, the tools are there already.
+ensure_built() {
+  if in_source_tree; then "$root/launch/build.sh" > /dev/null; fi
+}
 
 # usage_on_help "$@": -h or --help (before any --) prints the script's
 # opening comment, its usage, and exits 0.
@@ -67,17 +81,35 @@ join_rig() {
 }
 
 # pick_rig: sets $rig to the first rig id in 10..199 with no live set of
-# this host on it (200..230 are the tests'), holding runs/rig-N.lock until
-# the script exits, so that campaigns side by side never meet.
+# this host on it (200..230 are the tests'), holding its lock until the
+# script exits, so that campaigns side by side never meet. The locks are
+# the host's (under $TMPDIR, not runs/: installed scripts run from any
+# folder); a lock whose owner died is taken over.
+rig_locks="${TMPDIR:-/tmp}/hydestoc-rig-locks"
 pick_rig() {
   rig=""
+  mkdir -p "$rig_locks"
+  local id lock owner
   for id in $(seq $((10 + $$ % 150)) 199) $(seq 10 199); do
-    [ -f "$root/runs/rig-$id/pids" ] && continue
-    mkdir -p "$root/runs" && mkdir "$root/runs/rig-$id.lock" 2>/dev/null || continue
+    [ -f "$runs/rig-$id/pids" ] && continue
+    lock="$rig_locks/rig-$id.lock"
+    if ! mkdir "$lock" 2> /dev/null; then
+      owner="$(cat "$lock/pid" 2> /dev/null || true)"
+      [ -n "$owner" ] && ! kill -0 "$owner" 2> /dev/null || continue
+      rm -rf "$lock"
+      mkdir "$lock" 2> /dev/null || continue
+    fi
+    echo $$ > "$lock/pid"
     rig=$id; break
   done
   [ -n "$rig" ] || die "no free rig id"
-  trap 'rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
+  trap release_rig EXIT
+}
+# release_rig: gives back the lock pick_rig took (none taken: nothing).
+release_rig() {
+  [ -n "${rig:-}" ] && [ "$(cat "$rig_locks/rig-$rig.lock/pid" 2> /dev/null)" = "$$" ] &&
+    rm -rf "$rig_locks/rig-$rig.lock"
+  return 0
 }
 
 # need_new_out DIR: refuses an empty --out or one that exists (nothing good

@@ -27,9 +27,9 @@ while [ $# -gt 0 ]; do
     *) echo "demo.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
 done
-"$root/launch/deps.sh"
-"$root/launch/build.sh" > /dev/null
-out="$root/runs/demo-$(date +%Y%m%d-%H%M%S)"
+if in_source_tree; then "$root/launch/deps.sh"; fi
+ensure_built
+out="$runs/demo-$(date +%Y%m%d-%H%M%S)"
 mkdir -p "$out"
 laws=(hydestoc-tuned pid ddpg hydestoc mpc)
 for law in "${laws[@]}"; do
@@ -47,5 +47,5 @@ done
 echo
 dirs=()
 for law in "${laws[@]}"; do dirs+=("$out/$law"); done
-"$root/build/components/hydestoc-compare" --paired "${dirs[@]}"
+"$bin/hydestoc-compare" --paired "${dirs[@]}"
 echo "run folders: $out"

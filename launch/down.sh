@@ -12,5 +12,5 @@ while [ $# -gt 0 ]; do
     *) die "unknown argument '$1'" ;;
   esac
 done
-dir="${dir:-$root/runs/rig-$rig}"
+dir="${dir:-$runs/rig-$rig}"
 stop_pids "$dir/pids"

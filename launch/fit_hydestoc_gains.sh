@@ -30,8 +30,8 @@ while [ $# -gt 0 ]; do
 done
 need_new_out "$out"
 [ -f "$policy" ] || die "--policy: $policy: no such file"
-"$root/launch/build.sh" > /dev/null
-pidfit="$root/build/tuning/hydestoc-pidfit"
+ensure_built
+pidfit="$tuning/hydestoc-pidfit"
 mkdir -p "$out"
 hydestoc=(--controller hydestoc --policy "$policy" --h-switch 8 --blend-steps 60
           --side-modulation sigma-delta --jobs "$jobs" --evaluate 200 --eval-seed 7001

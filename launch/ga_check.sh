@@ -25,7 +25,7 @@ first="$best/generation-0.yaml"
 last="$(ls "$best"/generation-*.yaml | sort -t- -k2 -n | tail -n 1)"
 need_new_out "$out"
 mkdir -p "$out"
-tb="$root/build/tuning/hydestoc-train"; mc="$root/build/components/hydestoc-mc"
+tb="$tuning/hydestoc-train"; mc="$bin/hydestoc-mc"
 for which in first last; do
   rsf=$([ $which = first ] && echo "$first" || echo "$last")
   for seed in ${seeds//,/ }; do

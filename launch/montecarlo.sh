@@ -45,7 +45,7 @@ role_uri clock
   -- ${files[@]+"${files[@]}"} > /dev/null
 # Down, the rig's own keys go (the logs stay for a look).
 trap '"$root/launch/down.sh" --run-dir "$dir"; forget_rig_credentials "$dir"
-  rmdir "$root/runs/rig-$rig.lock" 2>/dev/null || true' EXIT
+  release_rig' EXIT
 status=0
 CYCLONEDDS_URI="$uri" "$bin/hydestoc-clock" --rig "$rig" --log-file "$dir/logs/clock.log" "${flags[@]}" || status=$?
 if [ $status -ne 0 ]; then

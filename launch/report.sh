@@ -23,7 +23,7 @@ while [ $# -gt 0 ]; do
 done
 [ ${#runs[@]} -gt 0 ] || die "usage: launch/report.sh RUN_DIR... [--out DIR] [--replace] [--check]"
 [ -n "$out" ] || out="${runs[0]%/}/report"
-"$root/build/tuning/hydestoc-report" "${runs[@]}" --out "$out" "${replace[@]}"
+"$tuning/hydestoc-report" "${runs[@]}" --out "$out" "${replace[@]}"
 [ $check -eq 1 ] || exit 0
 
 command -v chromium > /dev/null || die "--check needs chromium (launch/deps.sh installs it)"

@@ -19,7 +19,7 @@ if [ $# -gt 0 ]; then
   shift; extra=("$@")
 fi
 [ -f "$policy" ] || die "$policy: no such file"
-"$root/build/tuning/hydestoc-policy" show "$policy" > /dev/null 2>&1 ||
+"$tuning/hydestoc-policy" show "$policy" > /dev/null 2>&1 ||
   die "$policy: not a usable policy file (hydestoc-policy show refuses it)"
 recorded=$(grep -o '"trained_by": *"[^"]*"' "$policy" | sed 's/^"trained_by": *"//; s/"$//')
 read -r -a words <<< "$recorded"
@@ -39,7 +39,7 @@ args+=(${extra[@]+"${extra[@]}"})
 work=$(mktemp -d /tmp/hydestoc-reproduce-XXXXXX)
 trap 'rm -rf "$work"' EXIT
 echo "reproduce: hydestoc-train ${args[*]}" >&2
-"$root/build/tuning/hydestoc-train" "${args[@]}" --log-level warn --out "$work/run" > /dev/null
+"$tuning/hydestoc-train" "${args[@]}" --log-level warn --out "$work/run" > /dev/null
 # The fields in order, one per line, the recorded command set aside; the
 # configuration digest and the build are compared first, by name.
 fields() {

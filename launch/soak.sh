@@ -34,7 +34,7 @@ cleanup() {
   [ -n "$clock" ] && kill "$clock" 2> /dev/null
   "$root/launch/down.sh" --run-dir "$dir"
   forget_rig_credentials "$dir"
-  rmdir "$root/runs/rig-$rig.lock" 2> /dev/null || true
+  release_rig
 }
 # The episodes the clock has reported done (its progress lines).
 episodes_done() {

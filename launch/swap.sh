@@ -23,7 +23,7 @@ while [ $# -gt 0 ]; do
     *) die "unknown argument '$1'" ;;
   esac
 done
-dir="${dir:-$root/runs/rig-$rig}"
+dir="${dir:-$runs/rig-$rig}"
 join_rig "$dir"  # the rig's own credentials, if it runs secured
 if [ -z "$replace" ]; then
   [ ${#ctl[@]} -gt 0 ] || die "expected --change or --replace"

@@ -34,7 +34,7 @@ while [ $# -gt 0 ]; do
 done
 need_new_out "$out"
 [ -f "$policy" ] || die "--policy: $policy: no such file"
-"$root/launch/build.sh" > /dev/null
+ensure_built
 
 # law name, then its hydestoc-mc flags
 laws=(

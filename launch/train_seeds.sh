@@ -19,9 +19,9 @@ while [ $# -gt 0 ]; do
 done
 need_new_out "$out"
 [[ "$seeds" =~ ^[1-9][0-9]*$ ]] || die "--seeds: expected a positive whole number, got '$seeds'"
-"$root/launch/build.sh" > /dev/null
+ensure_built
 mkdir -p "$out"
-train="$root/build/tuning/hydestoc-train"
+train="$tuning/hydestoc-train"
 
 pids=()
 stop() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; }

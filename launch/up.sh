@@ -24,7 +24,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 [[ "$rig" =~ ^[0-9]+$ ]] && [ "$rig" -le 230 ] || die "--rig: expected 0..230, got '$rig'"
-dir="${dir:-$root/runs/rig-$rig}"
+dir="${dir:-$runs/rig-$rig}"
 members=$(set_members "$set_name")
 if [ -f "$dir/pids" ]; then
   while read -r pid member; do

@@ -3,8 +3,10 @@
 # under their prefix, not in the source tree (a campaign flown from another
 # folder equals the build tree's byte for byte, and fails naming the
 # prefix's file once that file is gone); HYDESTOC_CONFIG_DIR overrides it
-# and a bad one is refused (exit 2); cpack's .deb holds the tools and the
-# configuration, and its extracted tools run the same campaign.
+# and a bad one is refused (exit 2); the installed scripts (`hydestoc
+# SCRIPT`) fly a DDS campaign from another folder; cpack's .deb holds the
+# tools and the configuration, and its extracted tools run the same
+# campaign.
 #   install_test.sh BUILD_DIR
 set -uo pipefail
 build="$1"
@@ -41,6 +43,23 @@ mv "$config/vehicle.yaml" "$work/vehicle.yaml"
 campaign "$prefix/bin/hydestoc-mc" "$work/gone"
 [ $? -eq 2 ] && grep -qF "$config/vehicle.yaml" "$work/err" || fail "the installed tool did not read the prefix's vehicle.yaml"
 echo "ok: the configuration is the prefix's, or HYDESTOC_CONFIG_DIR's"
+
+# The launch scripts, as `hydestoc SCRIPT` from another folder: a DDS
+# campaign of the installed set equals the installed local rig's bytes.
+mv "$work/vehicle.yaml" "$config/vehicle.yaml"
+"$prefix/bin/hydestoc" --help > "$work/help" || fail "hydestoc --help"
+grep -q "montecarlo" "$work/help" || fail "hydestoc --help lists no montecarlo"
+"$prefix/bin/hydestoc" build > /dev/null 2> "$work/err"
+[ $? -eq 2 ] && grep -q "unknown command 'build'" "$work/err" || fail "hydestoc build was not refused"
+(cd "$work/elsewhere" && "$prefix/bin/hydestoc" montecarlo pid --controller pid --episodes 2 --seed 4 \
+   --out dds > "$work/mc.log" 2>&1) || { cat "$work/mc.log"; fail "installed montecarlo"; }
+(cd "$work/elsewhere" && "$prefix/bin/hydestoc-mc" --controller pid --episodes 2 --seed 4 --out local \
+   --log-level warn > /dev/null) || fail "installed local campaign"
+cmp -s "$work/elsewhere/dds/episodes.csv" "$work/elsewhere/local/episodes.csv" ||
+  fail "the installed DDS campaign differs from the local rig's"
+(cd "$work/elsewhere" && "$prefix/bin/hydestoc" report dds > /dev/null 2>&1) || fail "installed report"
+[ -s "$work/elsewhere/dds/report/index.html" ] || fail "no report from the installed scripts"
+echo "ok: the installed scripts fly a DDS campaign equal to the local rig's and report it"
 
 cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/deb" > "$work/cpack.log" 2>&1 || { cat "$work/cpack.log"; fail "cpack"; }
 deb="$(ls "$work"/deb/hydestoc_*_amd64.deb)" || fail "no .deb"
