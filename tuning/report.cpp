@@ -79,6 +79,20 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
+/// The opening of a gnuplot script that draws one PNG figure.
+std::string png_figure(const std::string& size, const std::string& output, const std::string& title,
+                       const std::string& xlabel, const std::string& ylabel) {
+  return fmt::format(R"gp(set terminal pngcairo size {} font "sans,10"
+set termoption noenhanced
+set output "{}"
+set title "{}"
+set xlabel "{}"
+set ylabel "{}"
+set grid
+)gp",
+                     size, output, title, xlabel, ylabel);
+}
+
 /// Silverman's rule of thumb, 1.06 sigma n^(-1/5), stated on the plot
 /// rather than left to gnuplot's own choice (a floor for equal values).
 double silverman_bandwidth(const std::vector<double>& values) {
@@ -117,14 +131,9 @@ std::string distribution_script(const std::vector<Campaign>& campaigns, const st
   }
   if (k == 0)
     return {};
-  return fmt::format(R"gp(set terminal pngcairo size 900,420 font "sans,10"
-set termoption noenhanced
-set output "{0}_density.png"
-set title "{1}: density over the episodes at rest"
-set xlabel "{1}"
-set ylabel "density"
-set grid
-plot {2}
+  return png_figure("900,420", name + "_density.png", axis + ": density over the episodes at rest",
+                    axis, "density") +
+         fmt::format(R"gp(plot {2}
 set output "{0}_box.png"
 set title "{1}: box plot over the episodes at rest"
 set xlabel ""
@@ -160,14 +169,9 @@ std::string touchdown_script(const std::vector<Campaign>& campaigns, double max_
   }
   if (plot.empty())
     return {};
-  return fmt::format(R"gp(set terminal pngcairo size 900,500 font "sans,10"
-set termoption noenhanced
-set output "touchdown_scatter.png"
-set title "touchdown velocity of the episodes at rest"
-set xlabel "td_vx (m/s)"
-set ylabel "|td_vy| (m/s)"
-set grid
-set yrange [0:1.1*{1}]
+  return png_figure("900,500", "touchdown_scatter.png",
+                    "touchdown velocity of the episodes at rest", "td_vx (m/s)", "|td_vy| (m/s)") +
+         fmt::format(R"gp(set yrange [0:1.1*{1}]
 plot {0}, \
   {1} with lines dt 2 lc rgb "red" title "legs' limit"
 )gp",
