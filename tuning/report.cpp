@@ -44,23 +44,22 @@ std::string html_escape(const std::string& text) {
 struct Campaign {
   fs::path dir;
   std::string label;
-  std::vector<double> miss_m, td_speed_mps, td_vx_mps;  ///< of the episodes at rest
+  std::vector<double> miss_m, td_speed_mps;  ///< of the episodes at rest
   std::vector<fs::path> trajectories;
 };
 
 Campaign load_campaign(const fs::path& dir) {
-  Campaign c{dir, dir.filename().string(), {}, {}, {}, {}};
+  Campaign c{dir, dir.filename().string(), {}, {}, {}};
   const fs::path file = dir / "episodes.csv";
   const CsvTable csv = read_csv_table(file);
   const std::size_t outcome = csv.at("outcome"), miss = csv.at("miss_m"), td_vy = csv.at("td_vy"),
-                    td_vx = csv.at("td_vx"), controller = csv.at("controller");
+                    controller = csv.at("controller");
   if (!csv.rows.empty())
     c.label = fmt::format("{} ({})", c.label, csv.rows.front()[controller]);
   for (const auto& row : csv.rows) {
     if (row[outcome] == "landed" || row[outcome] == "landed_off_pad") {
       c.miss_m.push_back(csv.number(row[miss]));
       c.td_speed_mps.push_back(std::abs(csv.number(row[td_vy])));
-      c.td_vx_mps.push_back(csv.number(row[td_vx]));
     }
   }
   if (fs::is_directory(dir / "trajectories")) {
@@ -155,27 +154,34 @@ plot {6}
                      name, axis, density, xtics, k, box, cdf);
 }
 
-/// Every touchdown at rest of every campaign: vx against |vy|, with the
-/// legs' limit.
-std::string touchdown_script(const std::vector<Campaign>& campaigns, double max_vy_mps) {
+/// Every touchdown at rest of every campaign: the miss against |vy|, with
+/// the pad's edge and the legs' limit.
+std::string touchdown_script(const std::vector<Campaign>& campaigns, double pad_half_length_m,
+                             double max_vy_mps) {
   std::string plot;
   for (std::size_t i = 0; i < campaigns.size(); ++i) {
-    if (campaigns[i].td_vx_mps.empty())
+    if (campaigns[i].miss_m.empty())
       continue;
     plot += fmt::format(
         "{}\"touchdown_{}.dat\" using 1:2 with points pt 7 ps 0.6 title {}",
         plot.empty() ? "" : ", \\\n  ", i,
-        quoted(fmt::format("{} (n = {})", campaigns[i].label, campaigns[i].td_vx_mps.size())));
+        quoted(fmt::format("{} (n = {})", campaigns[i].label, campaigns[i].miss_m.size())));
   }
   if (plot.empty())
     return {};
-  return png_figure("900,500", "touchdown_scatter.png",
-                    "touchdown velocity of the episodes at rest", "td_vx (m/s)", "|td_vy| (m/s)") +
+  return png_figure("900,500", "touchdown_scatter.png", "touchdowns of the episodes at rest",
+                    "miss distance (m)", "|td_vy| (m/s)") +
          fmt::format(R"gp(set yrange [0:1.1*{1}]
+set xrange [0:*]
+$edge << EOD
+{2} 0
+{2} {1}
+EOD
 plot {0}, \
-  {1} with lines dt 2 lc rgb "red" title "legs' limit"
+  {1} with lines dt 2 lc rgb "red" title "legs' limit", \
+  $edge with lines dt 3 lc rgb "red" title "pad's edge"
 )gp",
-                     plot, max_vy_mps);
+                     plot, max_vy_mps, pad_half_length_m);
 }
 
 /// What the trajectory panels draw beside the flight: the vehicle's pad and
@@ -358,8 +364,8 @@ table{border-collapse:collapse} td,th{border:1px solid #bbb;padding:4px 8px;text
     write_values(out.path() / fmt::format("miss_{}.dat", i), campaigns[i].miss_m);
     write_values(out.path() / fmt::format("tdspeed_{}.dat", i), campaigns[i].td_speed_mps);
     std::string touchdowns;
-    for (std::size_t e = 0; e < campaigns[i].td_vx_mps.size(); ++e)
-      touchdowns += fmt::format("{} {}\n", campaigns[i].td_vx_mps[e], campaigns[i].td_speed_mps[e]);
+    for (std::size_t e = 0; e < campaigns[i].miss_m.size(); ++e)
+      touchdowns += fmt::format("{} {}\n", campaigns[i].miss_m[e], campaigns[i].td_speed_mps[e]);
     write_file_atomically(out.path() / fmt::format("touchdown_{}.dat", i), touchdowns);
   }
   html += "<h2>Miss distance and touchdown speed</h2>\n";
@@ -378,7 +384,8 @@ table{border-collapse:collapse} td,th{border:1px solid #bbb;padding:4px 8px;text
         "<img src=\"{0}_cdf.png\" alt=\"{0} cumulative distribution\">\n",
         name);
   }
-  if (const std::string script = touchdown_script(campaigns, limits.max_touchdown_vy_mps);
+  if (const std::string script =
+          touchdown_script(campaigns, limits.pad_half_length_m, limits.max_touchdown_vy_mps);
       !script.empty()) {
     render_gnuplot(out.path() / "touchdown.gp", script);
     html += "<img src=\"touchdown_scatter.png\" alt=\"touchdown scatter\">\n";

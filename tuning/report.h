@@ -5,7 +5,8 @@
 // them), with the summary tables and each campaign's configuration
 // (campaign.json), density (n and Silverman's bandwidth stated), box and
 // cumulative plots of miss distance and touchdown speed per campaign, the
-// touchdowns' vx against |vy|, and for each
+// touchdowns' miss against |vy| with the pad's edge and the legs' limit,
+// and for each
 // recorded trajectory (--trajectories) the x-y path on an equal scale with
 // the pad and the first foot contact, descent rate and tilt against the
 // legs' and tilt limits (of the shipped vehicle.yaml), propellant, the

@@ -33,6 +33,8 @@ grep -q "set size ratio -1" "$gp" || fail "the path is not drawn on an equal sca
 grep -q "arrow 1 from -4.95,0 to 4.95,0" "$gp" || fail "the pad is not drawn"
 grep -q "legs' limit" "$gp" && grep -q "tilt limit" "$gp" || fail "the limits are not drawn"
 [ -s "$report/trajectory_1_episode_000004_touchdown.dat" ] || fail "no touchdown point"
+grep -q "pad's edge" "$report/touchdown.gp" && grep -q "legs' limit" "$report/touchdown.gp" ||
+  fail "the touchdown scatter lacks its limits"
 grep -q "Fe total variation per s" "$report/index.html" || fail "no chattering column"
 [ -s "$report/screenshot.png" ] || fail "no screenshot"
 echo "ok: report drawn and rendered"
