@@ -57,7 +57,7 @@ if [ -n "$wanted" ]; then
     [ -n "$found" ] || die "--laws: unknown law '$name' (one of: ${laws[*]%%|*})"
   done
   for entry in "${laws[@]}"; do
-    for name in $wanted; do [ "${entry%%|*}" = "$name" ] && chosen+=("$entry"); done
+    for name in $wanted; do [ "${entry%%|*}" = "$name" ] && { chosen+=("$entry"); break; }; done
   done
   laws=("${chosen[@]}")
 fi

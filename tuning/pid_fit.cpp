@@ -276,6 +276,13 @@ PidFitResult fit_pid_gains(const RigSetup& base, const PidFitOptions& options) {
   for (const EnsemblePart& part : options.ensemble)
     base.scenarios.set(part.scenario, "--ensemble");  // refuses an unknown name
   const Parameters parameters = parameters_of(options, base.gains);
+  for (const auto& [name, bound] : options.bounds) {
+    if (std::none_of(parameters.begin(), parameters.end(),
+                     [&](const GainParameter& p) { return p.name == name; })) {
+      throw InputError(
+          fmt::format("--bound: {} is not fitted: the starting gains have no such key", name));
+    }
+  }
   std::vector<double> x(parameters.size());
   PidGains start = base.gains;
   for (std::size_t i = 0; i < parameters.size(); ++i) {

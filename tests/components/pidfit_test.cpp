@@ -101,6 +101,10 @@ TEST(PidFit, FitsWithinTheBoundsItIsGiven) {
   EXPECT_GT(r.gains.main.kp, 9.9);
   EXPECT_LT(r.gains.main.kp, 10.1);
   EXPECT_NE(r.gains.side.kd, setup.gains.side.kd);  // the other gains still move
+  // A bound on the knee, which these starting gains lack, is refused.
+  PidFitOptions knee = tiny_fit();
+  set_gain_bound(knee, "main_engine.descent_knee=0.1:5", "--bound");
+  EXPECT_THROW(fit_pid_gains(setup, knee), InputError);
   for (const char* bad : {"side_thrusters.x_coupling=2:1", "side_thrusters.x_coupling=0:",
                           "side.kp=0:1", "main_engine.kp=0:1x", "main_engine.kp"})
     EXPECT_THROW(set_gain_bound(o, bad, "--bound"), InputError) << bad;
