@@ -12,6 +12,7 @@ packages=(
   libeigen3-dev libsimbody-dev libceres-dev libspdlog-dev libgtest-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libboost-math-dev libbenchmark-dev
   gnuplot-nox fonts-dejavu-core
+  pybind11-dev python3-dev python3-numpy  # the Python module, for Debian's /usr/bin/python3
   dpkg-dev  # dpkg-shlibdeps: the .deb's dependencies (cpack -G DEB)
   openssl  # issues the DDS Security credentials (launch/credentials.sh)
   clang-14 libclang-rt-14-dev  # the fuzzers (tests/fuzz/run_fuzzers.sh: libFuzzer, ASan, UBSan)

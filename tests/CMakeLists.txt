@@ -44,6 +44,16 @@ add_test(NAME cli.train_resumes_after_a_kill
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_resume_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli.install_and_deb_find_their_configuration
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_test.sh ${PROJECT_BINARY_DIR})
+add_test(NAME cli.package_config_embeds_the_rig
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/package_test.sh ${PROJECT_BINARY_DIR})
+
+# The Python module against the tools, with Debian's python3 (its numpy).
+if(HYDESTOC_BUILD_PYTHON)
+  add_test(NAME python.module_flies_the_tools_bits
+    COMMAND ${Python_EXECUTABLE} -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.module_flies_the_tools_bits PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;HYDESTOC_MC=$<TARGET_FILE:hydestoc-mc>")
+endif()
 
 # Integration tests over real DDS processes (loopback only).
 hydestoc_test(wire_tests dds/wire_refusal_test.cpp)

@@ -40,3 +40,7 @@ target_link_libraries(hydestoc-crossval PRIVATE hydestoc_training hydestoc_tool)
 target_sources(hydestoc_training PRIVATE learning_check.cpp point_mass_env.cpp)
 add_executable(hydestoc-learncheck learncheck_main.cpp)
 target_link_libraries(hydestoc-learncheck PRIVATE hydestoc_trainer_options)
+
+if(HYDESTOC_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

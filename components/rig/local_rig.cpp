@@ -32,65 +32,90 @@ LocalRig::LocalRig(const RigSetup& setup)
 
 EpisodeRecord LocalRig::run_episode(std::uint64_t base_seed, std::uint64_t index,
                                     const StepObserver& observer) {
-  EpisodeRecord record;
-  record.scenario = draw_scenario(*set_, setup_.vehicle, base_seed, index);
-  record.scenario.wind = wind_spec_;
-  const Scenario& sc = record.scenario;
+  begin_episode(base_seed, index);
+  while (!done())
+    step({}, observer);
+  return record();
+}
 
-  VehicleState state = dynamics_.reset(sc);
+const Measurement& LocalRig::begin_episode(std::uint64_t base_seed, std::uint64_t index) {
+  record_ = EpisodeRecord{};
+  record_.scenario = draw_scenario(*set_, setup_.vehicle, base_seed, index);
+  record_.scenario.wind = wind_spec_;
+  const Scenario& sc = record_.scenario;
+
+  state_ = dynamics_.reset(sc);
   sensor_.reset(sc.sensor, sc.seed);
   wind_.reset(sc.wind, sc.seed);
   for (auto& [name, source] : sources_)
     source.reset();
   arbiter_.reset();
+  commands_.clear();
+  record_.flown = arbiter_.settings();
+  sense();
+  return measurement_;
+}
 
-  GuidanceCommands commands;
-  const std::string open_loop_source = "open_loop";
-  record.flown = arbiter_.settings();
-  while (!dynamics_.done()) {
-    // Merged like the DDS clock's schedule, so both record the same.
-    std::optional<ArbiterChange> now;
-    for (const ScheduledChange& change : setup_.schedule) {
-      if (change.step == state.step)
-        now = merged(now.value_or(ArbiterChange{}), change.change);
-    }
-    if (now) {
-      arbiter_.apply(*now);
-      if (state.step == 0)
-        record.flown = arbiter_.settings();
-      else
-        add_change(record.changes, state.step, change_text(*now));
-    }
-    const WindForce wind = wind_.force(state);
-    const Measurement measurement = sensor_.measure(state);
-    for (auto& [name, source] : sources_) {
-      if (const std::optional<ActuatorCommand> c = source.command(measurement))
-        commands[name] = *c;
-      else
-        commands.erase(name);
-    }
-
-    Selection selection;
-    if (setup_.open_loop) {
-      selection.command = setup_.open_loop;
-      selection.source = open_loop_source;
-      selection.fs_commanded = setup_.open_loop->fs;
-    } else {
-      selection = arbiter_.select(measurement, commands);
-    }
-    if (!selection.command) {
-      dynamics_.abort_as_rig_fault("no usable guidance command");
-      break;
-    }
-    if (observer)
-      observer(StepRecord{state, measurement, wind, *selection.command, selection.fs_commanded,
-                          selection.source});
-    state = dynamics_.step(*selection.command, wind);
+void LocalRig::sense() {
+  // Merged like the DDS clock's schedule, so both record the same.
+  std::optional<ArbiterChange> now;
+  for (const ScheduledChange& change : setup_.schedule) {
+    if (change.step == state_.step)
+      now = merged(now.value_or(ArbiterChange{}), change.change);
   }
-  record.result = dynamics_.result();
-  record.fallbacks = arbiter_.fallbacks();
-  record.final_state = state;
-  return record;
+  if (now) {
+    arbiter_.apply(*now);
+    if (state_.step == 0)
+      record_.flown = arbiter_.settings();
+    else
+      add_change(record_.changes, state_.step, change_text(*now));
+  }
+  wind_force_ = wind_.force(state_);
+  measurement_ = sensor_.measure(state_);
+}
+
+const Measurement& LocalRig::step(const GuidanceCommands& external, const StepObserver& observer) {
+  for (auto& [name, source] : sources_) {
+    if (const std::optional<ActuatorCommand> c = source.command(measurement_))
+      commands_[name] = *c;
+    else
+      commands_.erase(name);
+  }
+  for (const auto& [name, command] : external)
+    commands_[name] = command;
+
+  Selection selection;
+  static const std::string open_loop_source = "open_loop";
+  if (setup_.open_loop) {
+    selection.command = setup_.open_loop;
+    selection.source = open_loop_source;
+    selection.fs_commanded = setup_.open_loop->fs;
+  } else {
+    selection = arbiter_.select(measurement_, commands_);
+  }
+  for (const auto& [name, command] : external) {
+    if (!sources_.count(name))
+      commands_.erase(name);  // a caller's command holds for its step only
+  }
+  if (!selection.command) {
+    dynamics_.abort_as_rig_fault("no usable guidance command");
+    return measurement_;
+  }
+  if (observer)
+    observer(StepRecord{state_, measurement_, wind_force_, *selection.command,
+                        selection.fs_commanded, selection.source});
+  state_ = dynamics_.step(*selection.command, wind_force_);
+  if (!done())
+    sense();
+  return measurement_;
+}
+
+EpisodeRecord LocalRig::record() const {
+  EpisodeRecord out = record_;
+  out.result = dynamics_.result();
+  out.fallbacks = arbiter_.fallbacks();
+  out.final_state = state_;
+  return out;
 }
 
 }  // namespace hydestoc

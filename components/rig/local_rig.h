@@ -81,7 +81,10 @@ struct EpisodeRecord {
   std::string changes;
 };
 
-/// Move-only (it owns the Simbody model through Dynamics).
+/// Move-only (it owns the Simbody model through Dynamics). An episode runs
+/// whole (run_episode) or a step at a time (begin_episode, then step until
+/// done) for a caller that is itself a guidance source: a trainer's agent, a
+/// Python controller. Both are the same lockstep, so the same bits.
 class LocalRig {
  public:
   /// Refuses (InputError) an unknown scenario set or wind.
@@ -92,11 +95,27 @@ class LocalRig {
   EpisodeRecord run_episode(std::uint64_t base_seed, std::uint64_t index,
                             const StepObserver& observer = nullptr);
 
+  /// Begins episode `index` of `base_seed`; returns Measurement_0.
+  const Measurement& begin_episode(std::uint64_t base_seed, std::uint64_t index);
+  /// Steps k to k+1: `external` holds the commands of sources this rig does
+  /// not have itself (e.g. "ddpg" without a policy; a name the rig has is
+  /// replaced). Returns Measurement_{k+1}; meaningless once done().
+  const Measurement& step(const GuidanceCommands& external = {},
+                          const StepObserver& observer = nullptr);
+  bool done() const { return dynamics_.done(); }
+  /// The true state (VehicleState_k before a step, k+1 after).
+  const VehicleState& state() const { return state_; }
+  /// The episode so far; its result is final once done().
+  EpisodeRecord record() const;
+
   const RigSetup& setup() const { return setup_; }
   /// The name of the wind the episodes use.
   const std::string& wind_name() const { return wind_spec_.name; }
 
  private:
+  /// Step k's scheduled changes, wind and measurement.
+  void sense();
+
   RigSetup setup_;
   const ScenarioSet* set_;
   WindSpec wind_spec_;
@@ -105,6 +124,12 @@ class LocalRig {
   Wind wind_;
   std::map<std::string, GuidanceSource> sources_;
   Arbiter arbiter_;
+  // The episode in progress.
+  EpisodeRecord record_;
+  VehicleState state_;
+  WindForce wind_force_;
+  Measurement measurement_;
+  GuidanceCommands commands_;
 };
 
 }  // namespace hydestoc

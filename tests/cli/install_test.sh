@@ -4,8 +4,9 @@
 # folder equals the build tree's byte for byte, and fails naming the
 # prefix's file once that file is gone); HYDESTOC_CONFIG_DIR overrides it
 # and a bad one is refused (exit 2); the installed scripts (`hydestoc
-# SCRIPT`) fly a DDS campaign from another folder; cpack's .deb holds the
-# tools and the configuration, and its extracted tools run the same
+# SCRIPT`) fly a DDS campaign from another folder; the installed Python
+# package flies it too; cpack's .deb holds the tools, the Python module and
+# the configuration, and its extracted tools run the same
 # campaign.
 #   install_test.sh BUILD_DIR
 set -uo pipefail
@@ -44,9 +45,23 @@ campaign "$prefix/bin/hydestoc-mc" "$work/gone"
 [ $? -eq 2 ] && grep -qF "$config/vehicle.yaml" "$work/err" || fail "the installed tool did not read the prefix's vehicle.yaml"
 echo "ok: the configuration is the prefix's, or HYDESTOC_CONFIG_DIR's"
 
+# The Python package, imported from the prefix in another folder: it finds
+# the prefix's configuration and its campaign is the build tree's.
+mv "$work/vehicle.yaml" "$config/vehicle.yaml"
+if [ -d "$build/python" ]; then
+  (cd "$work/elsewhere" && PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c "
+import hydestoc, sys
+assert str(hydestoc.config_dir()) == sys.argv[1], hydestoc.config_dir()
+policy = hydestoc.config_dir() / 'policies' / 'ddpg-reference.json'
+hydestoc.run_campaign(out='python', controller='hydestoc', h_switch=8, policy=policy, episodes=3, seed=5)
+" "$config" > /dev/null 2> "$work/err") || { cat "$work/err"; fail "installed python"; }
+  cmp -s "$work/built/episodes.csv" "$work/elsewhere/python/episodes.csv" ||
+    fail "the installed Python module's campaign differs from the build tree's"
+  echo "ok: the installed Python package finds the prefix's configuration and flies the same campaign"
+fi
+
 # The launch scripts, as `hydestoc SCRIPT` from another folder: a DDS
 # campaign of the installed set equals the installed local rig's bytes.
-mv "$work/vehicle.yaml" "$config/vehicle.yaml"
 "$prefix/bin/hydestoc" --help > "$work/help" || fail "hydestoc --help"
 grep -q "montecarlo" "$work/help" || fail "hydestoc --help lists no montecarlo"
 "$prefix/bin/hydestoc" build > /dev/null 2> "$work/err"
@@ -65,6 +80,9 @@ cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/deb" > "$work/cpack.l
 deb="$(ls "$work"/deb/hydestoc_*_amd64.deb)" || fail "no .deb"
 dpkg-deb -c "$deb" > "$work/deb.list"
 grep -q "\./usr/bin/hydestoc-clock$" "$work/deb.list" || fail ".deb lacks hydestoc-clock"
+if [ -d "$build/python" ]; then
+  grep -q "\./usr/lib/python3/dist-packages/hydestoc/_hydestoc" "$work/deb.list" || fail ".deb lacks the Python module"
+fi
 dpkg-deb -f "$deb" Depends | grep -q "libsimbody" || fail ".deb does not depend on Simbody"
 dpkg-deb -x "$deb" "$work/root"
 campaign "$work/root/usr/bin/hydestoc-mc" "$work/from-deb" || { cat "$work/err"; fail ".deb campaign"; }
