@@ -40,6 +40,19 @@ if(HYDESTOC_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The Python module (tuning/python) links the same static libraries as the
+# tools, so they are position-independent; no semantic interposition keeps
+# the code generated for them as without -fPIC.
+option(HYDESTOC_BUILD_PYTHON "Build the Python module (pybind11, Debian's python3)" ON)
+if(HYDESTOC_BUILD_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE)
+    # Debian's, with its numpy: the python3 first on PATH may be another.
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 # Imported targets are directory-scoped, so every dependency is found here.
 find_package(Simbody 3.7 REQUIRED CONFIG)
 find_package(Eigen3 3.4 REQUIRED CONFIG)
@@ -111,6 +124,39 @@ install(PROGRAMS
   DESTINATION share/hydestoc/launch)
 install(FILES launch/sets.conf DESTINATION share/hydestoc/launch)
 install(FILES README.md DESTINATION share/doc/hydestoc)
+
+# The CMake package for programs that embed the local rig, the guidance
+# laws and the trainer: find_package(hydestoc CONFIG) gives hydestoc::rig,
+# hydestoc::training, ... and hydestoc_CONFIG_DIR (the shipped
+# configuration). The DDS layer stays the nodes' own.
+set(hydestoc_exported base tool vehicle simbody_model sim components ddpg mpc rig training)
+foreach(name ${hydestoc_exported})
+  set_target_properties(hydestoc_${name} PROPERTIES EXPORT_NAME ${name})
+  list(APPEND hydestoc_exported_targets hydestoc_${name})
+endforeach()
+install(TARGETS ${hydestoc_exported_targets} simbody_debian EXPORT hydestocTargets
+  ARCHIVE DESTINATION lib)
+install(DIRECTORY sim components tuning DESTINATION include/hydestoc
+  FILES_MATCHING PATTERN "*.h"
+  PATTERN "bus" EXCLUDE PATTERN "clock" EXCLUDE PATTERN "ctl" EXCLUDE PATTERN "python" EXCLUDE)
+install(EXPORT hydestocTargets NAMESPACE hydestoc:: DESTINATION lib/cmake/hydestoc)
+file(CONFIGURE OUTPUT ${CMAKE_BINARY_DIR}/hydestocConfig.cmake CONTENT [=[
+include(CMakeFindDependencyMacro)
+find_dependency(Simbody 3.7 CONFIG)
+find_dependency(Eigen3 3.4 CONFIG)
+find_dependency(Ceres 2.1 CONFIG)
+find_dependency(spdlog CONFIG)
+find_dependency(yaml-cpp CONFIG)
+find_dependency(CLI11 CONFIG)
+find_dependency(nlohmann_json 3.11 CONFIG)
+include("${CMAKE_CURRENT_LIST_DIR}/hydestocTargets.cmake")
+get_filename_component(hydestoc_CONFIG_DIR "${CMAKE_CURRENT_LIST_DIR}/../../../share/hydestoc/config" ABSOLUTE)
+]=] @ONLY)
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/hydestocConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/hydestocConfig.cmake ${CMAKE_BINARY_DIR}/hydestocConfigVersion.cmake
+  DESTINATION lib/cmake/hydestoc)
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME hydestoc)
 set(CPACK_PACKAGE_CONTACT "hydestoc developers <hydestoc@localhost>")

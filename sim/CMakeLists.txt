@@ -8,7 +8,8 @@ add_library(hydestoc_base STATIC
   base/logging.cpp
   base/rng.cpp
   base/staged_dir.cpp)
-target_include_directories(hydestoc_base PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(hydestoc_base PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/hydestoc>)
 target_link_libraries(hydestoc_base PUBLIC yaml-cpp spdlog::spdlog Eigen3::Eigen)
 set_property(SOURCE base/config_dir.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   HYDESTOC_SOURCE_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
