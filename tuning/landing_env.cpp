@@ -10,78 +10,74 @@
 namespace hydestoc {
 namespace {
 
-/// The arbiter of a rig flown by the agent alone.
-ArbiterSettings agent_only(const ArbiterSettings& setup, bool tvc) {
-  ArbiterSettings s;
-  s.rule = GuidanceRule{kDdpgSource, ""};
-  s.tvc = tvc;
-  s.side_modulation = setup.side_modulation;
+/// The rig flown by the agent alone, as the source "ddpg".
+RigSetup agent_only(const RigSetup& setup, bool tvc) {
+  RigSetup s = setup;
+  s.arbiter = ArbiterSettings{};
+  s.arbiter.rule = GuidanceRule{kDdpgSource, ""};
+  s.arbiter.tvc = tvc;
+  s.arbiter.side_modulation = setup.arbiter.side_modulation;
+  s.schedule.clear();
+  s.open_loop.reset();
+  s.policy.reset();
+  s.mpc.reset();
   return s;
 }
 
 }  // namespace
 
 LandingEnv::LandingEnv(const RigSetup& setup, const RewardShaping& rsf, bool tvc)
-    : setup_(setup),
-      rsf_(rsf),
-      set_(&setup_.scenarios.set(setup_.scenario_set)),
-      arbiter_(agent_only(setup_.arbiter, tvc), setup_.vehicle),
-      dynamics_(setup_.vehicle, setup_.scenarios.rules) {}
+    : rsf_(rsf), rig_(agent_only(setup, tvc)) {}
 
 double LandingEnv::potential() const {
-  return rsf_.potential(normalise(exact_measurement(state_)), state_.foot_contact[0],
-                        state_.foot_contact[1]);
+  const VehicleState& s = rig_.state();
+  return rsf_.potential(normalise(exact_measurement(s)), s.foot_contact[0], s.foot_contact[1]);
 }
 
 Eigen::VectorXf LandingEnv::reset(std::uint64_t base_seed, std::uint64_t index) {
-  Scenario sc = draw_scenario(*set_, setup_.vehicle, base_seed, index);
-  if (setup_.wind)
-    sc.wind = setup_.scenarios.wind(*setup_.wind);
-  state_ = dynamics_.reset(sc);
-  sensor_.reset(sc.sensor, sc.seed);
-  wind_.reset(sc.wind, sc.seed);
-  arbiter_.reset();
   touched_down_ = false;
-  measurement_ = sensor_.measure(state_);
-  return Policy::features(measurement_);
+  return Policy::features(rig_.begin_episode(base_seed, index));
 }
 
 TrainingEnvironment::Score LandingEnv::score() const {
-  const EpisodeResult& r = dynamics_.result();
+  const EpisodeResult r = rig_.record().result;
   return {r.fitness, r.outcome == Outcome::kLanded, outcome_name(r.outcome)};
 }
 
 EnvStep LandingEnv::step(const Eigen::VectorXf& action) {
-  const VehicleConfig& v = setup_.vehicle;
-  const ActuatorCommand wanted{
-      static_cast<double>(action[0]), static_cast<double>(action[1]),
-      std::clamp(static_cast<double>(action[2]), -1.0, 1.0) * v.nozzle_max_angle_rad};
-  // A non-finite action (a diverged network) flies nothing.
-  const ActuatorCommand c =
-      arbiter_.select(measurement_, {{kDdpgSource, wanted}}).command.value_or(ActuatorCommand{});
-  const double throttle = main_throttle(v, c.fe);
-  const double side = side_power(v, c.fs);
+  const VehicleConfig& v = rig_.setup().vehicle;
+  // A non-finite action (a diverged network) flies nothing, rather than
+  // falling back to the rig's PID.
+  const bool finite = action.allFinite();
+  const ActuatorCommand wanted =
+      finite ? ActuatorCommand{static_cast<double>(action[0]), static_cast<double>(action[1]),
+                               std::clamp(static_cast<double>(action[2]), -1.0, 1.0) *
+                                   v.nozzle_max_angle_rad}
+             : ActuatorCommand{};
+  ActuatorCommand c;
+  const StepObserver flown = [&c](const StepRecord& r) { c = r.command; };
 
   const double before = potential();
-  const NormalisedState last = normalise(exact_measurement(state_));
-  const bool airborne = !state_.foot_contact[0] && !state_.foot_contact[1];
-  const WindForce wind = wind_.force(state_);
-  state_ = dynamics_.step(c, wind);
-  measurement_ = sensor_.measure(state_);
+  const VehicleState& state = rig_.state();
+  const NormalisedState last = normalise(exact_measurement(state));
+  const bool airborne = !state.foot_contact[0] && !state.foot_contact[1];
+  const Measurement& next = rig_.step({{kDdpgSource, wanted}}, flown);
 
   EnvStep out;
-  out.features = Policy::features(measurement_);
-  out.reward = rsf_.step_reward(before, potential(), throttle, side, c.psi_rad);
-  if (airborne && (state_.foot_contact[0] || state_.foot_contact[1]) && !touched_down_) {
+  out.features = Policy::features(next);
+  out.reward =
+      rsf_.step_reward(before, potential(), main_throttle(v, c.fe), side_power(v, c.fs), c.psi_rad);
+  const VehicleState& now = rig_.state();
+  if (airborne && (now.foot_contact[0] || now.foot_contact[1]) && !touched_down_) {
     touched_down_ = true;
     out.reward += rsf_.touchdown_reward(last);
   }
-  if (dynamics_.done()) {
+  if (rig_.done()) {
     out.done = true;
-    const Outcome o = dynamics_.result().outcome;
-    out.terminal = o != Outcome::kTimeout;
+    const EpisodeResult r = rig_.record().result;
+    out.terminal = r.outcome != Outcome::kTimeout;
     if (out.terminal)
-      out.reward = rsf_.terminal_reward(o == Outcome::kLanded, dynamics_.result().fitness);
+      out.reward = rsf_.terminal_reward(r.outcome == Outcome::kLanded, r.fitness);
   }
   return out;
 }

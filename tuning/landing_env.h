@@ -1,24 +1,18 @@
 #pragma once
 
-// The landing as a reinforcement-learning environment, on the local rig's
-// components in lockstep order: wind and sensor on the state, the agent's
-// command through the arbiter as the source "ddpg" (clamped, the nozzle held
-// at zero with TVC off, the side thrusters modulated as the setup's arbiter
-// says), then dynamics. The agent sees the measurement (Policy::features); the
-// reward is the reward-shaping function on the true state, with its terminal
-// reward for a failed ending or a rest on the pad; a timeout truncates (not
-// terminal).
+// The landing as a reinforcement-learning environment: the local rig a step
+// at a time (LocalRig::begin_episode/step), the agent's command its source
+// "ddpg" through the arbiter (clamped, the nozzle held at zero with TVC off,
+// the side thrusters modulated as the setup's arbiter says). The agent sees the measurement
+// (Policy::features); the reward is the reward-shaping function on the true state, with its
+// terminal reward for a failed ending or a rest on the pad; a timeout truncates (not terminal).
 
 #include <Eigen/Dense>
 #include <cstdint>
 #include <string_view>
 
-#include "components/arbiter/arbiter.h"
 #include "components/ddpg/reward_shaping.h"
-#include "components/dynamics/dynamics.h"
 #include "components/rig/local_rig.h"
-#include "components/sensor/sensor.h"
-#include "components/wind/wind.h"
 
 namespace hydestoc {
 
@@ -59,15 +53,8 @@ class LandingEnv final : public TrainingEnvironment {
  private:
   double potential() const;
 
-  RigSetup setup_;
   RewardShaping rsf_;
-  const ScenarioSet* set_;
-  Arbiter arbiter_;
-  Dynamics dynamics_;
-  Sensor sensor_;
-  Wind wind_;
-  VehicleState state_;
-  Measurement measurement_;
+  LocalRig rig_;
   bool touched_down_ = false;
 };
 

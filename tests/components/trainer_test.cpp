@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 
 #include "components/ddpg/policy.h"
 #include "components/ddpg/reward_shaping.h"
@@ -99,7 +100,7 @@ TEST(Trainer, SameSeedGivesTheSamePolicyBitForBit) {
 }
 
 /// The features after 40 steps of one held action, from episode 0 of seed 3.
-Eigen::VectorXf after_held_action(const std::string& modulation, float fs) {
+Eigen::VectorXf after_held_action(const std::string& modulation, float fs, float fe = 0.6f) {
   CampaignOptions o;
   o.out = "unused";
   o.side_modulation = modulation;
@@ -107,10 +108,17 @@ Eigen::VectorXf after_held_action(const std::string& modulation, float fs) {
   LandingEnv env(setup, load_reward_shaping(shipped_config_dir() / "rsf" / "reference.yaml"), true);
   Eigen::VectorXf features = env.reset(3, 0);
   Eigen::VectorXf action(3);
-  action << 0.6f, fs, 0.0f;
+  action << fe, fs, 0.0f;
   for (int k = 0; k < 40; ++k)
     features = env.step(action).features;
   return features;
+}
+
+TEST(Trainer, ADivergedActionFliesNothingRatherThanTheRigsPid) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const Eigen::VectorXf diverged = after_held_action("off", nan, nan);
+  EXPECT_EQ(diverged, after_held_action("off", 0.0f, 0.0f));  // engine off: free fall
+  EXPECT_NE(diverged, after_held_action("off", 0.0f, 0.6f));
 }
 
 TEST(Trainer, TheTrainingEnvironmentFliesTheArbitersSideModulation) {
