@@ -4,6 +4,7 @@ add_library(hydestoc_base STATIC
   base/csv_table.cpp
   base/eigen_blocking.cpp
   base/parallel_for.cpp
+  base/plain_name.cpp
   base/gnuplot.cpp
   base/logging.cpp
   base/rng.cpp

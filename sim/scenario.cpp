@@ -104,7 +104,7 @@ ScenarioFile parse_scenario_file(const ConfigNode& root) {
   f.rules = parse_rules(root.child("episode"));
 
   const ConfigNode winds = root.child("winds");
-  for (const std::string& name : winds.keys()) {
+  for (const std::string& name : winds.name_keys()) {
     WindSpec spec;
     spec.name = name;
     const ConfigNode wind = winds.child(name);
@@ -114,12 +114,12 @@ ScenarioFile parse_scenario_file(const ConfigNode& root) {
     f.winds[name] = spec;
   }
   const ConfigNode sensors = root.child("sensors");
-  for (const std::string& name : sensors.keys()) {
+  for (const std::string& name : sensors.name_keys()) {
     f.sensors[name] = parse_sensor(sensors.child(name), name);
   }
 
   const ConfigNode sets = root.child("sets");
-  for (const std::string& name : sets.keys()) {
+  for (const std::string& name : sets.name_keys()) {
     const ConfigNode node = sets.child(name);
     ScenarioSet s;
     s.name = name;

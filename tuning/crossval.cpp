@@ -9,6 +9,7 @@
 #include "components/ddpg/reward_shaping.h"
 #include "sim/base/gnuplot.h"
 #include "sim/base/input_error.h"
+#include "sim/base/plain_name.h"
 #include "sim/base/staged_dir.h"
 #include "tuning/landing_env.h"
 
@@ -74,10 +75,12 @@ CrossvalResult run_crossval(const RigSetup& setup, const CrossvalOptions& o) {
     r.agents.push_back(p.stem() == "policy" && p.has_parent_path()
                            ? p.parent_path().filename().string()
                            : p.stem().string());
+    check_plain_name(r.agents.back(), fmt::format("--policies: {}: the agent's name", p.string()));
   }
   for (const auto& f : o.rsfs) {
     rsfs.push_back(load_reward_shaping(f));
     r.rsfs.push_back(f.stem().string());
+    check_plain_name(r.rsfs.back(), fmt::format("--rsf: {}: the file's name", f.string()));
   }
   r.mean_return.assign(policies.size(), std::vector<double>(rsfs.size(), 0.0));
   r.fitness.assign(policies.size(), 0.0);

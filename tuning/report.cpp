@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -13,6 +15,7 @@
 #include "sim/base/gnuplot.h"
 #include "sim/base/input_error.h"
 #include "sim/base/staged_dir.h"
+#include "sim/base/tool_main.h"
 #include "sim/normalised_state.h"
 #include "sim/vehicle_config.h"
 
@@ -46,21 +49,53 @@ struct Campaign {
   std::string label;
   std::vector<double> miss_m, td_speed_mps;  ///< of the episodes at rest
   std::vector<fs::path> trajectories;
+  // For the side-by-side table: from episodes.csv ...
+  std::string controller, scenario;
+  std::size_t episodes = 0, landed = 0;
+  double fuel_landed_kg = 0.0;  ///< summed over the landings (outcome landed)
+  // ... and from campaign.json, where the campaign has one (the DDS clock's
+  // before this version have none).
+  std::string seed = "-", command = "-", config_digest = "-", version = "-";
 };
 
 Campaign load_campaign(const fs::path& dir) {
-  Campaign c{dir, dir.filename().string(), {}, {}, {}};
+  Campaign c;
+  c.dir = dir;
+  c.label = dir.filename().string();
   const fs::path file = dir / "episodes.csv";
   const CsvTable csv = read_csv_table(file);
   const std::size_t outcome = csv.at("outcome"), miss = csv.at("miss_m"), td_vy = csv.at("td_vy"),
-                    controller = csv.at("controller");
-  if (!csv.rows.empty())
-    c.label = fmt::format("{} ({})", c.label, csv.rows.front()[controller]);
+                    controller = csv.at("controller"), scenario = csv.at("scenario"),
+                    fuel = csv.at("fuel_kg");
+  if (!csv.rows.empty()) {
+    c.controller = csv.rows.front()[controller];
+    c.scenario = csv.rows.front()[scenario];
+    c.label = fmt::format("{} ({})", c.label, c.controller);
+  }
+  c.episodes = csv.rows.size();
   for (const auto& row : csv.rows) {
     if (row[outcome] == "landed" || row[outcome] == "landed_off_pad") {
       c.miss_m.push_back(csv.number(row[miss]));
       c.td_speed_mps.push_back(std::abs(csv.number(row[td_vy])));
     }
+    if (row[outcome] == "landed") {
+      ++c.landed;
+      c.fuel_landed_kg += csv.number(row[fuel]);
+    }
+  }
+  if (fs::exists(dir / "campaign.json")) {
+    const nlohmann::json j =
+        nlohmann::json::parse(read_file(dir / "campaign.json"), nullptr, false);
+    if (j.is_discarded() || !j.is_object())
+      throw InputError(fmt::format("{}: expected a JSON object", (dir / "campaign.json").string()));
+    const auto text = [&j](const char* key) {
+      return j.contains(key) ? (j[key].is_string() ? j[key].get<std::string>() : j[key].dump())
+                             : std::string("-");
+    };
+    c.seed = text("seed");
+    c.command = text("command");
+    c.config_digest = text("config_digest");
+    c.version = text("version");
   }
   if (fs::is_directory(dir / "trajectories")) {
     for (const auto& entry : fs::directory_iterator(dir / "trajectories"))
@@ -334,8 +369,36 @@ TrajectoryFigures trajectory_figures(const fs::path& file) {
   return f;
 }
 
+/// The campaigns side by side: what flew, on what, how well, and what made
+/// it (seed, command, configuration digest, version).
+std::string comparison_table(const std::vector<Campaign>& campaigns) {
+  std::string html =
+      "<h2>Side by side</h2>\n<table><tr><th>campaign</th><th>controller</th><th>scenario</th>"
+      "<th>seed</th><th>landed</th><th>mean miss (m)</th><th>mean |td_vy| (m/s)</th>"
+      "<th>mean fuel (kg)</th><th>configuration digest</th><th>version</th><th>command</th></tr>\n";
+  const auto mean = [](const std::vector<double>& v) {
+    double sum = 0.0;
+    for (double x : v)
+      sum += x;
+    return v.empty() ? std::string("-") : fmt::format("{:.3f}", sum / double(v.size()));
+  };
+  for (const Campaign& c : campaigns) {
+    html += fmt::format(
+        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{} of {}</td><td>{}</td><td>{}</td>"
+        "<td>{}</td><td><code>{}</code></td><td>{}</td><td style=\"text-align:left\"><code>{}"
+        "</code></td></tr>\n",
+        html_escape(c.dir.filename().string()), html_escape(c.controller), html_escape(c.scenario),
+        html_escape(c.seed), c.landed, c.episodes, mean(c.miss_m), mean(c.td_speed_mps),
+        c.landed ? fmt::format("{:.3f}", c.fuel_landed_kg / double(c.landed)) : "-",
+        html_escape(c.config_digest), html_escape(c.version), html_escape(c.command));
+  }
+  return html +
+         "</table>\n<p>Miss and |td_vy| over the episodes at rest (on the pad or off "
+         "it), fuel over the landings on the pad.</p>\n";
+}
+
 std::vector<TrajectoryFigures> write_report(const std::vector<fs::path>& paths, const fs::path& dir,
-                                            bool replace) {
+                                            bool replace, const std::string& made_by) {
   std::vector<Campaign> campaigns;
   for (const fs::path& p : paths)
     campaigns.push_back(load_campaign(p));
@@ -349,6 +412,9 @@ std::vector<TrajectoryFigures> write_report(const std::vector<fs::path>& paths, 
 table{border-collapse:collapse} td,th{border:1px solid #bbb;padding:4px 8px;text-align:right} img{max-width:100%}</style>
 </head><body><h1>hydestoc report</h1>
 )";
+  html += fmt::format("<p>Made by <code>{}</code>, hydestoc {}.</p>\n", html_escape(made_by),
+                      html_escape(hydestoc_version()));
+  html += comparison_table(campaigns);
   html += "<h2>Summaries</h2>\n";
   for (const Campaign& c : campaigns) {
     html += fmt::format("<h3>{}</h3>\n<pre>{}</pre>\n", html_escape(c.label),

@@ -38,8 +38,9 @@ struct TrajectoryFigures {
 TrajectoryFigures trajectory_figures(const std::filesystem::path& file);
 
 /// Writes DIR/index.html and its plots; returns the figures of every
-/// trajectory drawn.
+/// trajectory drawn. `made_by`: the command, for the page's record.
 std::vector<TrajectoryFigures> write_report(const std::vector<std::filesystem::path>& campaigns,
-                                            const std::filesystem::path& dir, bool replace);
+                                            const std::filesystem::path& dir, bool replace,
+                                            const std::string& made_by);
 
 }  // namespace hydestoc

@@ -19,7 +19,8 @@ int main(int argc, char** argv) {
   app.add_flag("--replace", replace, "replace the report folder if it exists");
   return run_tool(app, argc, argv, [&] {
     const auto campaigns = find_campaigns(runs);
-    const auto figures = write_report(campaigns, out, replace);
+    const auto figures =
+        write_report(campaigns, out, replace, recorded_command("hydestoc-report", argc, argv));
     fmt::print("report of {} campaign(s), {} trajectory figure(s): {}\n", campaigns.size(),
                figures.size(), (out / "index.html").string());
     return 0;

@@ -617,6 +617,7 @@ int LockstepClock::run() {
   write_file_atomically(out->path() / "summary.json",
                         summary_json(columns, options_.scenario, options_.seed, summary));
   write_file_atomically(out->path() / "summary.txt", summary_table(summary));
+  write_file_atomically(out->path() / "campaign.json", campaign_json(options_, wind_name_));
   out->commit();
   if (status != 0)
     return status;

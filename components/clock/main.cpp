@@ -48,6 +48,7 @@ int main(int argc, char** argv) {
     }
     if (!campaign_file.empty())
       hydestoc::apply_campaign_file(campaign_file, app, options);
+    options.command = hydestoc::recorded_command("hydestoc-clock", argc, argv);
     hydestoc::bus::NodeRuntime node(rig);
     auto ms = [](double s) {
       return std::chrono::milliseconds(static_cast<long long>(s * 1000.0));

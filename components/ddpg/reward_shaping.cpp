@@ -44,7 +44,7 @@ std::string_view landing_bonus_name(LandingBonus b) {
 
 RewardShaping parse_reward_shaping(const ConfigNode& root) {
   RewardShaping r;
-  r.name = root.text("name");
+  r.name = root.name("name");
   const ConfigNode weights = root.child("weights");
   for (std::size_t i = 0; i < r.weights.size(); ++i) {
     r.weights[i] = weights.number(RewardShaping::kWeightNames[i], 0.0, 1e4);

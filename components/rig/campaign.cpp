@@ -13,6 +13,7 @@
 #include "sim/base/input_error.h"
 #include "sim/base/parallel_for.h"
 #include "sim/base/staged_dir.h"
+#include "sim/base/tool_main.h"
 
 namespace hydestoc {
 
@@ -149,6 +150,27 @@ CampaignColumns flown_columns(const ArbiterSettings& s, const std::string& wind)
   return CampaignColumns{rule_name(s.rule), s.h_switch_m, s.tvc, wind};
 }
 
+std::string campaign_json(const CampaignOptions& o, const std::string& wind) {
+  const nlohmann::ordered_json campaign{
+      {"controller", o.controller},
+      {"scenario", o.scenario},
+      {"episodes", o.episodes},
+      {"first_episode", o.first_episode},
+      {"seed", o.seed},
+      {"h_switch_m", o.h_switch_m},
+      {"tvc", o.tvc},
+      {"latch", o.latch},
+      {"blend_steps", o.blend_steps},
+      {"side_modulation", o.side_modulation},
+      {"wind", wind},
+      {"switch_at", o.switch_at},
+      {"command", o.command},
+      {"config_digest",
+       fmt::format("{:016x}", config_digest(o.vehicle_file, o.scenarios_file, o.gains_file))},
+      {"version", hydestoc_version()}};
+  return campaign.dump(2) + "\n";
+}
+
 CampaignOutcome run_local_campaign(const CampaignOptions& o) {
   const RigSetup setup = make_rig_setup(o);
   for (std::uint64_t index : o.trajectories) {
@@ -213,19 +235,7 @@ CampaignOutcome run_local_campaign(const CampaignOptions& o) {
   write_file_atomically(out.path() / "summary.json",
                         summary_json(columns, o.scenario, o.seed, summary));
   write_file_atomically(out.path() / "summary.txt", summary_table(summary));
-  nlohmann::ordered_json campaign{{"controller", o.controller},
-                                  {"scenario", o.scenario},
-                                  {"episodes", o.episodes},
-                                  {"first_episode", o.first_episode},
-                                  {"seed", o.seed},
-                                  {"h_switch_m", o.h_switch_m},
-                                  {"tvc", o.tvc},
-                                  {"latch", o.latch},
-                                  {"blend_steps", o.blend_steps},
-                                  {"side_modulation", o.side_modulation},
-                                  {"wind", wind},
-                                  {"switch_at", o.switch_at}};
-  write_file_atomically(out.path() / "campaign.json", campaign.dump(2) + "\n");
+  write_file_atomically(out.path() / "campaign.json", campaign_json(o, wind));
   out.commit();
   return {summary, std::move(rows)};
 }

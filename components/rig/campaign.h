@@ -42,6 +42,9 @@ struct CampaignOptions {
   std::filesystem::path out;
   bool replace = false;
   int jobs = 1;  ///< local-rig worker threads; the same files for any count
+  /// What asked for the campaign (recorded_command(), or the Python call),
+  /// for the record in campaign.json.
+  std::string command;
 };
 
 /// `file`, or the shipped file `name` where `file` is empty.
@@ -79,6 +82,11 @@ struct CampaignOutcome {
   Summary summary;
   std::vector<EpisodeRow> rows;  ///< in episode order
 };
+
+/// campaign.json: the configuration asked for (the rule, set, seed,
+/// switches, `wind` the one flown), the command, the digest of the vehicle,
+/// scenarios and gains files (config_digest) and the version and build.
+std::string campaign_json(const CampaignOptions& options, const std::string& wind);
 
 /// Adds --jobs (the local rig's worker threads).
 void add_jobs_option(CLI::App& app, CampaignOptions& options);

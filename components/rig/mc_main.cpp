@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   hydestoc::add_campaign_options(app, options);
   hydestoc::add_jobs_option(app, options);
   return hydestoc::run_tool(app, argc, argv, [&] {
+    options.command = hydestoc::recorded_command("hydestoc-mc", argc, argv);
     const hydestoc::Summary summary = hydestoc::run_local_campaign(options).summary;
     fmt::print("{} on {} ({} episodes from seed {}):\n{}", options.controller, options.scenario,
                options.episodes, options.seed, hydestoc::summary_table(summary));

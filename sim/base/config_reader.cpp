@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sim/base/input_error.h"
+#include "sim/base/plain_name.h"
 
 namespace hydestoc {
 namespace {
@@ -178,6 +179,19 @@ std::vector<std::string> ConfigNode::keys() const {
   std::vector<std::string> out;
   for (const auto& item : node_)
     out.push_back(item.first.as<std::string>());
+  return out;
+}
+
+std::vector<std::string> ConfigNode::name_keys() const {
+  std::vector<std::string> out = keys();
+  for (const std::string& key : out)
+    check_plain_name(key, fmt::format("{}: {}", origin_, path_.empty() ? "(top level)" : path_));
+  return out;
+}
+
+std::string ConfigNode::name(std::string_view key) const {
+  const std::string out = text(key);
+  check_plain_name(out, fmt::format("{}: {}", origin_, path_of(key)));
   return out;
 }
 

@@ -39,6 +39,10 @@ class ConfigNode {
   bool has(std::string_view key) const;
   /// Keys of this map node, in file order.
   std::vector<std::string> keys() const;
+  /// Keys that are names (plain_name.h), in file order; refuses one that is not.
+  std::vector<std::string> name_keys() const;
+  /// A text value that is a name (plain_name.h).
+  std::string name(std::string_view key) const;
 
   /// Throws for the first key under this node that no accessor has read.
   void check_no_unknown_keys() const;

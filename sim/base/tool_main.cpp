@@ -16,8 +16,7 @@ int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& b
   app.add_option("--log-level", level, "trace, debug, info, warn, error, critical or off")
       ->capture_default_str();
   app.add_option("--log-file", log_file, "also write the log to this file");
-  app.set_version_flag(
-      "--version", std::string(app.get_name()) + " " HYDESTOC_VERSION " (" HYDESTOC_BUILD ")");
+  app.set_version_flag("--version", std::string(app.get_name()) + " " + hydestoc_version());
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -34,6 +33,10 @@ int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& b
     spdlog::critical("failed: {}", e.what());
     return 1;
   }
+}
+
+std::string hydestoc_version() {
+  return HYDESTOC_VERSION " (" HYDESTOC_BUILD ")";
 }
 
 std::string recorded_command(const std::string& tool, int argc, char** argv) {

@@ -12,6 +12,10 @@ namespace hydestoc {
 /// any other failure into exit status 1. Returns the exit status.
 int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
 
+/// "VERSION (BUILD)": the project's version and the build (compiler, type,
+/// instruction set), as --version prints them.
+std::string hydestoc_version();
+
 /// The command line as it bears on what a tool makes, for the record in its
 /// output (a policy's trained_by, a gains file's header): `tool` and the
 /// arguments, without where the output goes and how (--out DIR, --out=DIR,

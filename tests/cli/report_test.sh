@@ -3,7 +3,8 @@
 # drawn (distributions per campaign with n and bandwidth, their CDFs, the
 # touchdown scatter, a trajectory figure per recorded episode with the pad,
 # the touchdown and the limits on an equal-scale path, the Lyapunov and
-# chattering table), each campaign's configuration is on the page, and
+# chattering table), each campaign's configuration is on the page with a
+# side-by-side table of the runs (seed, command, digest, version), and
 # headless Chromium renders the page; a folder with no campaign is refused
 # (exit 2) with no report.
 #   report_test.sh BUILD_DIR
@@ -28,6 +29,16 @@ done
 grep -q "Lyapunov" "$report/index.html" || fail "no Lyapunov table"
 grep -q "n = 6, bandwidth" "$report/miss.gp" || fail "the density does not state n and its bandwidth"
 grep -q '"controller": "ddpg"' "$report/index.html" || fail "the page lacks the campaign's configuration"
+# The side-by-side table: each run's seed, command, configuration digest and
+# version, and the page's own command.
+digest=$(grep -o '"config_digest": "[0-9a-f]*"' "$work/runs/pid/campaign.json" | grep -o '[0-9a-f]\{16\}')
+[ -n "$digest" ] || fail "campaign.json records no configuration digest"
+grep -q "Side by side" "$report/index.html" || fail "no side-by-side table"
+grep -q "<code>$digest</code>" "$report/index.html" || fail "the table lacks the configuration digest"
+grep -q "<code>hydestoc-mc --controller ddpg --policy" "$report/index.html" || fail "the table lacks the command"
+grep -q "Made by <code>hydestoc-report" "$report/index.html" || fail "the page lacks its own command"
+grep -q "$("$mc" --version | cut -d' ' -f2-)" "$report/index.html" || fail "the page lacks the version"
+grep -q "[0-6] of 6</td>" "$report/index.html" || fail "the table lacks the landings"
 gp="$report/trajectory_1_episode_000004.gp"
 grep -q "set size ratio -1" "$gp" || fail "the path is not drawn on an equal scale"
 grep -q "arrow 1 from -4.95,0 to 4.95,0" "$gp" || fail "the pad is not drawn"

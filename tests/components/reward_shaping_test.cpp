@@ -103,7 +103,8 @@ TEST(RewardShaping, BadIndividualsAreRefused) {
            {"omega: 1, ", ""},
            {"name: t", "name: t\nextra: 1"},
            {"name: t", "name: t\nlanding_bonus: x"},
-           {"name: t", "name: t\ntouchdown_impact: -1"}}) {
+           {"name: t", "name: t\ntouchdown_impact: -1"},
+           {"name: t", "name: \"t,u\""}}) {
     std::string bad = good;
     bad.replace(bad.find(from), from.size(), to);
     EXPECT_THROW(parse_reward_shaping(ConfigNode::load_string(bad, "t.yaml")), InputError) << to;

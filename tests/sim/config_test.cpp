@@ -3,12 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <fstream>
 #include <regex>
 
 #include "components/pid/pid.h"
 #include "sim/base/config_reader.h"
 #include "sim/base/input_error.h"
+#include "sim/base/plain_name.h"
 #include "sim/scenario.h"
 #include "tests/test_support.h"
 
@@ -129,6 +131,24 @@ TEST(Config, ScenarioNamingAnUnknownWindIsRefused) {
   const std::string m =
       refusal([&] { parse_scenario_file(ConfigNode::load_string(text, "scenarios.yaml")); });
   EXPECT_NE(m.find("scenarios.yaml: sets.wind50.wind: expected one of"), std::string::npos) << m;
+}
+
+TEST(Config, NamesThatWouldBreakACsvRowAreRefused) {
+  // Set, wind and sensor names go into episodes.csv's rows.
+  for (const auto& [from, to, where] : std::vector<std::array<std::string, 3>>{
+           {"  wind50:  ", "  \"wind,50\":  ", "scenarios.yaml: sets: expected a name of"},
+           {"  gusts:  ", "  \"gu\\\"sts\":  ", "scenarios.yaml: winds: expected a name of"},
+           {"  perfect:", "  \"per fect\":", "scenarios.yaml: sensors: expected a name of"}}) {
+    const std::string text = replaced(shipped_text("scenarios.yaml"), from, to);
+    const std::string m =
+        refusal([&] { parse_scenario_file(ConfigNode::load_string(text, "scenarios.yaml")); });
+    EXPECT_NE(m.find(where), std::string::npos) << m;
+  }
+  EXPECT_TRUE(is_plain_name("gusts_eps50_dir"));
+  EXPECT_TRUE(is_plain_name("ddpg-400.300+td3"));
+  EXPECT_FALSE(is_plain_name(""));
+  EXPECT_FALSE(is_plain_name(std::string(65, 'a')));
+  EXPECT_FALSE(is_plain_name("a\nb"));
 }
 
 TEST(Config, InvertedRangeIsRefused) {

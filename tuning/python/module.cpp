@@ -149,6 +149,7 @@ py::dict run_campaign(const py::kwargs& kwargs) {
   CampaignOptions o = options_from(rest, "hydestoc.run_campaign");
   o.out = out;
   o.replace = replace;
+  o.command = "hydestoc.run_campaign(**" + py::repr(rest).cast<std::string>() + ")";
   CampaignOutcome outcome;
   {
     py::gil_scoped_release free;  // its workers are threads of their own
