@@ -29,6 +29,7 @@ target_link_libraries(hydestoc_mpc PUBLIC hydestoc_sim Ceres::ceres)
 
 add_library(hydestoc_rig STATIC
   rig/campaign.cpp
+  rig/campaign_record.cpp
   rig/guidance_source.cpp
   rig/local_rig.cpp
   rig/paired_comparison.cpp

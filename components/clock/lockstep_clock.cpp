@@ -8,6 +8,7 @@
 #include "components/bus/convert.h"
 #include "components/bus/node_setup.h"
 #include "components/rig/campaign.h"
+#include "components/rig/campaign_record.h"
 #include "components/rig/progress.h"
 #include "sim/base/input_error.h"
 #include "sim/base/rng.h"
@@ -565,11 +566,8 @@ int LockstepClock::run() {
   }
 
   publish_roster();
-  const CampaignColumns columns = flown_columns(setup_.arbiter, wind_name_);
-  std::string csv = episodes_csv_header();
-  std::vector<EpisodeRow> rows;
+  CampaignRecord record(options_, flown_columns(setup_.arbiter, wind_name_));
   Progress progress("episodes", options_.episodes);
-  std::size_t landed = 0;
   int status = 0;
   const Clock::time_point campaign_start = Clock::now();
   for (std::uint64_t i = 0; i < options_.episodes; ++i) {
@@ -577,33 +575,30 @@ int LockstepClock::run() {
     std::optional<EpisodeRow> row = run_episode(index);
     if (!row) {
       if (node_.stop().requested()) {
-        spdlog::error("stopped by a signal after {} episodes; nothing written", rows.size());
+        spdlog::error("stopped by a signal after {} episodes; nothing written",
+                      record.rows().size());
         return 1;
       }
       spdlog::error("cannot go on: missing {}", joined(missing_roles()));
       status = 1;
       break;
     }
-    csv += episodes_csv_row(*row);
-    if (row->result.outcome == Outcome::kLanded)
-      ++landed;
     const bool fault = row->result.outcome == Outcome::kRigFault;
-    rows.push_back(std::move(*row));
-    progress.update(i + 1, fmt::format("{} landed", landed));
+    record.add(std::move(*row));
+    progress.update(i + 1, fmt::format("{} landed", record.landed()));
     if (fault) {
       const std::vector<std::string> missing = missing_roles();
       if (!missing.empty() &&
           !await_replacement(missing.front().rfind("guidance", 0) == 0 ? kGuidance
                                                                        : missing.front())) {
-        spdlog::error("campaign stopped after {} episodes: no replacement for {}", rows.size(),
-                      joined(missing));
+        spdlog::error("campaign stopped after {} episodes: no replacement for {}",
+                      record.rows().size(), joined(missing));
         status = 1;
         break;
       }
     }
   }
   report_rate(Clock::now() - campaign_start);
-  const Summary summary = summarise(rows);
   if (status != 0) {
     // What ran is kept for the record, beside the run folder, never over it.
     std::filesystem::path partial = options_.out;
@@ -611,18 +606,15 @@ int LockstepClock::run() {
     out.reset();
     out.emplace(partial, /*replace=*/true);
     spdlog::error("the campaign is incomplete: {} not written; the {} episodes run are in {}",
-                  options_.out.string(), rows.size(), partial.string());
+                  options_.out.string(), record.rows().size(), partial.string());
   }
-  write_file_atomically(out->path() / "episodes.csv", csv);
-  write_file_atomically(out->path() / "summary.json",
-                        summary_json(columns, options_.scenario, options_.seed, summary));
-  write_file_atomically(out->path() / "summary.txt", summary_table(summary));
-  write_file_atomically(out->path() / "campaign.json", campaign_json(options_, wind_name_));
+  const Summary summary = record.write(out->path());
   out->commit();
   if (status != 0)
     return status;
   fmt::print("{} on {} over DDS, rig {} ({} episodes from seed {}):\n{}", options_.controller,
-             options_.scenario, node_.rig(), rows.size(), options_.seed, summary_table(summary));
+             options_.scenario, node_.rig(), record.rows().size(), options_.seed,
+             summary_table(summary));
   return status;
 }
 

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "components/rig/campaign_record.h"
 #include "components/rig/progress.h"
 #include "components/rig/trajectory_csv.h"
 #include "sim/base/fnv.h"
@@ -224,20 +225,12 @@ CampaignOutcome run_local_campaign(const CampaignOptions& o) {
     progress.update(++done, fmt::format("{} landed", landed));
   });
 
-  std::string csv = episodes_csv_header();
-  std::vector<EpisodeRow> rows;
-  for (std::optional<EpisodeRow>& slot : slots) {
-    csv += episodes_csv_row(*slot);
-    rows.push_back(std::move(*slot));
-  }
-  const Summary summary = summarise(rows);
-  write_file_atomically(out.path() / "episodes.csv", csv);
-  write_file_atomically(out.path() / "summary.json",
-                        summary_json(columns, o.scenario, o.seed, summary));
-  write_file_atomically(out.path() / "summary.txt", summary_table(summary));
-  write_file_atomically(out.path() / "campaign.json", campaign_json(o, wind));
+  CampaignRecord record(o, columns);
+  for (std::optional<EpisodeRow>& slot : slots)
+    record.add(std::move(*slot));
+  const Summary summary = record.write(out.path());
   out.commit();
-  return {summary, std::move(rows)};
+  return {summary, record.rows()};
 }
 
 }  // namespace hydestoc

@@ -1,0 +1,37 @@
+#pragma once
+
+// What both rigs record of a campaign: its rows in episode order, and from
+// them the run folder's files (episodes.csv, summary.json, summary.txt,
+// campaign.json), so that the local rig and the DDS clock write the same
+// bytes by the same code.
+
+#include <cstddef>
+#include <filesystem>
+#include <vector>
+
+#include "components/rig/campaign.h"
+#include "components/rig/results.h"
+
+namespace hydestoc {
+
+class CampaignRecord {
+ public:
+  /// `columns`: the campaign's configuration (flown_columns).
+  CampaignRecord(const CampaignOptions& options, CampaignColumns columns);
+
+  /// The next episode's row.
+  void add(EpisodeRow row);
+  const std::vector<EpisodeRow>& rows() const { return rows_; }
+  std::size_t landed() const { return landed_; }
+
+  /// Writes the files into `dir` (a staged folder's path); returns the summary.
+  Summary write(const std::filesystem::path& dir) const;
+
+ private:
+  const CampaignOptions& options_;
+  CampaignColumns columns_;
+  std::vector<EpisodeRow> rows_;
+  std::size_t landed_ = 0;
+};
+
+}  // namespace hydestoc
