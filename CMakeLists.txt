@@ -164,5 +164,5 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Landing guidance of a reusable rocket sta
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, openssl")  # the reports' plots; DDS Security's keys
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox, openssl, python3, python3-numpy")  # the reports' plots; DDS Security's keys; the Python package
 include(CPack)

@@ -15,7 +15,11 @@ echo "$! ddpg" >> "$work/s/pids"
   --episodes 3 --seed 6 --realtime 1 --out "$work/s/run" --log-file "$work/s/clock.log" \
   > /dev/null 2>&1 &
 clock=$!
-sleep 1.5
+# Into the campaign (its first roster), however long a loaded machine takes
+# to start the members, so that the swap is a hand-over mid-campaign.
+for _ in $(seq 300); do grep -q "roster v" "$work/s/clock.log" 2>/dev/null && break; sleep 0.1; done
+grep -q "roster v" "$work/s/clock.log" || fail "the campaign did not start within 30 s"
+sleep 0.5
 old=$(pid_of "$work/s" ddpg)
 "$root/launch/swap.sh" --rig $rig --run-dir "$work/s" --replace ddpg -- --policy "$work/b.json" \
   > "$work/swap.out" || fail "swap.sh exited $?: $(cat "$work/swap.out")"
