@@ -9,14 +9,8 @@
 # the configuration, and its extracted tools run the same
 # campaign.
 #   install_test.sh BUILD_DIR
-set -uo pipefail
-build="$1"
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-prefix="$work/prefix"
-cmake --install "$build" --prefix "$prefix" > "$work/install.log" 2>&1 || { cat "$work/install.log"; fail "cmake --install"; }
+# shellcheck source=tests/cli/prefix_lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/prefix_lib.sh" "$1"
 config="$prefix/share/hydestoc/config"
 [ -f "$config/vehicle.yaml" ] && [ -f "$config/policies/ddpg-reference.json" ] || fail "no configuration in $config"
 

@@ -4,14 +4,8 @@
 # prefix alone (its headers and libraries, none of the source tree's) and
 # flies episodes equal to hydestoc-mc's rows.
 #   package_test.sh BUILD_DIR
-set -uo pipefail
-build="$1"
-root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-prefix="$work/prefix"
-cmake --install "$build" --prefix "$prefix" > "$work/install.log" 2>&1 || { cat "$work/install.log"; fail "cmake --install"; }
+# shellcheck source=tests/cli/prefix_lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/prefix_lib.sh" "$1"
 [ -f "$prefix/lib/cmake/hydestoc/hydestocConfig.cmake" ] || fail "no package config in the prefix"
 [ -f "$prefix/include/hydestoc/components/rig/local_rig.h" ] || fail "no headers in the prefix"
 [ ! -e "$prefix/include/hydestoc/components/bus" ] || fail "the DDS layer's headers were installed"
