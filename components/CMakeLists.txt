@@ -51,11 +51,19 @@ add_library(hydestoc_bus STATIC
   bus/lockstep_member.cpp
   bus/node_setup.cpp
   bus/stop_signal.cpp)
-target_link_libraries(hydestoc_bus PUBLIC hydestoc_rig lander_types CycloneDDS::ddsc)
+# Below the rig: the components' types, the wire and the tools' frame.
+target_link_libraries(hydestoc_bus PUBLIC hydestoc_components hydestoc_tool lander_types
+  CycloneDDS::ddsc)
 
-foreach(node dynamics sensor wind pid ddpg mpc arbiter ctl)
+# Each node: the bus and its component's logic; the guidance nodes take
+# their laws from the rig's registry.
+foreach(node dynamics sensor wind arbiter ctl)
   add_executable(hydestoc-${node} ${node}/main.cpp)
   target_link_libraries(hydestoc-${node} PRIVATE hydestoc_bus)
+endforeach()
+foreach(node pid ddpg mpc)
+  add_executable(hydestoc-${node} ${node}/main.cpp)
+  target_link_libraries(hydestoc-${node} PRIVATE hydestoc_bus hydestoc_rig)
 endforeach()
 add_executable(hydestoc-clock
   clock/campaign_file.cpp
@@ -63,6 +71,6 @@ add_executable(hydestoc-clock
   clock/latency_histogram.cpp
   clock/lockstep_clock.cpp
   clock/main.cpp)
-target_link_libraries(hydestoc-clock PRIVATE hydestoc_bus)
+target_link_libraries(hydestoc-clock PRIVATE hydestoc_bus hydestoc_rig)
 add_executable(hydestoc-compare rig/compare_main.cpp)
 target_link_libraries(hydestoc-compare PRIVATE hydestoc_rig)

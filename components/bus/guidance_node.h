@@ -6,9 +6,9 @@
 
 #include <string>
 
+#include "components/arbiter/guidance_law.h"
 #include "components/bus/node_runtime.h"
 #include "components/bus/node_setup.h"
-#include "components/rig/guidance_source.h"
 
 namespace hydestoc::bus {
 

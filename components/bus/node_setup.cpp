@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "components/rig/campaign.h"
+#include "sim/base/config_dir.h"
 #include "sim/base/input_error.h"
 #include "sim/base/tool_main.h"
 
@@ -21,7 +21,7 @@ NodeConfig load_node_config(const NodeOptions& o) {
   NodeConfig c;
   c.vehicle = load_vehicle_config(or_shipped(o.vehicle_file, "vehicle.yaml"));
   c.scenarios = load_scenario_file(or_shipped(o.scenarios_file, "scenarios.yaml"));
-  c.gains = load_pid_gains(or_shipped(o.gains_file, "pid_gains.yaml"));
+  c.gains_file = or_shipped(o.gains_file, "pid_gains.yaml");
   c.digest = config_digest(o.vehicle_file, o.scenarios_file, o.gains_file);
   return c;
 }

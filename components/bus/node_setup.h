@@ -9,7 +9,6 @@
 #include <functional>
 
 #include "components/bus/node_runtime.h"
-#include "components/pid/pid.h"
 #include "sim/scenario.h"
 #include "sim/vehicle_config.h"
 
@@ -29,11 +28,14 @@ void add_node_options(CLI::App& app, NodeOptions& options);
 struct NodeConfig {
   VehicleConfig vehicle;
   ScenarioFile scenarios;
-  PidGains gains;
+  /// The gains file (the shipped one where none is given): in the digest
+  /// of every member, loaded by the PID's.
+  std::filesystem::path gains_file;
   std::uint64_t digest = 0;  ///< config_digest() of the three files
 };
 
-/// Loads (and validates) the files, the shipped ones where none is given.
+/// Loads (and validates) the vehicle and scenarios, the shipped ones where
+/// none is given, and digests all three files.
 NodeConfig load_node_config(const NodeOptions& options);
 
 /// The frame of every node's main: the command line (--rig, the files, and

@@ -4,6 +4,7 @@
 
 #include "components/arbiter/arbiter.h"
 #include "components/bus/guidance_node.h"
+#include "components/rig/guidance_source.h"
 
 using namespace hydestoc;       // NOLINT: a node's main
 using namespace hydestoc::bus;  // NOLINT

@@ -6,6 +6,7 @@
 #include "components/arbiter/guidance_rule.h"
 #include "components/bus/guidance_node.h"
 #include "components/rig/campaign.h"
+#include "components/rig/guidance_source.h"
 
 using namespace hydestoc;       // NOLINT: a node's main
 using namespace hydestoc::bus;  // NOLINT

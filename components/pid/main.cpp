@@ -4,6 +4,8 @@
 
 #include "components/arbiter/arbiter.h"
 #include "components/bus/guidance_node.h"
+#include "components/pid/pid.h"
+#include "components/rig/guidance_source.h"
 
 using namespace hydestoc;       // NOLINT: a node's main
 using namespace hydestoc::bus;  // NOLINT
@@ -17,6 +19,7 @@ int main(int argc, char** argv) {
             ->capture_default_str();
       },
       [&](const NodeConfig& config, NodeRuntime& node) {
-        return run_guidance_node(config, node, source, pid_source(config.gains, config.vehicle));
+        return run_guidance_node(config, node, source,
+                                 pid_source(load_pid_gains(config.gains_file), config.vehicle));
       });
 }

@@ -77,20 +77,6 @@ void add_jobs_option(CLI::App& app, CampaignOptions& o) {
       ->capture_default_str();
 }
 
-fs::path or_shipped(const fs::path& file, const char* name) {
-  return file.empty() ? shipped_config_dir() / name : file;
-}
-
-std::uint64_t config_digest(const fs::path& vehicle, const fs::path& scenarios,
-                            const fs::path& gains) {
-  Fnv1a64 hash;
-  for (const fs::path& file :
-       {or_shipped(vehicle, "vehicle.yaml"), or_shipped(scenarios, "scenarios.yaml"),
-        or_shipped(gains, "pid_gains.yaml")})
-    hash.add(read_file(file));
-  return hash.value();
-}
-
 RigSetup make_rig_setup(const CampaignOptions& o, bool sources_here) {
   RigSetup setup;
   setup.vehicle = load_vehicle_config(or_shipped(o.vehicle_file, "vehicle.yaml"));

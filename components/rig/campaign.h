@@ -47,15 +47,6 @@ struct CampaignOptions {
   std::string command;
 };
 
-/// `file`, or the shipped file `name` where `file` is empty.
-std::filesystem::path or_shipped(const std::filesystem::path& file, const char* name);
-/// FNV-1a over the bytes of the vehicle, scenarios and gains files (the
-/// shipped ones where a path is empty): what DDS members and the clock must
-/// agree on, and what a training checkpoint was made with.
-std::uint64_t config_digest(const std::filesystem::path& vehicle,
-                            const std::filesystem::path& scenarios,
-                            const std::filesystem::path& gains);
-
 /// Adds the arbiter's engineering switches: --latch, --blend-steps and
 /// --side-modulation.
 void add_arbiter_options(CLI::App& app, CampaignOptions& options);

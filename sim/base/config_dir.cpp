@@ -5,7 +5,9 @@
 #include <cstdlib>
 #include <system_error>
 
+#include "sim/base/fnv.h"
 #include "sim/base/input_error.h"
+#include "sim/base/staged_dir.h"
 
 #ifndef HYDESTOC_SOURCE_CONFIG_DIR
 #error "HYDESTOC_SOURCE_CONFIG_DIR must name the source tree's config folder"
@@ -30,6 +32,20 @@ std::filesystem::path shipped_config_dir() {
       return installed;
   }
   return fs::path(HYDESTOC_SOURCE_CONFIG_DIR);
+}
+
+fs::path or_shipped(const fs::path& file, const char* name) {
+  return file.empty() ? shipped_config_dir() / name : file;
+}
+
+std::uint64_t config_digest(const fs::path& vehicle, const fs::path& scenarios,
+                            const fs::path& gains) {
+  Fnv1a64 hash;
+  for (const fs::path& file :
+       {or_shipped(vehicle, "vehicle.yaml"), or_shipped(scenarios, "scenarios.yaml"),
+        or_shipped(gains, "pid_gains.yaml")})
+    hash.add(read_file(file));
+  return hash.value();
 }
 
 }  // namespace hydestoc
