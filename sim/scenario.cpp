@@ -195,4 +195,12 @@ Scenario draw_scenario(const ScenarioSet& set, const VehicleConfig& vehicle,
   return s;
 }
 
+Scenario plan_episode(const ScenarioFile& file, const std::string& set, const std::string& wind,
+                      const VehicleConfig& vehicle, std::uint64_t base_seed, std::uint64_t index) {
+  Scenario plan = draw_scenario(file.set(set), vehicle, base_seed, index);
+  if (!wind.empty())
+    plan.wind = file.wind(wind);
+  return plan;
+}
+
 }  // namespace hydestoc

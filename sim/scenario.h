@@ -104,4 +104,12 @@ struct Scenario {
 Scenario draw_scenario(const ScenarioSet& set, const VehicleConfig& vehicle,
                        std::uint64_t base_seed, std::uint64_t index);
 
+/// The one plan of episode `index` of `base_seed` on set `set` of `file`
+/// under the wind named `wind` (the set's own where empty): the start, the
+/// wind, the sensor and the seed that the local rig and each DDS member
+/// (dynamics, sensor, wind) take. Refuses (InputError) an unknown set or
+/// wind.
+Scenario plan_episode(const ScenarioFile& file, const std::string& set, const std::string& wind,
+                      const VehicleConfig& vehicle, std::uint64_t base_seed, std::uint64_t index);
+
 }  // namespace hydestoc

@@ -76,10 +76,8 @@ int main(int argc, char** argv) {
           episode = e;
           commands.clear();
           winds.clear();
-          const ScenarioSet& set = config.scenarios.set(e.scenario);
-          Scenario scenario = draw_scenario(set, config.vehicle, e.base_seed, e.episode);
-          scenario.wind = config.scenarios.wind(e.wind);
-          dynamics.reset(scenario);
+          dynamics.reset(plan_episode(config.scenarios, e.scenario, e.wind, config.vehicle,
+                                      e.base_seed, e.episode));
           publish_state(e);
         };
         h.step = [&](const hydestoc_msg_Tick& t) {

@@ -24,8 +24,8 @@ ScheduledChange parse_scheduled_change(const std::string& text, const std::strin
 
 LocalRig::LocalRig(const RigSetup& setup)
     : setup_(setup),
-      set_(&setup_.scenarios.set(setup_.scenario_set)),
-      wind_spec_(setup_.wind ? setup_.scenarios.wind(*setup_.wind) : set_->wind),
+      wind_spec_(setup_.wind ? setup_.scenarios.wind(*setup_.wind)
+                             : setup_.scenarios.set(setup_.scenario_set).wind),
       dynamics_(setup_.vehicle, setup_.scenarios.rules),
       sources_(make_guidance_sources(setup_)),
       arbiter_(setup_.arbiter, setup_.vehicle) {}
@@ -40,8 +40,8 @@ EpisodeRecord LocalRig::run_episode(std::uint64_t base_seed, std::uint64_t index
 
 const Measurement& LocalRig::begin_episode(std::uint64_t base_seed, std::uint64_t index) {
   record_ = EpisodeRecord{};
-  record_.scenario = draw_scenario(*set_, setup_.vehicle, base_seed, index);
-  record_.scenario.wind = wind_spec_;
+  record_.scenario = plan_episode(setup_.scenarios, setup_.scenario_set, setup_.wind.value_or(""),
+                                  setup_.vehicle, base_seed, index);
   const Scenario& sc = record_.scenario;
 
   state_ = dynamics_.reset(sc);

@@ -117,7 +117,6 @@ class LocalRig {
   void sense();
 
   RigSetup setup_;
-  const ScenarioSet* set_;
   WindSpec wind_spec_;
   Dynamics dynamics_;
   Sensor sensor_;

@@ -3,7 +3,7 @@
 
 #include "components/bus/state_node.h"
 #include "components/sensor/sensor.h"
-#include "sim/base/rng.h"
+#include "sim/scenario.h"
 
 using namespace hydestoc;       // NOLINT: a node's main
 using namespace hydestoc::bus;  // NOLINT
@@ -16,8 +16,10 @@ int main(int argc, char** argv) {
                     return run_state_node<hydestoc_msg_Measurement>(
                         config, node, "sensor",
                         [&](const hydestoc_msg_EpisodeStart& e) {
-                          sensor.reset(config.scenarios.set(e.scenario).sensor,
-                                       episode_seed(e.base_seed, e.episode));
+                          const Scenario plan =
+                              plan_episode(config.scenarios, e.scenario, e.wind, config.vehicle,
+                                           e.base_seed, e.episode);
+                          sensor.reset(plan.sensor, plan.seed);
                         },
                         [&](const VehicleState& s) { return to_msg(sensor.measure(s)); });
                   });

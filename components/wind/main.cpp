@@ -3,7 +3,7 @@
 
 #include "components/bus/state_node.h"
 #include "components/wind/wind.h"
-#include "sim/base/rng.h"
+#include "sim/scenario.h"
 
 using namespace hydestoc;       // NOLINT: a node's main
 using namespace hydestoc::bus;  // NOLINT
@@ -16,8 +16,10 @@ int main(int argc, char** argv) {
                     return run_state_node<hydestoc_msg_WindForce>(
                         config, node, "wind",
                         [&](const hydestoc_msg_EpisodeStart& e) {
-                          wind.reset(config.scenarios.wind(e.wind),
-                                     episode_seed(e.base_seed, e.episode));
+                          const Scenario plan =
+                              plan_episode(config.scenarios, e.scenario, e.wind, config.vehicle,
+                                           e.base_seed, e.episode);
+                          wind.reset(plan.wind, plan.seed);
                         },
                         [&](const VehicleState& s) {
                           const WindForce f = wind.force(s);
