@@ -169,6 +169,8 @@ class BadInputIsRefusedByName(unittest.TestCase):
         rig.begin_episode(1, 0)
         with self.assertRaisesRegex(ValueError, r"expected \(fe, fs, psi_rad\)"):
             rig.step(ddpg=(1.0, 0.0))
+        with self.assertRaisesRegex(ValueError, "'dpg' is no guidance source"):
+            rig.step(dpg=(1.0, 0.0, 0.0))
         with self.assertRaisesRegex(ValueError, "out=FOLDER"):
             hydestoc.run_campaign(episodes=1)
         with self.assertRaisesRegex(ValueError, "unknown level"):

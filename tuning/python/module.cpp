@@ -4,6 +4,7 @@
 // environment on these. Everything runs the same C++ as the tools, so a
 // Python episode has the tools' bits (same build).
 
+#include <fmt/ranges.h>
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -11,6 +12,7 @@
 #include <pybind11/stl/filesystem.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <vector>
 
@@ -279,6 +281,11 @@ PYBIND11_MODULE(_hydestoc, m) {
             GuidanceCommands external;
             for (const auto& [key, value] : commands) {
               const std::string name = key.cast<std::string>();
+              const std::vector<std::string>& known = guidance_source_names();
+              if (std::find(known.begin(), known.end(), name) == known.end()) {
+                throw InputError(fmt::format("Rig.step: '{}' is no guidance source (expected {})",
+                                             name, fmt::join(known, ", ")));
+              }
               external[name] = command_from(value, name);
             }
             return rig.step(external);
