@@ -50,6 +50,7 @@ add_library(hydestoc_bus STATIC
   bus/guidance_node.cpp
   bus/lockstep_member.cpp
   bus/node_setup.cpp
+  bus/roster_senders.cpp
   bus/stop_signal.cpp)
 # Below the rig: the components' types, the wire and the tools' frame.
 target_link_libraries(hydestoc_bus PUBLIC hydestoc_components hydestoc_tool lander_types

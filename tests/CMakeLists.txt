@@ -59,6 +59,9 @@ endif()
 hydestoc_test(wire_tests dds/wire_refusal_test.cpp)
 target_link_libraries(wire_tests PRIVATE hydestoc_bus)
 target_compile_definitions(wire_tests PRIVATE HYDESTOC_BIN_DIR="${PROJECT_BINARY_DIR}/components")
+# An unwelcome process writing under the members' names (integrity_test.sh).
+add_executable(hydestoc-test-impostor dds/impostor_main.cpp)
+target_link_libraries(hydestoc-test-impostor PRIVATE hydestoc_bus)
 foreach(t matches_local_rig operator_change faults two_rigs guidance_swap second_campaign
     two_clocks security integrity isolated)
   add_test(NAME dds.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}_test.sh)

@@ -15,6 +15,7 @@
 #include "components/bus/lockstep_member.h"
 #include "components/bus/node_runtime.h"
 #include "components/bus/node_setup.h"
+#include "components/bus/roles.h"
 #include "components/bus/step_cache.h"
 #include "sim/base/input_error.h"
 
@@ -75,7 +76,7 @@ int main(int argc, char** argv) {
               config.vehicle);
           changed_at = -1;
         };
-        h.step = [&](const hydestoc_msg_Tick& t) {
+        h.step = [&](const hydestoc_msg_Tick& t, const RosterSenders& senders) {
           if (t.has_change && changed_at != t.step) {
             try {
               arbiter.apply(from_msg(t.change));
@@ -84,13 +85,17 @@ int main(int argc, char** argv) {
             }
             changed_at = t.step;
           }
-          const hydestoc_msg_Measurement* m = measurements.find(step_key(t));
+          const hydestoc_msg_Measurement* m =
+              measurements.find(step_key(t), senders.of_role(kSensorRole));
           if (!m)
             return StepStatus::kWaiting;
           GuidanceCommands in;
           for (std::uint32_t i = 0; i < std::min<std::uint32_t>(t.source_count, 4); ++i) {
+            // The command of the member the Tick names, from the process
+            // that announced that member: a source's name is bound to it.
             const hydestoc_msg_GuidanceCommand* c =
-                commands.find({t.campaign, t.episode, t.step, t.source_members[i]});
+                commands.find({t.campaign, t.episode, t.step, t.source_members[i]},
+                              senders.of_member(t.source_members[i]));
             if (!c)
               return StepStatus::kWaiting;
             if (c->valid)
@@ -113,7 +118,8 @@ int main(int argc, char** argv) {
           actuator_writer.write(out);
           return StepStatus::kDone;
         };
-        LockstepMember member(node.participant(), node.waitset(), {"arbiter", ""}, config.digest,
+        h.foreign = [&] { return measurements.foreign() + commands.foreign(); };
+        LockstepMember member(node.participant(), node.waitset(), {kArbiterRole, ""}, config.digest,
                               h);
         return member.run(node.stop());
       });

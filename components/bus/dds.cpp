@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <iterator>
 #include <stdexcept>
 
 #include "sim/base/config_dir.h"
@@ -42,6 +44,38 @@ Participant::Participant(std::uint32_t rig) : rig_(rig) {
                          "dds_create_participant"));
 }
 
+ParticipantKey Participant::key() const {
+  dds_guid_t guid;
+  check(dds_get_guid(entity_.get(), &guid), "dds_get_guid");
+  ParticipantKey key;
+  std::copy(std::begin(guid.v), std::end(guid.v), key.begin());
+  return key;
+}
+
+std::string participant_text(const ParticipantKey& key) {
+  std::string out;
+  for (const std::uint8_t byte : key)
+    out += fmt::format("{:02x}", byte);
+  return out;
+}
+
+std::optional<ParticipantKey> parse_participant(const std::string& text) {
+  if (text.size() != 32)
+    return std::nullopt;
+  ParticipantKey key;
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    unsigned value = 0;
+    for (const char c : text.substr(2 * i, 2)) {
+      const int digit = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
+      if (digit < 0)
+        return std::nullopt;
+      value = value * 16 + static_cast<unsigned>(digit);
+    }
+    key[i] = static_cast<std::uint8_t>(value);
+  }
+  return key;
+}
+
 namespace detail {
 
 dds_entity_t make_topic(const Participant& p, const dds_topic_descriptor_t* descriptor,
@@ -64,6 +98,17 @@ bool writer_matched(dds_entity_t reader, dds_instance_handle_t writer) {
     return false;
   dds_builtintopic_free_endpoint(data);
   return true;
+}
+
+std::optional<ParticipantKey> matched_participant(dds_entity_t reader,
+                                                  dds_instance_handle_t writer) {
+  dds_builtintopic_endpoint_t* data = dds_get_matched_publication_data(reader, writer);
+  if (data == nullptr)
+    return std::nullopt;
+  ParticipantKey key;
+  std::copy(std::begin(data->participant_key.v), std::end(data->participant_key.v), key.begin());
+  dds_builtintopic_free_endpoint(data);
+  return key;
 }
 
 }  // namespace detail

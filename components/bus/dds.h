@@ -13,8 +13,11 @@
 
 #include <dds/dds.h>
 
+#include <array>
 #include <chrono>
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -41,6 +44,13 @@ class Entity {
   dds_entity_t handle_ = 0;
 };
 
+/// A participant's GUID: which process (participant) an endpoint belongs to.
+using ParticipantKey = std::array<std::uint8_t, 16>;
+/// 32 hex digits, as the roster carries it.
+std::string participant_text(const ParticipantKey& key);
+/// Parses participant_text(); none for anything else.
+std::optional<ParticipantKey> parse_participant(const std::string& text);
+
 /// Makes sure this process uses a loopback-only configuration: if
 /// CYCLONEDDS_URI is unset, it is set to the shipped one.
 void ensure_loopback_config();
@@ -52,6 +62,7 @@ class Participant {
   explicit Participant(std::uint32_t rig);
   dds_entity_t get() const { return entity_.get(); }
   std::uint32_t rig() const { return rig_; }
+  ParticipantKey key() const;
 
  private:
   std::uint32_t rig_;
@@ -103,6 +114,10 @@ class Reader {
   /// Whether `writer` (a Taken::writer) is still matched: false once its
   /// process has left or its lease has run out.
   bool writer_alive(dds_instance_handle_t writer) const;
+  /// The participant `writer` (a Taken::writer) belongs to; none if it was
+  /// never seen matched. Remembered, so a writer that has since left is
+  /// still told.
+  std::optional<ParticipantKey> writer_participant(dds_instance_handle_t writer) const;
   dds_entity_t get() const { return reader_.get(); }
   dds_entity_t condition() const { return condition_.get(); }
 
@@ -110,6 +125,7 @@ class Reader {
   Entity topic_;
   Entity reader_;
   Entity condition_;
+  mutable std::map<dds_instance_handle_t, ParticipantKey> participants_;
 };
 
 /// Waits on the read conditions of readers, and on a guard condition that
@@ -137,6 +153,8 @@ dds_entity_t make_topic(const Participant& p, const dds_topic_descriptor_t* desc
                         const char* name);
 dds_qos_t* make_qos(const TopicQos& q);
 bool writer_matched(dds_entity_t reader, dds_instance_handle_t writer);
+std::optional<ParticipantKey> matched_participant(dds_entity_t reader,
+                                                  dds_instance_handle_t writer);
 }  // namespace detail
 
 template <typename T>
@@ -184,6 +202,17 @@ std::vector<Taken<T>> Reader<T>::take_all() {
 template <typename T>
 bool Reader<T>::writer_alive(dds_instance_handle_t writer) const {
   return detail::writer_matched(reader_.get(), writer);
+}
+
+template <typename T>
+std::optional<ParticipantKey> Reader<T>::writer_participant(dds_instance_handle_t writer) const {
+  const auto known = participants_.find(writer);
+  if (known != participants_.end())
+    return known->second;
+  const std::optional<ParticipantKey> key = detail::matched_participant(reader_.get(), writer);
+  if (key)
+    participants_.emplace(writer, *key);
+  return key;
 }
 
 }  // namespace hydestoc::bus

@@ -4,6 +4,7 @@
 
 #include "components/bus/convert.h"
 #include "components/bus/lockstep_member.h"
+#include "components/bus/roles.h"
 #include "components/bus/step_cache.h"
 
 namespace hydestoc::bus {
@@ -24,8 +25,9 @@ int run_guidance_node(const NodeConfig& config, NodeRuntime& node, const std::st
     measurements.start_episode(e.campaign, e.episode);
     law.reset();
   };
-  h.step = [&](const hydestoc_msg_Tick& t) {
-    const hydestoc_msg_Measurement* m = measurements.find(step_key(t));
+  h.step = [&](const hydestoc_msg_Tick& t, const RosterSenders& senders) {
+    const hydestoc_msg_Measurement* m =
+        measurements.find(step_key(t), senders.of_role(kSensorRole));
     if (!m)
       return StepStatus::kWaiting;
     const std::optional<ActuatorCommand> c = law.command(from_msg(*m));
@@ -42,7 +44,9 @@ int run_guidance_node(const NodeConfig& config, NodeRuntime& node, const std::st
     command_writer.write(out);
     return StepStatus::kDone;
   };
-  LockstepMember member(node.participant(), node.waitset(), {"guidance", source}, config.digest, h);
+  h.foreign = [&] { return measurements.foreign(); };
+  LockstepMember member(node.participant(), node.waitset(), {kGuidanceRole, source}, config.digest,
+                        h);
   member_name = member.name();
   return member.run(node.stop());
 }

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "components/bus/convert.h"
+#include "components/bus/roles.h"
 
 namespace hydestoc::bus {
 
@@ -62,15 +63,28 @@ bool LockstepMember::on_roster_of(std::uint32_t campaign) const {
 }
 
 bool LockstepMember::may_act() const {
-  return identity_.role == "guidance" || (episode_ && on_roster_of(episode_->campaign));
+  return identity_.role == kGuidanceRole || (episode_ && on_roster_of(episode_->campaign));
 }
 
 bool LockstepMember::may_begin(std::uint32_t campaign) const {
-  return !held_by_other_clock(campaign) && (identity_.role == "guidance" || on_roster_of(campaign));
+  return !held_by_other_clock(campaign) &&
+         (identity_.role == kGuidanceRole || on_roster_of(campaign));
+}
+
+void LockstepMember::report_foreign() {
+  const std::int64_t foreign = handlers_.foreign ? handlers_.foreign() : 0;
+  if (foreign == foreign_reported_)
+    return;
+  spdlog::warn(
+      "{}: refused {} input sample(s) from a participant that is not their sender on the roster "
+      "({} so far): another process writes under a member's name or role",
+      name_, foreign - foreign_reported_, foreign);
+  foreign_reported_ = foreign;
 }
 
 void LockstepMember::begin_episode(const hydestoc_msg_EpisodeStart& start,
                                    dds_instance_handle_t clock) {
+  report_foreign();
   episode_ = start;
   clock_ = clock;
   last_done_ = -1;
@@ -92,6 +106,7 @@ void LockstepMember::on_wake() {
     });
     RosterPlace& place = places_[r.sample.campaign];
     place.clock = r.writer;
+    place.senders.update(r.sample);
     bool on = false;
     for (std::uint32_t i = 0; i < std::min<std::uint32_t>(r.sample.count, 16); ++i) {
       on = on || name_ == r.sample.members[i];
@@ -102,7 +117,7 @@ void LockstepMember::on_wake() {
     const bool own = !held_by_other_clock(r.sample.campaign);
     if (own && on && !place.on && place.listed)
       spdlog::info("{}: back on rig {}'s roster", name_, participant_.rig());
-    if (own && !on && place.on && identity_.role != "guidance") {
+    if (own && !on && place.on && identity_.role != kGuidanceRole) {
       // Dropped (it was late: frozen, or starved): announce again, so that
       // the clock can readmit it at the next episode start.
       spdlog::warn("{}: dropped from rig {}'s roster; announcing again", name_, participant_.rig());
@@ -111,7 +126,7 @@ void LockstepMember::on_wake() {
     place.listed = place.listed || on;
     place.on = on;
     // Only a guidance source is ever handed to another process (a swap).
-    if (own && place.listed && !on && identity_.role == "guidance")
+    if (own && place.listed && !on && identity_.role == kGuidanceRole)
       retired_ = true;
   }
   if (waiting_start_) {
@@ -157,7 +172,10 @@ void LockstepMember::on_wake() {
   }
   if (!pending_)
     return;
-  const StepStatus status = handlers_.step(*pending_);
+  static const RosterSenders kNone;
+  const auto place = places_.find(pending_->campaign);
+  const StepStatus status =
+      handlers_.step(*pending_, place == places_.end() ? kNone : place->second.senders);
   if (status == StepStatus::kWaiting)
     return;
   last_done_ = pending_->step;
@@ -173,6 +191,7 @@ int LockstepMember::run(const StopSignal& stop) {
     waitset_.wait(std::chrono::seconds(1));  // bounded, so that a stop is never missed
     on_wake();
   }
+  report_foreign();
   if (retired_)
     spdlog::info("{}: replaced on the roster; retiring", name_);
   say_hello(true);

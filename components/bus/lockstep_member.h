@@ -26,6 +26,7 @@
 #include <string>
 
 #include "components/bus/dds.h"
+#include "components/bus/roster_senders.h"
 #include "components/bus/stop_signal.h"
 #include "components/bus/topic_traits.h"
 
@@ -48,8 +49,13 @@ class LockstepMember {
     std::function<void(bool acting)> drain;
     /// A new episode: reset the logic, publish any initial output.
     std::function<void(const hydestoc_msg_EpisodeStart&)> reset;
-    /// Step k if its inputs are there; kWaiting otherwise.
-    std::function<StepStatus(const hydestoc_msg_Tick&)> step;
+    /// Step k if its inputs are there; kWaiting otherwise. `senders` are
+    /// the participants this campaign's roster lists: take each input only
+    /// from its sender's (StepCache::find).
+    std::function<StepStatus(const hydestoc_msg_Tick&, const RosterSenders& senders)> step;
+    /// How many inputs came from another participant than their sender's
+    /// so far (the node's StepCache::foreign()); reported at episode starts.
+    std::function<std::int64_t()> foreign;
   };
 
   /// `waitset` must have the node's input readers attached; `config_digest`
@@ -63,6 +69,8 @@ class LockstepMember {
 
  private:
   void report_done(std::int64_t step, std::uint32_t attempt, bool episode_over);
+  /// Warns of inputs refused as foreign since the last report.
+  void report_foreign();
   void say_hello(bool leaving);
   void on_wake();
   void begin_episode(const hydestoc_msg_EpisodeStart& start, dds_instance_handle_t clock);
@@ -100,9 +108,11 @@ class LockstepMember {
     dds_instance_handle_t clock = 0;  ///< the roster's writer
     bool listed = false;              ///< has appeared on it
     bool on = false;                  ///< on its latest version
+    RosterSenders senders;            ///< of its latest version
   };
   std::map<std::uint32_t, RosterPlace> places_;  ///< by campaign, of live clocks
   bool retired_ = false;
+  std::int64_t foreign_reported_ = 0;
 };
 
 }  // namespace hydestoc::bus

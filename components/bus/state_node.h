@@ -11,6 +11,7 @@
 #include "components/bus/lockstep_member.h"
 #include "components/bus/node_runtime.h"
 #include "components/bus/node_setup.h"
+#include "components/bus/roles.h"
 #include "components/bus/step_cache.h"
 
 namespace hydestoc::bus {
@@ -34,8 +35,8 @@ int run_state_node(const NodeConfig& config, NodeRuntime& node, const std::strin
     states.start_episode(e.campaign, e.episode);
     reset(e);
   };
-  h.step = [&](const hydestoc_msg_Tick& t) {
-    const hydestoc_msg_VehicleState* s = states.find(step_key(t));
+  h.step = [&](const hydestoc_msg_Tick& t, const RosterSenders& senders) {
+    const hydestoc_msg_VehicleState* s = states.find(step_key(t), senders.of_role(kDynamicsRole));
     if (!s)
       return StepStatus::kWaiting;
     Out out = output(from_msg(*s));
@@ -43,6 +44,7 @@ int run_state_node(const NodeConfig& config, NodeRuntime& node, const std::strin
     writer.write(out);
     return StepStatus::kDone;
   };
+  h.foreign = [&] { return states.foreign(); };
   LockstepMember member(node.participant(), node.waitset(), {role, ""}, config.digest, h);
   return member.run(node.stop());
 }

@@ -1,15 +1,20 @@
 #pragma once
 
 // Samples of one stepped topic, kept by (episode, step) so that a node takes
-// the sample of the step it is working on, never "the latest". Samples of
-// another rig are refused and counted; so are samples the caller's
-// validation rejects.
+// the sample of the step it is working on, never "the latest", and only
+// from the participant that the roster lists for its sender
+// (roster_senders.h). Samples of another rig are refused and counted; so are
+// samples the caller's validation rejects, and those of a step that came
+// from any other participant than its sender (foreign()).
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <utility>
+#include <vector>
 
 #include "components/bus/dds.h"
 
@@ -38,7 +43,14 @@ class StepCache {
         ++refused_;
         continue;
       }
-      samples_[key_of(t.sample)] = t.sample;
+      const std::optional<ParticipantKey> from = reader.writer_participant(t.writer);
+      std::vector<Entry>& entries = samples_[key_of(t.sample)];
+      const auto same = std::find_if(entries.begin(), entries.end(),
+                                     [&](const Entry& e) { return e.from == from; });
+      if (same != entries.end())
+        same->sample = t.sample;
+      else
+        entries.push_back(Entry{t.sample, from});
     }
     // A member that is not on the roster never starts an episode, so it
     // never drops samples: bound what it keeps (an acting member's episode
@@ -46,9 +58,25 @@ class StepCache {
     while (samples_.size() > kMaxSamples)
       samples_.erase(samples_.begin());
   }
-  const T* find(const Key& key) const {
+  /// The sample of `key` from `sender`; null while there is none, or no
+  /// sender is known (the roster that lists it has not come yet). Once it
+  /// is there, the key's samples from other participants are dropped and
+  /// counted as foreign.
+  const T* find(const Key& key, const std::optional<ParticipantKey>& sender) {
     const auto it = samples_.find(key);
-    return it == samples_.end() ? nullptr : &it->second;
+    if (!sender || it == samples_.end())
+      return nullptr;
+    std::vector<Entry>& entries = it->second;
+    const auto own = std::find_if(entries.begin(), entries.end(),
+                                  [&](const Entry& e) { return e.from == sender; });
+    if (own == entries.end())
+      return nullptr;
+    if (entries.size() > 1) {
+      foreign_ += static_cast<std::int64_t>(entries.size() - 1);
+      Entry kept = *own;
+      entries = {std::move(kept)};
+    }
+    return &entries.front().sample;
   }
   /// At the start of `episode` of `campaign`: drops that campaign's samples
   /// of earlier episodes. Another campaign's samples stay, since this member
@@ -78,10 +106,17 @@ class StepCache {
   static constexpr std::size_t kMaxSamples = 4 * kOtherCampaignSamples;
   void clear() { samples_.clear(); }
   std::int64_t refused() const { return refused_; }
+  /// Samples of a step that came from another participant than its sender.
+  std::int64_t foreign() const { return foreign_; }
 
  private:
-  std::map<Key, T> samples_;
+  struct Entry {
+    T sample;
+    std::optional<ParticipantKey> from;  ///< none: its writer was never seen matched
+  };
+  std::map<Key, std::vector<Entry>> samples_;
   std::int64_t refused_ = 0;
+  std::int64_t foreign_ = 0;
 };
 
 }  // namespace hydestoc::bus

@@ -7,6 +7,7 @@
 
 #include "components/bus/convert.h"
 #include "components/bus/node_setup.h"
+#include "components/bus/roles.h"
 #include "components/rig/campaign.h"
 #include "components/rig/campaign_record.h"
 #include "components/rig/progress.h"
@@ -21,11 +22,11 @@ using bus::copy_text;
 
 namespace {
 
-constexpr const char* kDynamics = "dynamics";
-constexpr const char* kSensor = "sensor";
-constexpr const char* kArbiter = "arbiter";
-constexpr const char* kWind = "wind";
-constexpr const char* kGuidance = "guidance";
+constexpr const char* kDynamics = bus::kDynamicsRole;
+constexpr const char* kSensor = bus::kSensorRole;
+constexpr const char* kArbiter = bus::kArbiterRole;
+constexpr const char* kWind = bus::kWindRole;
+constexpr const char* kGuidance = bus::kGuidanceRole;
 
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
@@ -80,12 +81,27 @@ LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, Cl
   }
 }
 
-void LockstepClock::drain() {
+void LockstepClock::take_hellos() {
   for (const auto& h : hello_reader_.take_all()) {
     if (!h.valid || h.sample.rig != node_.rig())
       continue;
     const std::string name = h.sample.member;
     const std::string role = h.sample.role;
+    const std::optional<bus::ParticipantKey> from = hello_reader_.writer_participant(h.writer);
+    const auto known = known_.find(name);
+    if (known != known_.end() && known->second.participant != from) {
+      // A name is its first announcer's while that member is known: another
+      // process announcing it (or saying goodbye for it) is an impostor.
+      if (impostors_.insert(name).second) {
+        spdlog::warn(
+            "{} was announced again by another participant ({}): refused (it belongs to "
+            "{})",
+            name, from ? bus::participant_text(*from) : "unknown",
+            known->second.participant ? bus::participant_text(*known->second.participant)
+                                      : "unknown");
+      }
+      continue;
+    }
     if (h.sample.leaving) {
       known_.erase(name);
     } else if (retired_.count(name) || refused_.count(name)) {
@@ -100,10 +116,32 @@ void LockstepClock::drain() {
                role != kGuidance) {
       spdlog::warn("{}: unknown role '{}': not admitted", name, role);
       refused_.insert(name);
+    } else if (!from) {
+      spdlog::warn("{}: its announcement's participant is unknown: not admitted yet", name);
     } else {
-      known_[name] = Member{role, h.sample.source};
+      known_[name] = Member{role, h.sample.source, from};
     }
   }
+}
+
+template <typename T>
+bool LockstepClock::impersonates(const bus::Reader<T>& reader, dds_instance_handle_t writer,
+                                 const std::string& member) {
+  const auto known = known_.find(member);
+  return known != known_.end() && known->second.participant != reader.writer_participant(writer);
+}
+
+void LockstepClock::count_foreign(const std::string& what, const std::string& member) {
+  if (foreign_++ == 0) {
+    spdlog::warn(
+        "refused {} under the name {} from a participant that did not announce it "
+        "(counted; the total is in the log at the end)",
+        what, member);
+  }
+}
+
+void LockstepClock::drain() {
+  take_hellos();
   // Two clocks on one rig would split its members: the one that started
   // later stops, saying why; its members then come over (lockstep_member.h).
   for (const auto& r : rival_roster_reader_.take_all()) {
@@ -122,12 +160,21 @@ void LockstepClock::drain() {
   for (const auto& d : done_reader_.take_all()) {
     if (!d.valid || d.sample.rig != node_.rig() || d.sample.campaign != campaign_)
       continue;
+    if (impersonates(done_reader_, d.writer, d.sample.member)) {
+      count_foreign("a step done", d.sample.member);
+      continue;
+    }
     done_[d.sample.member] =
         Done{d.sample.campaign, d.sample.episode, d.sample.step, d.sample.episode_over};
   }
   for (const auto& r : result_reader_.take_all()) {
     if (!r.valid || r.sample.rig != node_.rig() || r.sample.campaign != campaign_ ||
         r.sample.episode != episode_) {
+      continue;
+    }
+    const auto dynamics = roles_.find(kDynamics);
+    if (dynamics == roles_.end() || impersonates(result_reader_, r.writer, dynamics->second)) {
+      count_foreign("an episode result", dynamics == roles_.end() ? "dynamics" : dynamics->second);
       continue;
     }
     if (r.sample.outcome >= kAllOutcomes.size()) {
@@ -170,8 +217,15 @@ void LockstepClock::publish_roster() {
   r.version = ++roster_version_;
   const std::vector<std::string> members = roster();
   r.count = static_cast<std::uint32_t>(std::min<std::size_t>(members.size(), 16));
-  for (std::uint32_t i = 0; i < r.count; ++i)
+  for (std::uint32_t i = 0; i < r.count; ++i) {
     copy_text(r.members[i], members[i]);
+    const auto m = known_.find(members[i]);
+    if (m == known_.end())
+      continue;  // lost since: nobody may speak for it
+    copy_text(r.roles[i], m->second.role);
+    if (m->second.participant)
+      copy_text(r.participants[i], bus::participant_text(*m->second.participant));
+  }
   roster_writer_.write(r);
   spdlog::info("roster v{}: {}", r.version, joined(members));
 }
@@ -599,6 +653,11 @@ int LockstepClock::run() {
     }
   }
   report_rate(Clock::now() - campaign_start);
+  if (foreign_ > 0)
+    spdlog::warn(
+        "refused {} sample(s) under members' names from participants that did not "
+        "announce them",
+        foreign_);
   if (status != 0) {
     // What ran is kept for the record, beside the run folder, never over it.
     std::filesystem::path partial = options_.out;

@@ -53,6 +53,8 @@ class LockstepClock {
  private:
   struct Member {
     std::string role, source;
+    /// The participant that announced it: its samples count only from there.
+    std::optional<bus::ParticipantKey> participant;
   };
   struct Done {
     std::uint32_t campaign = 0, episode = 0;
@@ -62,6 +64,15 @@ class LockstepClock {
   using Clock = std::chrono::steady_clock;
 
   void drain();
+  /// Takes the members' announcements (Hello).
+  void take_hellos();
+  /// Whether `writer` speaks for the known `member` from another
+  /// participant than the one that announced it.
+  template <typename T>
+  bool impersonates(const bus::Reader<T>& reader, dds_instance_handle_t writer,
+                    const std::string& member);
+  /// Warns once of samples under a member's name from another process.
+  void count_foreign(const std::string& what, const std::string& member);
   /// Waits, draining, until `ready()` or `deadline`; false at the deadline
   /// or on a stop signal.
   bool wait_until(const std::function<bool()>& ready, Clock::time_point deadline);
@@ -116,6 +127,8 @@ class LockstepClock {
   std::set<std::string> refused_;         ///< refused for another configuration
   std::set<std::string> dropped_;         ///< a lost dynamics, sensor or arbiter: may come back
   std::set<std::string> second_members_;  ///< announced for a role that is served (warned once)
+  std::set<std::string> impostors_;       ///< names announced by a second participant (warned once)
+  std::int64_t foreign_ = 0;  ///< samples under a member's name from another participant
   std::uint64_t config_digest_ = 0;
   std::map<std::uint64_t, hydestoc_msg_ControlAck> answered_;  ///< by request id
   bool wind_lost_ = false;

@@ -13,6 +13,7 @@
 #include "components/bus/lockstep_member.h"
 #include "components/bus/node_runtime.h"
 #include "components/bus/node_setup.h"
+#include "components/bus/roles.h"
 #include "components/bus/step_cache.h"
 #include "components/dynamics/dynamics.h"
 
@@ -80,9 +81,10 @@ int main(int argc, char** argv) {
                                       e.base_seed, e.episode));
           publish_state(e);
         };
-        h.step = [&](const hydestoc_msg_Tick& t) {
-          const hydestoc_msg_ActuatorCommand* c = commands.find(step_key(t));
-          const hydestoc_msg_WindForce* w = winds.find(step_key(t));
+        h.step = [&](const hydestoc_msg_Tick& t, const RosterSenders& senders) {
+          const hydestoc_msg_ActuatorCommand* c =
+              commands.find(step_key(t), senders.of_role(kArbiterRole));
+          const hydestoc_msg_WindForce* w = winds.find(step_key(t), senders.of_role(kWindRole));
           if (!c || (t.wind_active && !w))
             return StepStatus::kWaiting;
           if (!c->valid) {
@@ -102,8 +104,9 @@ int main(int argc, char** argv) {
           result_writer.write(r);
           return StepStatus::kEpisodeOver;
         };
-        LockstepMember member(node.participant(), node.waitset(), {"dynamics", ""}, config.digest,
-                              h);
+        h.foreign = [&] { return commands.foreign() + winds.foreign(); };
+        LockstepMember member(node.participant(), node.waitset(), {kDynamicsRole, ""},
+                              config.digest, h);
         return member.run(node.stop());
       });
 }

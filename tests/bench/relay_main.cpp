@@ -13,6 +13,7 @@
 #include "components/bus/lockstep_member.h"
 #include "components/bus/node_runtime.h"
 #include "components/bus/node_setup.h"
+#include "components/bus/roles.h"
 #include "components/bus/step_cache.h"
 #include "components/rig/campaign.h"
 #include "sim/base/tool_main.h"
@@ -120,10 +121,10 @@ int main(int argc, char** argv) {
       stamp_episode(s, e);
       state_out->write(s);
     };
-    h.step = [&](const hydestoc_msg_Tick& t) {
+    h.step = [&](const hydestoc_msg_Tick& t, const RosterSenders& senders) {
       const StepKey k = step_key(t);
       if (role == "sensor" || role == "wind") {
-        const auto* s = state_cache.find(k);
+        const auto* s = state_cache.find(k, senders.of_role(kDynamicsRole));
         if (!s)
           return StepStatus::kWaiting;
         if (role == "sensor")
@@ -131,7 +132,7 @@ int main(int argc, char** argv) {
         if (role == "wind")
           wind_out->write(stamped<hydestoc_msg_WindForce>(*s));
       } else if (role == "pid") {
-        const auto* m = measurement_cache.find(k);
+        const auto* m = measurement_cache.find(k, senders.of_role(kSensorRole));
         if (!m)
           return StepStatus::kWaiting;
         auto c = stamped<hydestoc_msg_GuidanceCommand>(*m);
@@ -139,14 +140,15 @@ int main(int argc, char** argv) {
         copy_text(c.member, name);
         command_out->write(c);
       } else if (role == "arbiter") {
-        const auto* m = measurement_cache.find(k);
-        if (!m || !command_cache.find(k))
+        const auto* m = measurement_cache.find(k, senders.of_role(kSensorRole));
+        if (!m || !command_cache.find(k, senders.of_member(t.source_members[0])))
           return StepStatus::kWaiting;
         auto a = stamped<hydestoc_msg_ActuatorCommand>(*m);
         a.valid = true;
         actuator_out->write(a);
       } else {
-        if (!actuator_cache.find(k) || (t.wind_active && !wind_cache.find(k))) {
+        if (!actuator_cache.find(k, senders.of_role(kArbiterRole)) ||
+            (t.wind_active && !wind_cache.find(k, senders.of_role(kWindRole)))) {
           return StepStatus::kWaiting;
         }
         auto s = stamped<hydestoc_msg_VehicleState>(t);

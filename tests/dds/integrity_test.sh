@@ -4,7 +4,10 @@
 # the local rig's bytes); a dynamics frozen past the step deadline is
 # dropped (that episode a rig fault), and, resumed, readmitted at the next
 # episode start: the campaign completes and its other episodes equal the
-# local rig's.
+# local rig's; and a process writing under the members' names and in their
+# roles (without security: any process can) changes no row, its samples are
+# refused and counted by every member it wrote to, and its announcements in
+# the members' names are refused by the clock.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 # 1. Two dynamics and two sensors on rig 215.
@@ -48,5 +51,30 @@ faulted=$(awk -F, '$8 == "rig_fault" {print $1}' "$work/b/run/episodes.csv")
 diff <(awk -F, -v e="$faulted" '$1 != e' "$work/b/run/episodes.csv") \
   <(awk -F, -v e="$faulted" '$1 != e' "$work/local2/episodes.csv") > /dev/null ||
   fail "the episodes after the readmission differ from the local rig's"
+# 3. An impostor on rig 213: every Tick, it writes each input of every
+# member under the names and roles of the roster (hydestoc-test-impostor).
+rig=213
+up $rig "$work/c" dynamics sensor wind pid arbiter
+"$root/build/tests/hydestoc-test-impostor" --rig $rig --log-file "$work/c/impostor.log" \
+  > /dev/null 2>&1 &
+echo "$! impostor" >> "$work/c/pids"
+flags=(--controller pid --scenario reference --episodes 6 --seed 6)
+"$bin/hydestoc-clock" --rig $rig "${flags[@]}" --out "$work/c/run" --log-file "$work/c/clock.log" \
+  > /dev/null 2>&1 || fail "the campaign beside an impostor exited $?"
+stop_pids "$work/c/pids"
+local_twin "$work/local3" "${flags[@]}"
+cmp "$work/c/run/episodes.csv" "$work/local3/episodes.csv" || fail "the impostor changed rows"
+cmp "$work/c/run/summary.json" "$work/local3/summary.json" || fail "summary.json differ"
+# The positive control: it was there, and what it wrote reached every member.
+answered=$(sed -n 's/.*impostor: answered \([0-9]*\) ticks.*/\1/p' "$work/c/impostor.log")
+[ "${answered:-0}" -gt 100 ] || fail "the impostor answered ${answered:-no} ticks"
+for m in dynamics sensor wind pid arbiter; do
+  grep -q "refused [0-9]* input sample(s) from a participant that is not their sender" \
+    "$work/c/logs/$m.log" || fail "$m did not refuse the impostor's samples"
+done
+grep -q "refused [0-9]* sample(s) under members' names" "$work/c/clock.log" ||
+  fail "the clock did not refuse the impostor's step-done reports"
+grep -q "was announced again by another participant" "$work/c/clock.log" ||
+  fail "the clock did not refuse the impostor's announcements"
 echo "ok: a second dynamics and sensor are not admitted and change nothing; a frozen dynamics" \
-  "is readmitted and the campaign goes on"
+  "is readmitted and the campaign goes on; an impostor's samples are refused and change nothing"

@@ -1,0 +1,14 @@
+#pragma once
+
+// The roles of a rig's members (DESIGN.md "Lockstep"): one member each,
+// and any number of guidance sources.
+
+namespace hydestoc::bus {
+
+inline constexpr const char* kDynamicsRole = "dynamics";
+inline constexpr const char* kSensorRole = "sensor";
+inline constexpr const char* kWindRole = "wind";
+inline constexpr const char* kArbiterRole = "arbiter";
+inline constexpr const char* kGuidanceRole = "guidance";
+
+}  // namespace hydestoc::bus
