@@ -1,8 +1,9 @@
 // Bad input on the wire: the dynamics node refuses and counts an actuator
 // command that is not finite, out of range, of another episode or of a
-// stale step, and never applies it; a good one is applied at once. This
-// test plays the clock (it admits the node to its roster) and the arbiter
-// against a real hydestoc-dynamics.
+// stale step, and never applies it; a good one from a participant that is
+// not the roster's arbiter is never applied either; a good one from the
+// arbiter is applied at once. This test plays the clock (it admits the node
+// to its roster) and the arbiter against a real hydestoc-dynamics.
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -86,20 +87,30 @@ TEST_F(WireRefusal, BadCommandsAreRefusedCountedAndNeverApplied) {
 
   // Wait for the node to announce itself, admit it, then start an episode.
   std::string member;
+  std::optional<ParticipantKey> dynamics;
   for (int i = 0; i < 200 && member.empty(); ++i) {
     ws.wait(std::chrono::milliseconds(50));
     for (const auto& h : hellos.take_all()) {
-      if (h.valid && !h.sample.leaving)
+      if (h.valid && !h.sample.leaving) {
         member = h.sample.member;
+        dynamics = hellos.writer_participant(h.writer);
+      }
     }
   }
   ASSERT_FALSE(member.empty()) << "hydestoc-dynamics did not join";
+  ASSERT_TRUE(dynamics);
+  // The roster: the node as the dynamics, this test's participant as the arbiter.
   hydestoc_msg_Roster roster{};
   roster.rig = kRig;
   roster.campaign = kCampaign;
   roster.version = 1;
-  roster.count = 1;
+  roster.count = 2;
   copy_text(roster.members[0], member);
+  copy_text(roster.roles[0], "dynamics");
+  copy_text(roster.participants[0], participant_text(*dynamics));
+  copy_text(roster.members[1], "arbiter-test");
+  copy_text(roster.roles[1], "arbiter");
+  copy_text(roster.participants[1], participant_text(p.key()));
   rosters.write(roster);
   hydestoc_msg_EpisodeStart start{};
   start.rig = kRig;
@@ -129,6 +140,15 @@ TEST_F(WireRefusal, BadCommandsAreRefusedCountedAndNeverApplied) {
   command(3.0, 0, 0);           // out of range
   command(0.5, 5, 0);           // another episode
   command(0.5, 0, -1);          // a stale step
+  // Good, but from a participant that is not the roster's arbiter.
+  Participant impostor(kRig);
+  Writer<hydestoc_msg_ActuatorCommand> forged(impostor);
+  hydestoc_msg_ActuatorCommand c{};
+  c.rig = kRig;
+  c.campaign = kCampaign;
+  c.valid = true;
+  c.fe = 0.5;
+  forged.write(c);
   EXPECT_FALSE(state_of(states, ws, 1, std::chrono::milliseconds(1500)))
       << "a refused command was applied";
 
