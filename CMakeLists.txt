@@ -106,7 +106,7 @@ endif()
 # (sim/base/config_dir.h), and the launch scripts. cpack -G DEB packs the
 # same.
 install(TARGETS
-  hydestoc-mc hydestoc-sim hydestoc-compare hydestoc-clock
+  hydestoc-mc hydestoc-sim hydestoc-compare hydestoc-merge hydestoc-clock
   hydestoc-dynamics hydestoc-sensor hydestoc-wind hydestoc-pid hydestoc-ddpg hydestoc-mpc
   hydestoc-arbiter hydestoc-ctl
   hydestoc-policy hydestoc-train hydestoc-pidfit hydestoc-hswitch hydestoc-report hydestoc-ga
@@ -118,7 +118,7 @@ install(DIRECTORY config/ DESTINATION share/hydestoc/config)
 install(PROGRAMS launch/hydestoc DESTINATION bin)
 install(PROGRAMS
   launch/common.sh launch/credentials.sh launch/demo.sh launch/down.sh
-  launch/fit_hydestoc_gains.sh launch/ga_check.sh launch/montecarlo.sh launch/report.sh
+  launch/fit_hydestoc_gains.sh launch/ga_check.sh launch/montecarlo.sh launch/over_rigs.sh launch/report.sh
   launch/reproduce_policy.sh launch/soak.sh launch/swap.sh launch/tables.sh
   launch/train_seeds.sh launch/up.sh
   DESTINATION share/hydestoc/launch)

@@ -29,6 +29,7 @@ target_link_libraries(hydestoc_mpc PUBLIC hydestoc_sim Ceres::ceres)
 
 add_library(hydestoc_rig STATIC
   rig/campaign.cpp
+  rig/campaign_merge.cpp
   rig/campaign_record.cpp
   rig/guidance_source.cpp
   rig/local_rig.cpp
@@ -75,3 +76,5 @@ add_executable(hydestoc-clock
 target_link_libraries(hydestoc-clock PRIVATE hydestoc_bus hydestoc_rig)
 add_executable(hydestoc-compare rig/compare_main.cpp)
 target_link_libraries(hydestoc-compare PRIVATE hydestoc_rig)
+add_executable(hydestoc-merge rig/merge_main.cpp)
+target_link_libraries(hydestoc-merge PRIVATE hydestoc_rig)

@@ -83,9 +83,10 @@ join_rig() {
 # pick_rig: sets $rig to the first rig id in 10..199 with no live set of
 # this host on it (200..230 are the tests'), holding its lock until the
 # script exits, so that campaigns side by side never meet. The locks are
-# the host's (under $TMPDIR, not runs/: installed scripts run from any
-# folder); a lock whose owner died is taken over.
-rig_locks="${TMPDIR:-/tmp}/hydestoc-rig-locks"
+# the host's: in /tmp whatever $TMPDIR says (scripts run with another
+# TMPDIR, or installed from any folder, share one set of rig ids); a lock
+# whose owner died is taken over.
+rig_locks="/tmp/hydestoc-rig-locks"
 pick_rig() {
   rig=""
   mkdir -p "$rig_locks"

@@ -10,6 +10,11 @@
 #   their own with only a loopback interface, so nothing on any other
 #   address can send to the rig's sockets (Cyclone binds them to 0.0.0.0);
 #   operators reach it with nsenter (README, "What reaches the sockets").
+#   --rigs K: the episodes split over K rigs side by side (each its own set
+#   and clock, on a free rig id), merged by hydestoc-merge into the bytes one
+#   rig writes; one progress line for all; a rig lost mid-campaign has its
+#   episodes flown again on another, said in DIR/rigs.txt (beside the
+#   merged files, never in them).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 usage_on_help "$@"
@@ -26,16 +31,23 @@ done
 [ $# -ge 1 ] || die "usage: launch/montecarlo.sh SET [--rig N] CLOCK_FLAGS... --out DIR"
 set_name="$1"; shift
 set_members "$set_name" > /dev/null
-rig=""; flags=(); files=(); sources=()  # --policy, --mpc: for the members too
+all_args=("$@")
+rig=""; rigs=1; flags=(); files=(); sources=()  # --policy, --mpc: for the members too
 while [ $# -gt 0 ]; do
   case "$1" in
     --rig) rig="$2"; shift 2 ;;
+    --rigs) rigs="$2"; shift 2 ;;
     --vehicle|--scenarios|--gains) files+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
     --policy|--mpc) sources+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
     --isolated) shift ;;  # done above
     *) flags+=("$1"); shift ;;
   esac
 done
+if [ "$rigs" != 1 ]; then
+  source "$(dirname "${BASH_SOURCE[0]}")/over_rigs.sh"
+  run_over_rigs "$set_name" "$rigs" "${all_args[@]}"
+  exit $?
+fi
 [ -n "$rig" ] || pick_rig
 role_uri clock  # refused before anything starts
 dir=$(mktemp -d "${TMPDIR:-/tmp}/hydestoc-rig$rig-XXXXXX")
@@ -47,7 +59,12 @@ role_uri clock
 trap '"$root/launch/down.sh" --run-dir "$dir"; forget_rig_credentials "$dir"
   release_rig' EXIT
 status=0
-CYCLONEDDS_URI="$uri" "$bin/hydestoc-clock" --rig "$rig" --log-file "$dir/logs/clock.log" "${flags[@]}" || status=$?
+CYCLONEDDS_URI="$uri" "$bin/hydestoc-clock" --rig "$rig" --log-file "$dir/logs/clock.log" "${flags[@]}" &
+clock=$!
+# A TERM to this script (run_over_rigs stopping a part) stops the clock too.
+trap 'kill -TERM "$clock" 2> /dev/null' TERM INT
+wait "$clock" || status=$?
+if [ $status -gt 128 ]; then status=0; wait "$clock" || status=$?; fi
 if [ $status -ne 0 ]; then
   echo "montecarlo: the clock exited $status; member logs in $dir/logs" >&2
   for f in "$dir"/logs/*.stderr; do [ -s "$f" ] && { echo "== $f" >&2; tail -5 "$f" >&2; }; done

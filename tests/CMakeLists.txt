@@ -38,6 +38,8 @@ add_test(NAME cli.bad_arguments_are_refused
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_arguments_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli.report_is_drawn_and_renders
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh ${PROJECT_BINARY_DIR})
+add_test(NAME cli.merge_gives_one_runs_bytes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/merge_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli.ga_resumes_after_a_kill
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/ga_resume_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli.train_resumes_after_a_kill
@@ -63,7 +65,7 @@ target_compile_definitions(wire_tests PRIVATE HYDESTOC_BIN_DIR="${PROJECT_BINARY
 add_executable(hydestoc-test-impostor dds/impostor_main.cpp)
 target_link_libraries(hydestoc-test-impostor PRIVATE hydestoc_bus)
 foreach(t matches_local_rig operator_change faults two_rigs guidance_swap second_campaign
-    two_clocks security integrity isolated)
+    two_clocks security integrity isolated over_rigs)
   add_test(NAME dds.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}_test.sh)
   set_tests_properties(dds.${t} PROPERTIES TIMEOUT 240)
 endforeach()

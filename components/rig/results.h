@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/base/csv_table.h"
 #include "sim/episode_result.h"
 
 namespace hydestoc {
@@ -41,6 +42,22 @@ void add_change(std::string& changes, std::int64_t step, const std::string& chan
 std::string episodes_csv_header();
 std::string episodes_csv_row(const EpisodeRow& row);
 
+/// What a summary counts of one row, in the units and to the bits that
+/// episodes.csv writes, so that a summary of rows read back from the files
+/// (a merge of campaigns) is the same bytes as the campaign's own.
+struct RowFigures {
+  Outcome outcome = Outcome::kRigFault;
+  FailurePhase phase = FailurePhase::kNone;
+  double fitness = 0.0;
+  std::int64_t fallbacks = 0;
+  double miss_m = 0.0, td_vx_mps = 0.0, td_vy_mps = 0.0, td_tilt_deg = 0.0, max_tilt_deg = 0.0,
+         fuel_kg = 0.0, time_s = 0.0;
+};
+RowFigures row_figures(const EpisodeRow& row);
+/// Row `i` of an episodes.csv read back; a field that is not what the file
+/// writes is refused naming the file, the episode and the column.
+RowFigures row_figures(const CsvTable& csv, std::size_t i);
+
 /// Mean, spread and quantiles of one quantity over the landed episodes.
 struct Stat {
   double mean = 0.0, std = 0.0, median = 0.0, p95 = 0.0;
@@ -61,6 +78,7 @@ struct Summary {
 
 /// Statistics of the quantities over landed episodes (outcome `landed`);
 /// the outcome counts and the mean fitness over all.
+Summary summarise(const std::vector<RowFigures>& rows);
 Summary summarise(const std::vector<EpisodeRow>& rows);
 std::string summary_json(const CampaignColumns& columns, const std::string& scenario,
                          std::uint64_t seed, const Summary& summary);
