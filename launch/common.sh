@@ -43,10 +43,57 @@ usage_on_help() {
 # would run on with an empty CYCLONEDDS_URI, i.e. Cyclone's defaults).
 role_uri() {
   uri="$CYCLONEDDS_URI"
-  [ -z "${HYDESTOC_CREDENTIALS:-}" ] && return 0
-  local file="$HYDESTOC_CREDENTIALS/$1.xml"
-  [ -f "$file" ] || die "HYDESTOC_CREDENTIALS: no $file (launch/credentials.sh --out DIR issues one per role)"
-  uri="file://$(cd "$(dirname "$file")" && pwd)/$(basename "$file")"
+  if [ -n "${HYDESTOC_CREDENTIALS:-}" ]; then
+    local file="$HYDESTOC_CREDENTIALS/$1.xml"
+    [ -f "$file" ] || die "HYDESTOC_CREDENTIALS: no $file (launch/credentials.sh --out DIR issues one per role)"
+    uri="file://$(cd "$(dirname "$file")" && pwd)/$(basename "$file")"
+  fi
+  if [ -n "${HYDESTOC_PEERS:-}" ]; then to_peers "$1"; fi
+  return 0
+}
+
+# peer_flags ARG VALUE: takes --address/--peers (a rig spanning hosts) from
+# a script's arguments into HYDESTOC_ADDRESS/HYDESTOC_PEERS, checked;
+# returns 1 for any other argument.
+peer_flags() {
+  case "$1" in
+    --address)
+      [[ "$2" =~ ^[0-9]{1,3}(\.[0-9]{1,3}){3}$ ]] ||
+        die "--address: expected this host's IPv4 address on the rig's network, got '$2'"
+      export HYDESTOC_ADDRESS="$2" ;;
+    --peers)
+      [[ "$2" =~ ^[0-9]{1,3}(\.[0-9]{1,3}){3}(,[0-9]{1,3}(\.[0-9]{1,3}){3})*$ ]] ||
+        die "--peers: expected the other hosts' IPv4 addresses, comma-separated, got '$2'"
+      export HYDESTOC_PEERS="$2" ;;
+    *) return 1 ;;
+  esac
+}
+# need_peer_pair: --peers and --address go together.
+need_peer_pair() {
+  if [ -n "${HYDESTOC_PEERS:-}" ] && [ -z "${HYDESTOC_ADDRESS:-}" ]; then
+    die "--peers: give --address too (this host's address on the rig's network)"
+  fi
+  if [ -n "${HYDESTOC_ADDRESS:-}" ] && [ -z "${HYDESTOC_PEERS:-}" ]; then
+    die "--address: give --peers too (the other hosts' addresses)"
+  fi
+  return 0
+}
+
+# to_peers ROLE: $uri's configuration (the loopback one, or a role's secured
+# one) for a rig whose members are on several hosts: the interface with
+# HYDESTOC_ADDRESS instead of lo, and unicast discovery of that address and
+# HYDESTOC_PEERS' instead of 127.0.0.1 (still no multicast). Written to
+# HYDESTOC_PEERS_DIR (the run folder); sets $uri to it.
+to_peers() {
+  local src="${uri#file://}" out peers="<Peer address=\"$HYDESTOC_ADDRESS\"/>" p
+  for p in ${HYDESTOC_PEERS//,/ }; do peers+="<Peer address=\"$p\"/>"; done
+  mkdir -p "${HYDESTOC_PEERS_DIR:?run folder for the peers configuration}"
+  out="$(cd "$HYDESTOC_PEERS_DIR" && pwd)/cyclonedds-$1-peers.xml"
+  grep -q '<NetworkInterface name="lo"/>' "$src" && grep -q '<Peer address="127.0.0.1"/>' "$src" ||
+    die "$src: not a configuration of the loopback one's shape (launch/credentials.sh makes those)"
+  sed -e "s|<NetworkInterface name=\"lo\"/>|<NetworkInterface address=\"$HYDESTOC_ADDRESS\"/>|" \
+    -e "s|<Peer address=\"127.0.0.1\"/>|$peers|" "$src" > "$out"
+  uri="file://$out"
 }
 
 # secure_rig DIR: DDS Security is on by default for a rig the scripts start.

@@ -10,6 +10,8 @@
 #   their own with only a loopback interface, so nothing on any other
 #   address can send to the rig's sockets (Cyclone binds them to 0.0.0.0);
 #   operators reach it with nsenter (README, "What reaches the sockets").
+#   --only M,M... and --address A --peers B,...: a rig spread over hosts
+#   (launch/up.sh's); the clock runs here.
 #   --rigs K: the episodes split over K rigs side by side (each its own set
 #   and clock, on a free rig id), merged by hydestoc-merge into the bytes one
 #   rig writes; one progress line for all; a rig lost mid-campaign has its
@@ -33,10 +35,13 @@ set_name="$1"; shift
 set_members "$set_name" > /dev/null
 all_args=("$@")
 rig=""; rigs=1; flags=(); files=(); sources=()  # --policy, --mpc: for the members too
+only=()
 while [ $# -gt 0 ]; do
+  if [ $# -ge 2 ] && peer_flags "$1" "$2"; then shift 2; continue; fi
   case "$1" in
     --rig) rig="$2"; shift 2 ;;
     --rigs) rigs="$2"; shift 2 ;;
+    --only) only=(--only "$2"); shift 2 ;;
     --vehicle|--scenarios|--gains) files+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
     --policy|--mpc) sources+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
     --isolated) shift ;;  # done above
@@ -48,12 +53,15 @@ if [ "$rigs" != 1 ]; then
   run_over_rigs "$set_name" "$rigs" "${all_args[@]}"
   exit $?
 fi
+need_peer_pair
 [ -n "$rig" ] || pick_rig
-role_uri clock  # refused before anything starts
+HYDESTOC_PEERS="" role_uri clock  # refused before anything starts
 dir=$(mktemp -d "${TMPDIR:-/tmp}/hydestoc-rig$rig-XXXXXX")
+export HYDESTOC_PEERS_DIR="$dir"
 secure_rig "$dir"  # the set and the clock: one rig's credentials
 role_uri clock
 "$root/launch/up.sh" "$set_name" --rig "$rig" --run-dir "$dir" ${sources[@]+"${sources[@]}"} \
+  ${only[@]+"${only[@]}"} \
   -- ${files[@]+"${files[@]}"} > /dev/null
 # Down, the rig's own keys go (the logs stay for a look).
 trap '"$root/launch/down.sh" --run-dir "$dir"; forget_rig_credentials "$dir"

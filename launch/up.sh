@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
 # Starts a component set in the background.
-#   launch/up.sh SET [--rig N] [--run-dir DIR] [--policy FILE] [--mpc FILE] [-- extra flags for every member]
-# --policy goes to the ddpg member, --mpc to the mpc member. Each member
+#   launch/up.sh SET [--rig N] [--run-dir DIR] [--policy FILE] [--mpc FILE] [--only M,M...]
+#                [--address A --peers B[,C...]] [-- extra flags for every member]
+# --policy goes to the ddpg member, --mpc to the mpc member. --only starts
+# just those members of the set (a set spread over hosts: each host starts
+# its part). --address and --peers: a rig whose members are on several
+# hosts, this one at address A and the others at B, C... (unicast, no
+# multicast; README "Across hosts"). Each member
 # runs secured as its role (DDS Security): with the credentials in
 # HYDESTOC_CREDENTIALS, or ones issued into DIR/credentials;
 # HYDESTOC_INSECURE=1 runs the set without security.
@@ -12,10 +17,12 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 usage_on_help "$@"
 [ $# -ge 1 ] || die "usage: launch/up.sh SET [--rig N] [--run-dir DIR] [-- member flags]"
 set_name="$1"; shift
-rig=0; dir=""; extra=(); policy=; mpc=
+rig=0; dir=""; extra=(); policy=; mpc=; only=""
 while [ $# -gt 0 ]; do
+  if [ $# -ge 2 ] && peer_flags "$1" "$2"; then shift 2; continue; fi
   case "$1" in
     --rig) rig="$2"; shift 2 ;;
+    --only) only="$2"; shift 2 ;;
     --run-dir) dir="$2"; shift 2 ;;
     --policy) policy="$2"; shift 2 ;;
     --mpc) mpc="$2"; shift 2 ;;
@@ -25,7 +32,16 @@ while [ $# -gt 0 ]; do
 done
 [[ "$rig" =~ ^[0-9]+$ ]] && [ "$rig" -le 230 ] || die "--rig: expected 0..230, got '$rig'"
 dir="${dir:-$runs/rig-$rig}"
+need_peer_pair
+export HYDESTOC_PEERS_DIR="$dir"
 members=$(set_members "$set_name")
+if [ -n "$only" ]; then
+  all=" $(echo "$members" | xargs) "
+  for m in ${only//,/ }; do
+    [[ "$all" == *" $m "* ]] || die "--only: '$m' is not a member of set '$set_name' ($all)"
+  done
+  members="${only//,/ }"
+fi
 if [ -f "$dir/pids" ]; then
   while read -r pid member; do
     kill -0 "$pid" 2>/dev/null &&

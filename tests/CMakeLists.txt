@@ -65,7 +65,7 @@ target_compile_definitions(wire_tests PRIVATE HYDESTOC_BIN_DIR="${PROJECT_BINARY
 add_executable(hydestoc-test-impostor dds/impostor_main.cpp)
 target_link_libraries(hydestoc-test-impostor PRIVATE hydestoc_bus)
 foreach(t matches_local_rig operator_change faults two_rigs guidance_swap second_campaign
-    two_clocks security integrity isolated over_rigs)
+    two_clocks security integrity isolated over_rigs two_hosts)
   add_test(NAME dds.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}_test.sh)
   set_tests_properties(dds.${t} PROPERTIES TIMEOUT 240)
 endforeach()

@@ -92,6 +92,15 @@ expect_refused "takes no arguments, got '--fast'" "$launch/build.sh" --fast
 expect_refused "takes no arguments, got 'all'" "$launch/deps.sh" all
 expect_refused "HYDESTOC_CREDENTIALS: no $work/nocred/clock.xml" env HYDESTOC_CREDENTIALS="$work/nocred" \
   "$launch/montecarlo.sh" pid --controller pid --episodes 1 --out "$work/mc"
+expect_refused "--rigs: expected a whole number of rigs >= 1, got 'two'" \
+  "$launch/montecarlo.sh" pid --rigs two --controller pid --episodes 4 --out "$work/mc"
+expect_refused "--rig: not with --rigs" "$launch/montecarlo.sh" pid --rigs 2 --rig 229 --out "$work/mc"
+expect_refused "--rigs 5: more rigs than the 4 episodes" \
+  "$launch/montecarlo.sh" pid --rigs 5 --episodes 4 --out "$work/mc"
+expect_refused "--peers: give --address too" "$launch/up.sh" pid --rig 229 --peers 10.0.0.2
+expect_refused "--peers: expected the other hosts' IPv4 addresses" \
+  "$launch/up.sh" pid --rig 229 --address 10.0.0.1 --peers host-b
+expect_refused "--only: 'ddpg' is not a member of set 'pid'" "$launch/up.sh" pid --rig 229 --only dynamics,ddpg
 # A role without credentials stops the script before its process runs on
 # Cyclone's defaults.
 expect_refused "HYDESTOC_CREDENTIALS: no $work/nocred/ctl.xml" env HYDESTOC_CREDENTIALS="$work/nocred" \
@@ -105,7 +114,7 @@ for tool in "$bin"/hydestoc-* "$bin"/../tuning/hydestoc-*; do
 done
 # Every launch script answers --help with its usage, and starts nothing.
 for script in "$launch"/*.sh; do
-  [ "$(basename "$script")" = common.sh ] && continue
+  case "$(basename "$script")" in common.sh | over_rigs.sh) continue ;; esac  # sourced helpers
   if ! "$script" --help > "$work/help" 2>&1 || ! grep -q "[a-z]" "$work/help" ||
     grep -q "^train_seeds:\|^up.sh:\|^montecarlo:" "$work/help"; then
     echo "FAIL: $script --help"; cat "$work/help"; failures=$((failures + 1))
