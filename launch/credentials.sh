@@ -5,7 +5,13 @@
 # data encrypted; read and write access controlled) and per-role
 # permissions, both signed by the CA, and per role a Cyclone configuration
 # (the loopback one plus its Security element).
-#   launch/credentials.sh --out DIR [--roles "dynamics sensor ..."]
+#   launch/credentials.sh --out DIR [--roles "dynamics sensor ..."] [--metadata none|sign|encrypt]
+# --metadata: the protection of the topics' submessages (headers, sequence
+# numbers, heartbeats) besides their encrypted data. none (the default):
+# every payload is still encrypted and authenticated (AES-GCM), and a
+# replayed payload is inert (each sample names its campaign, episode and
+# step); encrypt costs about a sixth of the secured lockstep rate more and
+# guards the headers too (README, "DDS Security").
 # Then launch with HYDESTOC_CREDENTIALS=DIR (launch/common.sh gives each
 # process its role's configuration). A new member: rerun with --out of a new
 # folder, or add its role to --roles; every role of a rig must come from one
@@ -15,11 +21,18 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 usage_on_help "$@"
 out=""
 roles="dynamics sensor wind arbiter pid ddpg mpc clock ctl recorder replay"
+metadata=NONE
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="$2"; shift 2 ;;
     --roles) roles="$2"; shift 2 ;;
-    *) die "unknown argument '$1' (expected --out DIR [--roles LIST])" ;;
+    --metadata)
+      case "$2" in
+        none | sign | encrypt) metadata="${2^^}" ;;
+        *) die "--metadata: expected none, sign or encrypt, got '$2'" ;;
+      esac
+      shift 2 ;;
+    *) die "unknown argument '$1' (expected --out DIR [--roles LIST] [--metadata none|sign|encrypt])" ;;
   esac
 done
 need_new_out "$out"
@@ -60,7 +73,7 @@ quiet openssl req -x509 -new -key "$work/ca_key.pem" -out "$work/ca_cert.pem" -d
   -subj "/O=hydestoc/CN=hydestoc rig CA"
 sign() { quiet openssl smime -sign -in "$1" -text -out "$2" -signer "$work/ca_cert.pem" -inkey "$work/ca_key.pem"; }
 
-cat > "$work/governance.xml" <<'XML'
+cat > "$work/governance.xml" <<XML
 <?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
      xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170901/omg_shared_ca_governance.xsd">
@@ -79,7 +92,7 @@ cat > "$work/governance.xml" <<'XML'
           <enable_liveliness_protection>true</enable_liveliness_protection>
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
-          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
+          <metadata_protection_kind>$metadata</metadata_protection_kind>
           <data_protection_kind>ENCRYPT</data_protection_kind>
         </topic_rule>
       </topic_access_rules>

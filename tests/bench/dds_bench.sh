@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Lockstep rate of the DDS rig: the full PID set against a bare chain of the
 # same shape (hydestoc-bench-relay: same topics, QoS and lockstep member, no
-# logic) and against the same set under DDS Security (launch/credentials.sh),
-# measured in the same run on the same clock. Prints the rates, the ratios,
+# logic) and against the same set under DDS Security (launch/credentials.sh:
+# its default, and with --metadata encrypt), measured in the same run on the
+# same clock. Prints the rates, the ratios,
 # the real-time factor and the step latency quantiles.
 #   tests/bench/dds_bench.sh [EPISODES]
 set -euo pipefail
@@ -34,10 +35,19 @@ for m in dynamics sensor wind pid arbiter; do
   echo "$! $m" >> "$work/pids"
 done
 secured=$(rate 223 "secured   ")
+stop_pids "$work/pids"
+"$root/launch/credentials.sh" --out "$work/strict" --metadata encrypt > /dev/null
+export HYDESTOC_CREDENTIALS="$work/strict"
+for m in dynamics sensor wind pid arbiter; do
+  role_uri $m
+  CYCLONEDDS_URI="$uri" "$bin/hydestoc-$m" --rig 227 --log-level warn > /dev/null 2>&1 &
+  echo "$! $m" >> "$work/pids"
+done
+strict=$(rate 227 "strict    ")
 unset HYDESTOC_CREDENTIALS
-echo "$full"; echo "$bare"; echo "$secured"
-f=$(echo "$full" | grep -o '[0-9]* steps/s' | cut -d' ' -f1)
-b=$(echo "$bare" | grep -o '[0-9]* steps/s' | cut -d' ' -f1)
-s=$(echo "$secured" | grep -o '[0-9]* steps/s' | cut -d' ' -f1)
+echo "$full"; echo "$bare"; echo "$secured"; echo "$strict"
+steps_of() { echo "$1" | grep -o '[0-9]* steps/s' | cut -d' ' -f1; }
+f=$(steps_of "$full"); b=$(steps_of "$bare"); s=$(steps_of "$secured"); t=$(steps_of "$strict")
 echo "full / bare = $(( 100 * f / b )) %"
-echo "secured / full = $(( 100 * s / f )) %"
+echo "secured / full = $(( 100 * s / f )) % (metadata not protected, data encrypted: the default)"
+echo "strict / full = $(( 100 * t / f )) % (--metadata encrypt)"
