@@ -53,6 +53,10 @@ void LockstepMember::report_done(std::int64_t step, std::uint32_t attempt, bool 
   done_.write(done);
 }
 
+bool LockstepMember::reports(const hydestoc_msg_Tick& tick) const {
+  return tick.roll_call || identity_.role == kDynamicsRole;
+}
+
 bool LockstepMember::held_by_other_clock(std::uint32_t campaign) const {
   return episode_ && episode_->campaign != campaign && starts_.writer_alive(clock_);
 }
@@ -163,7 +167,8 @@ void LockstepMember::on_wake() {
       continue;
     }
     if (t.sample.step <= last_done_) {
-      report_done(t.sample.step, t.sample.attempt, last_over_ && t.sample.step == last_done_);
+      if (reports(t.sample))
+        report_done(t.sample.step, t.sample.attempt, last_over_ && t.sample.step == last_done_);
     } else {
       // The next step; or, for a member that joined mid-episode (a swap),
       // the step it was admitted at.
@@ -180,7 +185,8 @@ void LockstepMember::on_wake() {
     return;
   last_done_ = pending_->step;
   last_over_ = status == StepStatus::kEpisodeOver;
-  report_done(pending_->step, pending_->attempt, last_over_);
+  if (reports(*pending_))
+    report_done(pending_->step, pending_->attempt, last_over_);
   pending_.reset();
 }
 

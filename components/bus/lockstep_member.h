@@ -4,7 +4,9 @@
 // that no node forgets a piece of it (DESIGN.md "Lockstep"):
 //   announce (Hello) -> for each EpisodeStart: reset, report StepDone(-1)
 //   -> for each Tick(k): once the node's inputs for step k are there, run the
-//   step, publish its outputs, report StepDone(k) -> goodbye on stop.
+//   step, publish its outputs, and, for the dynamics or on a roll call,
+//   report StepDone(k) -> goodbye on stop. The dynamics' StepDone(k) stands
+//   for every member's: its input is the end of the step's chain.
 // A Tick for a step already done (a re-run of the barrier after the roster
 // changed) only repeats StepDone: no step is computed twice, so random
 // streams stay where the local rig has them. A member that joined
@@ -69,6 +71,9 @@ class LockstepMember {
 
  private:
   void report_done(std::int64_t step, std::uint32_t attempt, bool episode_over);
+  /// Whether this member reports its StepDone for `tick` (the dynamics
+  /// always; the others on a roll call).
+  bool reports(const hydestoc_msg_Tick& tick) const;
   /// Warns of inputs refused as foreign since the last report.
   void report_foreign();
   void say_hello(bool leaving);

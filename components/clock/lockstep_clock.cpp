@@ -371,8 +371,9 @@ void LockstepClock::handle_controls() {
   }
 }
 
-void LockstepClock::publish_tick(std::int64_t step, std::uint32_t attempt) {
+void LockstepClock::publish_tick(std::int64_t step, std::uint32_t attempt, bool roll_call) {
   hydestoc_msg_Tick t{};
+  t.roll_call = roll_call;
   t.rig = node_.rig();
   t.campaign = campaign_;
   t.episode = episode_;
@@ -541,7 +542,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
         wait_until([] { return false; }, due);
       }
       next_step_ = step + 1;
-      publish_tick(step, attempt);
+      publish_tick(step, attempt, /*roll_call=*/false);
     }
     const Clock::time_point ticked = Clock::now();
     // Members still in the campaign of a clock that was killed come over
@@ -549,12 +550,17 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
     const auto deadline = step < 0 && index == options_.first_episode
                               ? std::max(timing_.step_deadline, timing_.startup_timeout)
                               : timing_.step_deadline;
+    // A step is done when the dynamics has done it (the end of its chain),
+    // or, at an episode start and after a roll call, when every member has.
+    bool roll_call = step < 0;
     for (;;) {
       const bool all_done = wait_until(
           [&] {
-            if (!not_done(step).empty())
-              return false;
-            return !episode_over() || result_.has_value();
+            const auto dynamics = roles_.find(kDynamics);
+            const bool done = roll_call
+                                  ? not_done(step).empty()
+                                  : dynamics != roles_.end() && done_by(dynamics->second, step);
+            return done && (!episode_over() || result_.has_value());
           },
           Clock::now() + deadline);
       if (all_done) {
@@ -566,13 +572,21 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
       }
       if (node_.stop().requested())
         return std::nullopt;
+      if (!roll_call) {
+        // Ask every member, to name the late stage.
+        spdlog::info("step {} of episode {}: not done within {} ms: roll call", step, episode_,
+                     deadline.count());
+        roll_call = true;
+        publish_tick(step, ++attempt, roll_call);
+        continue;
+      }
       std::string fault;
       if (!drop_lost(step, deadline, fault)) {
         spdlog::error("episode {}: rig fault at step {}: {}", index, step, fault);
         return rig_fault_row(index, std::max<std::int64_t>(step, 0), fault);
       }
       if (step >= 0)
-        publish_tick(step, ++attempt);
+        publish_tick(step, ++attempt, roll_call);
     }
     if (step >= 0 && episode_over())
       break;

@@ -5,9 +5,11 @@
 //
 // It waits for the members the campaign needs (naming the missing ones at
 // the start-up deadline), then runs each episode: EpisodeStart, every
-// member's StepDone(-1), and for each step k a Tick(k) and every roster
-// member's StepDone(k). A member whose StepDone misses the step deadline is
-// lost: an optional one (a guidance source, wind) is dropped and the step's
+// member's StepDone(-1), and for each step k a Tick(k) and the dynamics'
+// StepDone(k), which stands for all (its input is the end of the step's
+// chain). If that misses the step deadline, a roll call (the Tick again)
+// asks every member for its StepDone(k), and a member whose StepDone then
+// misses the deadline is lost: an optional one (a guidance source, wind) is dropped and the step's
 // barrier re-run with the smaller roster (the arbiter falls back); a
 // required one (dynamics, sensor, arbiter), or the last guidance source,
 // aborts the episode as a rig fault, and the campaign goes on if a
@@ -86,7 +88,8 @@ class LockstepClock {
   /// Why a live change is refused ("" if it is not).
   std::string refusal(const ArbiterChange& change) const;
   void handle_controls();
-  void publish_tick(std::int64_t step, std::uint32_t attempt);
+  /// Tick(step); on a roll call every member reports its StepDone.
+  void publish_tick(std::int64_t step, std::uint32_t attempt, bool roll_call);
   /// Runs one episode; returns its result, or nullopt if the rig cannot go on.
   std::optional<EpisodeRow> run_episode(std::uint64_t index);
   EpisodeRow rig_fault_row(std::uint64_t index, std::int64_t step, const std::string& why) const;
