@@ -40,6 +40,8 @@ add_test(NAME cli.report_is_drawn_and_renders
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli.merge_gives_one_runs_bytes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/merge_test.sh ${PROJECT_BINARY_DIR})
+add_test(NAME cli.ga_over_mpi_is_the_jobs_search
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/ga_mpi_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli.ga_resumes_after_a_kill
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/ga_resume_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli.train_resumes_after_a_kill

@@ -282,12 +282,15 @@ std::uint64_t ga_fingerprint(const GaJob& job) {
   return fnv1a64(text);
 }
 
-/// What an evaluation found: the fitness over the trainings, the actuator
-/// usage of the first.
-struct Evaluation {
-  double mean = 0.0, spread = 0.0;
-  ActuatorUsage usage;
-};
+using Evaluation = GaEvaluation;
+
+/// The seeds of an individual's trainings: from its id and the search's seed.
+std::vector<std::uint64_t> training_seeds_of(const GaSettings& s, int id) {
+  std::vector<std::uint64_t> seeds;
+  for (int k = 0; k < s.trainings; ++k)
+    seeds.push_back(mix_seed(mix_seed(s.seed, std::uint64_t(id)), std::uint64_t(k)));
+  return seeds;
+}
 
 /// Finished evaluations by id, kept in DIR.partial/evaluations.csv after
 /// each one. Version 2 of the file adds the usage (a search of version 1
@@ -342,21 +345,48 @@ class EvaluationLog {
   mutable std::mutex mutex_;
 };
 
-void evaluate(const GaJob& job, const fs::path& work, Individual& ind, EvaluationLog& log) {
-  const GaSettings& s = job.settings;
-  for (int k = 0; k < s.trainings; ++k)
-    ind.training_seeds.push_back(
-        mix_seed(mix_seed(s.seed, std::uint64_t(ind.id)), std::uint64_t(k)));
-  ind.evaluated = true;
-  const auto record = [&ind](const Evaluation& e) {
+/// Evaluates what `todo` has not evaluated before (the log of a resumed
+/// search has the rest) on the job's farm, or on `jobs` threads here; each
+/// result lands in its own individual and is logged as it comes.
+void evaluate_all(const GaJob& job, const fs::path& work, std::vector<Individual*> todo,
+                  EvaluationLog& log) {
+  const auto record = [](Individual& ind, const Evaluation& e) {
     ind.fitness_mean = e.mean;
     ind.fitness_std = e.spread;
     ind.usage = e.usage;
   };
-  if (const auto done = log.find(ind.id)) {
-    record(*done);
+  std::vector<const Individual*> fresh;
+  std::vector<Individual*> fresh_out;
+  for (Individual* ind : todo) {
+    ind->training_seeds = training_seeds_of(job.settings, ind->id);
+    ind->evaluated = true;
+    if (const auto done = log.find(ind->id)) {
+      record(*ind, *done);
+    } else {
+      fresh.push_back(ind);
+      fresh_out.push_back(ind);
+    }
+  }
+  const auto done = [&](std::size_t i, const Evaluation& e) {
+    Individual& ind = *fresh_out[i];
+    record(ind, e);
+    log.add(ind.id, e);
+    spdlog::info("individual {} ({}): fitness {:.3f} +- {:.3f}", ind.id, ind.phase,
+                 ind.fitness_mean, ind.fitness_std);
+  };
+  if (job.farm) {
+    job.farm(job, work, fresh, done);
     return;
   }
+  parallel_for(fresh.size(), job.jobs,
+               [&](int, std::size_t i) { done(i, evaluate_individual(job, work, *fresh[i])); });
+}
+
+}  // namespace
+
+GaEvaluation evaluate_individual(const GaJob& job, const fs::path& work, const Individual& ind) {
+  const GaSettings& s = job.settings;
+  const std::vector<std::uint64_t> seeds = training_seeds_of(s, ind.id);
   Evaluation e;
   std::vector<double> fitness;
   for (int k = 0; k < s.trainings; ++k) {
@@ -364,7 +394,7 @@ void evaluate(const GaJob& job, const fs::path& work, Individual& ind, Evaluatio
     t.setup = job.setup;
     t.rsf = ind.rsf;
     t.settings = s.training;
-    t.settings.seed = ind.training_seeds[std::size_t(k)];
+    t.settings.seed = seeds[std::size_t(k)];
     t.settings.agent.actor_learning_rate = ind.hyper.actor_lr;
     t.settings.agent.critic_learning_rate = ind.hyper.critic_lr;
     t.settings.agent.gamma = ind.hyper.gamma;
@@ -392,19 +422,10 @@ void evaluate(const GaJob& job, const fs::path& work, Individual& ind, Evaluatio
   for (double f : fitness)
     var += (f - e.mean) * (f - e.mean) / double(fitness.size());
   e.spread = std::sqrt(var);
-  record(e);
-  log.add(ind.id, e);
-  spdlog::info("individual {} ({}): fitness {:.3f} +- {:.3f}", ind.id, ind.phase, ind.fitness_mean,
-               ind.fitness_std);
+  return e;
 }
 
-/// Evaluates `todo` on `jobs` threads; each result lands in its own
-/// individual, so any thread count gives the same.
-void evaluate_all(const GaJob& job, const fs::path& work, std::vector<Individual*> todo,
-                  EvaluationLog& log) {
-  parallel_for(todo.size(), job.jobs,
-               [&](int, std::size_t i) { evaluate(job, work, *todo[i], log); });
-}
+namespace {
 
 std::string individuals_csv(const std::vector<Individual>& all) {
   std::string csv = "id,generation,phase,parents";

@@ -31,6 +31,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -93,6 +94,21 @@ struct Individual {
   bool evaluated = false;
 };
 
+/// What an evaluation found: the fitness over the trainings, the actuator
+/// usage of the first.
+struct GaEvaluation {
+  double mean = 0.0, spread = 0.0;
+  ActuatorUsage usage;
+};
+
+struct GaJob;
+/// Evaluates `todo` (their trainings under `work`), calling `done(i, e)` for
+/// todo[i] as each finishes, on the caller's thread or any; the results
+/// depend only on each individual, so any farm gives the same search.
+using GaFarm = std::function<void(
+    const GaJob& job, const std::filesystem::path& work, const std::vector<const Individual*>& todo,
+    const std::function<void(std::size_t, const GaEvaluation&)>& done)>;
+
 struct GaJob {
   RigSetup setup;
   GaSettings settings;
@@ -100,7 +116,16 @@ struct GaJob {
   std::uint64_t config_digest = 0;
   int jobs = 1;
   bool resume = false;
+  /// Where evaluations run: empty, on `jobs` threads here; else this (MPI
+  /// ranks: mpi_farm.h).
+  GaFarm farm;
 };
+
+/// Trains `individual` `trainings` times (its seeds from its id and the
+/// search's seed; checkpoints under `work`/trainings) and tests each agent:
+/// a function of the individual and the job alone.
+GaEvaluation evaluate_individual(const GaJob& job, const std::filesystem::path& work,
+                                 const Individual& individual);
 
 struct GaResult {
   std::vector<Individual> individuals;  ///< every one evaluated, by id

@@ -1,16 +1,25 @@
 // hydestoc-ga: the PbGA reward-shaping search on the local rig.
 //   hydestoc-ga --preset tiny|small|paper --seed 1 --jobs 2 --out DIR [--resume]
 //               [--search-hyperparameters true|false]
+//   mpirun -np N hydestoc-ga ... (built with MPI): the evaluations farmed to
+//               N ranks (mpi_farm.h), the same search as --jobs.
 
 #include <fmt/format.h>
 
 #include "components/rig/campaign.h"
+#include "sim/base/input_error.h"
 #include "sim/base/tool_main.h"
 #include "tuning/ga.h"
+#ifdef HYDESTOC_WITH_MPI
+#include "tuning/mpi_farm.h"
+#endif
 
 using namespace hydestoc;  // NOLINT: a tool's main
 
 int main(int argc, char** argv) {
+#ifdef HYDESTOC_WITH_MPI
+  const MpiFarm mpi(&argc, &argv);
+#endif
   CLI::App app("The PbGA reward-shaping search over DDPG trainings on the local rig.",
                "hydestoc-ga");
   std::string preset = "small";
@@ -40,7 +49,7 @@ int main(int argc, char** argv) {
                  "also search the actor and critic learning rates, the discount and the batch "
                  "size (true/false; default: the preset's)");
   app.add_flag("--resume", job.resume, "go on from OUT.partial after a kill");
-  return run_tool(app, argc, argv, [&] {
+  const int status = run_tool(app, argc, argv, [&] {
     GaSettings& s = job.settings;
     s = ga_preset(preset);
     s.seed = seed;
@@ -53,11 +62,34 @@ int main(int argc, char** argv) {
     job.setup = make_rig_setup(campaign);
     job.config_digest = config_digest(campaign.vehicle_file, campaign.scenarios_file, {});
     job.dir = campaign.out;
+#ifdef HYDESTOC_WITH_MPI
+    if (mpi.size() > 1) {
+      if (job.jobs > 1)
+        throw InputError(
+            "--jobs: not with mpirun (each rank evaluates one individual at a time; "
+            "give mpirun -np the number of evaluations at once)");
+      if (mpi.rank() > 0) {
+        mpi.serve(job);
+        return 0;
+      }
+      job.farm = [&mpi](const GaJob& j, const std::filesystem::path& work,
+                        const std::vector<const Individual*>& todo,
+                        const auto& done) { mpi.evaluate(j, work, todo, done); };
+    }
+#endif
     const GaResult r = run_ga(job);
+#ifdef HYDESTOC_WITH_MPI
+    mpi.stop_workers();
+#endif
     const Individual& best = r.individuals[std::size_t(r.best)];
     fmt::print("{} individuals; best #{} (generation {}, {}): fitness {:.3f} +- {:.3f}\n{}",
                r.individuals.size(), best.id, best.generation, best.phase, best.fitness_mean,
                best.fitness_std, rsf_yaml(best.rsf));
     return 0;
   });
+#ifdef HYDESTOC_WITH_MPI
+  if (status != 0 && mpi.size() > 1)
+    mpi.abort(status);  // the other ranks would wait for this one for ever
+#endif
+  return status;
 }
