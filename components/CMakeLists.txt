@@ -72,7 +72,9 @@ add_executable(hydestoc-clock
   clock/change_schedule.cpp
   clock/latency_histogram.cpp
   clock/lockstep_clock.cpp
-  clock/main.cpp)
+  clock/main.cpp
+  clock/membership.cpp
+  clock/operator_desk.cpp)
 target_link_libraries(hydestoc-clock PRIVATE hydestoc_bus hydestoc_rig)
 add_executable(hydestoc-compare rig/compare_main.cpp)
 target_link_libraries(hydestoc-compare PRIVATE hydestoc_rig)

@@ -27,22 +27,21 @@ for r in dynamics sensor wind pid arbiter; do
 done
 bare=$(rate 222 "bare chain")
 stop_pids "$work/pids"
-"$root/launch/credentials.sh" --out "$work/cred" > /dev/null
-export HYDESTOC_CREDENTIALS="$work/cred"
-for m in dynamics sensor wind pid arbiter; do
-  role_uri $m
-  CYCLONEDDS_URI="$uri" "$bin/hydestoc-$m" --rig 223 --log-level warn > /dev/null 2>&1 &
-  echo "$! $m" >> "$work/pids"
-done
+# secured_set RIG CRED [credentials.sh flags]: the set on RIG under new credentials.
+secured_set() {
+  local rig="$1" cred="$2" m; shift 2
+  "$root/launch/credentials.sh" --out "$cred" "$@" > /dev/null
+  export HYDESTOC_CREDENTIALS="$cred"
+  for m in dynamics sensor wind pid arbiter; do
+    role_uri $m
+    CYCLONEDDS_URI="$uri" "$bin/hydestoc-$m" --rig "$rig" --log-level warn > /dev/null 2>&1 &
+    echo "$! $m" >> "$work/pids"
+  done
+}
+secured_set 223 "$work/cred"
 secured=$(rate 223 "secured   ")
 stop_pids "$work/pids"
-"$root/launch/credentials.sh" --out "$work/strict" --metadata encrypt > /dev/null
-export HYDESTOC_CREDENTIALS="$work/strict"
-for m in dynamics sensor wind pid arbiter; do
-  role_uri $m
-  CYCLONEDDS_URI="$uri" "$bin/hydestoc-$m" --rig 227 --log-level warn > /dev/null 2>&1 &
-  echo "$! $m" >> "$work/pids"
-done
+secured_set 227 "$work/strict" --metadata encrypt
 strict=$(rate 227 "strict    ")
 unset HYDESTOC_CREDENTIALS
 echo "$full"; echo "$bare"; echo "$secured"; echo "$strict"

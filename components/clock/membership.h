@@ -1,0 +1,112 @@
+#pragma once
+
+// Who is on a DDS rig, as its clock sees it: the members that announced
+// themselves (Hello, each bound to the participant that announced it), the
+// roster the clock counts on (one member per role, one per guidance
+// source), their StepDone reports, and whom to blame when a step is late.
+// The clock (lockstep_clock.h) drives the episodes; this class keeps the
+// people.
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "components/bus/node_runtime.h"
+#include "components/bus/topic_traits.h"
+
+namespace hydestoc {
+
+class Membership {
+ public:
+  /// `config_digest`: what every member must have loaded; `wind_needed`:
+  /// the campaign's wind has parts; `needed_sources`: the guidance sources
+  /// its rule flies.
+  Membership(bus::NodeRuntime& node, std::uint64_t config_digest, bool wind_needed,
+             std::set<std::string> needed_sources);
+
+  /// Takes the announcements and `campaign`'s StepDone reports (a report
+  /// under a known member's name from another participant is refused).
+  void take(std::uint32_t campaign);
+  /// Admits announced members: guidance sources at any step boundary (a
+  /// source already served is handed over), the others and returning ones at
+  /// an episode boundary; a second member of a role waits. Whether the
+  /// roster changed.
+  bool admit(bool episode_boundary, std::uint32_t episode);
+  /// Publishes the roster of `campaign` (its clock started at `started_us`).
+  void publish_roster(std::uint32_t campaign, std::uint64_t started_us);
+
+  /// The roles and sources missing to go on (at start-up: also to start).
+  std::vector<std::string> missing(bool at_startup) const;
+  /// The member holding `role`, if any.
+  std::optional<std::string> member_of(const std::string& role) const;
+  /// The guidance sources on the roster, by name, and their members.
+  const std::map<std::string, std::string>& sources() const { return sources_; }
+  /// Whether an announced member, on the roster or not, has `role`.
+  bool announced(const std::string& role) const;
+
+  bool done_by(const std::string& member, std::uint32_t episode, std::int64_t step) const;
+  /// The roster's members that have not reported `step` of `episode`.
+  std::vector<std::string> not_done(std::uint32_t episode, std::int64_t step) const;
+  /// Whether the dynamics has reported the end of `episode`.
+  bool episode_over(std::uint32_t episode) const;
+
+  /// Drops the late members of a step (after a roll call): the earliest
+  /// late stage is blamed; optional members (wind, guidance sources) are
+  /// dropped and the step goes on. Returns what is lost for good (a
+  /// required member, the last source: a rig fault), or "" to go on;
+  /// `wind_lost` is set if the wind went.
+  std::string drop_late(std::uint32_t episode, std::int64_t step, std::chrono::milliseconds waited,
+                        bool& wind_lost);
+
+  /// Whether `from` speaks for the known `member` from another participant
+  /// than the one that announced it; then it is counted as foreign.
+  bool impersonates(const std::optional<bus::ParticipantKey>& from, const std::string& member,
+                    const std::string& what);
+  /// Samples under members' names from other participants, so far.
+  std::int64_t foreign() const { return foreign_; }
+
+ private:
+  struct Member {
+    std::string role, source;
+    /// The participant that announced it: its samples count only from there.
+    std::optional<bus::ParticipantKey> participant;
+  };
+  struct Done {
+    std::uint32_t episode = 0;
+    std::int64_t step = -2;
+    bool episode_over = false;
+  };
+
+  void take_hellos();
+  std::vector<std::string> roster() const;
+
+  bus::NodeRuntime& node_;
+  std::uint64_t config_digest_;
+  bool wind_needed_;
+  std::set<std::string> needed_sources_;
+  bus::Writer<hydestoc_msg_Roster> roster_writer_;
+  bus::Reader<hydestoc_msg_Hello> hello_reader_;
+  bus::Reader<hydestoc_msg_StepDone> done_reader_;
+
+  std::map<std::string, Member> known_;   ///< announced and not gone
+  std::set<std::string> retired_;         ///< handed over or lost: never re-admitted
+  std::set<std::string> refused_;         ///< refused for another configuration
+  std::set<std::string> dropped_;         ///< a lost dynamics, sensor or arbiter: may come back
+  std::set<std::string> second_members_;  ///< announced for a role that is served (warned once)
+  std::set<std::string> impostors_;       ///< names announced by a second participant (warned once)
+  std::int64_t foreign_ = 0;  ///< samples under a member's name from another participant
+  std::map<std::string, Done> done_;
+  // The roster: one member per role, one per guidance source.
+  std::map<std::string, std::string> roles_;    ///< role -> member
+  std::map<std::string, std::string> sources_;  ///< source -> member
+  std::uint32_t roster_version_ = 0;
+};
+
+/// "a, b, c".
+std::string joined(const std::vector<std::string>& names);
+
+}  // namespace hydestoc
