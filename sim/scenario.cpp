@@ -172,6 +172,8 @@ Scenario draw_scenario(const ScenarioSet& set, const VehicleConfig& vehicle,
   s.base_seed = base_seed;
   s.index = index;
   s.seed = episode_seed(base_seed, index);
+  s.streams = {stream_seed(s.seed, "dynamics"), stream_seed(s.seed, "sensor"),
+               stream_seed(s.seed, "wind")};
   Rng rng(stream_seed(s.seed, "scenario"));
   auto draw = [&rng](const Range& r) { return rng.uniform(r[0], r[1]); };
   s.start.x_m = draw(set.x_m);

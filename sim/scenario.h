@@ -68,6 +68,11 @@ struct ScenarioSet {
   bool actuator_noise = false;
   WindSpec wind;
   SensorSpec sensor;
+  /// Each component's own random stream of the episode (stream_seed of
+  /// `seed` by the component's name), so that no draw of one moves another's.
+  struct Streams {
+    std::uint64_t dynamics = 0, sensor = 0, wind = 0;
+  } streams;
 };
 
 struct ScenarioFile {
@@ -97,6 +102,11 @@ struct Scenario {
   bool actuator_noise = false;
   WindSpec wind;
   SensorSpec sensor;
+  /// Each component's own random stream of the episode (stream_seed of
+  /// `seed` by the component's name), so that no draw of one moves another's.
+  struct Streams {
+    std::uint64_t dynamics = 0, sensor = 0, wind = 0;
+  } streams;
 };
 
 /// Draws episode `index` of `set` under `base_seed`. The start is upright
@@ -106,8 +116,8 @@ Scenario draw_scenario(const ScenarioSet& set, const VehicleConfig& vehicle,
 
 /// The one plan of episode `index` of `base_seed` on set `set` of `file`
 /// under the wind named `wind` (the set's own where empty): the start, the
-/// wind, the sensor and the seed that the local rig and each DDS member
-/// (dynamics, sensor, wind) take. Refuses (InputError) an unknown set or
+/// wind, the sensor and the random stream of each component that the local
+/// rig and each DDS member (dynamics, sensor, wind) take. Refuses (InputError) an unknown set or
 /// wind.
 Scenario plan_episode(const ScenarioFile& file, const std::string& set, const std::string& wind,
                       const VehicleConfig& vehicle, std::uint64_t base_seed, std::uint64_t index);

@@ -16,7 +16,7 @@ Dynamics::Dynamics(const VehicleConfig& vehicle, const EpisodeRules& rules)
 VehicleState Dynamics::reset(const Scenario& scenario) {
   model_.reset(scenario.start, vehicle_.propellant_kg);
   monitor_.reset();
-  noise_rng_ = Rng(stream_seed(scenario.seed, "dynamics"));
+  noise_rng_ = Rng(scenario.streams.dynamics);
   actuator_noise_ = scenario.actuator_noise;
   kick_fx_n_ = scenario.kick_fx_n;
   kick_fy_n_ = scenario.kick_fy_n;

@@ -9,8 +9,8 @@
 // Inputs: the arbiter's command (clamped again here; zeroed from the step
 // after the first foot contact when the vehicle file says so) and the wind
 // force at the centre of mass. Step 0 also carries the scenario's initial
-// kick. Actuator noise, when the scenario has it, comes from the stream
-// "dynamics" of the episode's seed. Output: the true state; done() and
+// kick. Actuator noise, when the scenario has it, comes from the plan's
+// stream for the dynamics (Scenario::streams). Output: the true state; done() and
 // result() once the episode has ended.
 
 #include <optional>

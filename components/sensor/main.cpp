@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
                           const Scenario plan =
                               plan_episode(config.scenarios, e.scenario, e.wind, config.vehicle,
                                            e.base_seed, e.episode);
-                          sensor.reset(plan.sensor, plan.seed);
+                          sensor.reset(plan.sensor, plan.streams.sensor);
                         },
                         [&](const VehicleState& s) { return to_msg(sensor.measure(s)); });
                   });

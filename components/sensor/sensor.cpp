@@ -2,9 +2,9 @@
 
 namespace hydestoc {
 
-void Sensor::reset(const SensorSpec& spec, std::uint64_t episode_seed) {
+void Sensor::reset(const SensorSpec& spec, std::uint64_t stream) {
   spec_ = spec;
-  rng_ = Rng(stream_seed(episode_seed, "sensor"));
+  rng_ = Rng(stream);
 }
 
 Measurement Sensor::measure(const VehicleState& truth) {

@@ -2,7 +2,7 @@
 
 // The sensor component: measurement = truth + bias + sigma * N(0, 1) on x,
 // y, vx, vy, theta and omega; foot contacts pass through. Six normals are
-// drawn every step from the stream "sensor" of the episode's seed, whatever
+// drawn every step from its stream (the episode plan's "sensor"), whatever
 // the sigmas, so that a change of one sigma leaves the others' draws alone.
 
 #include <cstdint>
@@ -16,7 +16,7 @@ namespace hydestoc {
 /// Copyable.
 class Sensor {
  public:
-  void reset(const SensorSpec& spec, std::uint64_t episode_seed);
+  void reset(const SensorSpec& spec, std::uint64_t stream);
   Measurement measure(const VehicleState& truth);
 
  private:

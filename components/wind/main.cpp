@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
                           const Scenario plan =
                               plan_episode(config.scenarios, e.scenario, e.wind, config.vehicle,
                                            e.base_seed, e.episode);
-                          wind.reset(plan.wind, plan.seed);
+                          wind.reset(plan.wind, plan.streams.wind);
                         },
                         [&](const VehicleState& s) {
                           const WindForce f = wind.force(s);

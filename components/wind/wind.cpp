@@ -17,9 +17,9 @@ Wind::Force2 Wind::draw_greedy(const WindComponentSpec& part) {
           0.0};
 }
 
-void Wind::reset(const WindSpec& spec, std::uint64_t episode_seed) {
+void Wind::reset(const WindSpec& spec, std::uint64_t stream) {
   spec_ = spec;
-  rng_ = Rng(stream_seed(episode_seed, "wind"));
+  rng_ = Rng(stream);
   greedy_.assign(spec_.components.size(), Force2{});
   for (std::size_t i = 0; i < spec_.components.size(); ++i) {
     if (spec_.components[i].model == WindComponentSpec::Model::kEpsilonGreedy)

@@ -10,7 +10,7 @@
 //                   U(-h, h), and independently a downward U(0, d).
 // Every part blows only while no foot touches, as the original's
 // disturbances do, unless it is marked on_ground (constant, epsilon_greedy).
-// Draws come from the stream "wind" of the episode's seed; the
+// Draws come from its stream (the episode plan's "wind"); the
 // epsilon-greedy re-draw is decided every step, airborne or not, so the
 // stream does not depend on when the feet touch.
 
@@ -26,7 +26,7 @@ namespace hydestoc {
 /// Copyable.
 class Wind {
  public:
-  void reset(const WindSpec& spec, std::uint64_t episode_seed);
+  void reset(const WindSpec& spec, std::uint64_t stream);
   WindForce force(const VehicleState& state);
   const std::string& name() const { return spec_.name; }
 
