@@ -69,10 +69,12 @@ trap '"$root/launch/down.sh" --run-dir "$dir"; forget_rig_credentials "$dir"
 status=0
 CYCLONEDDS_URI="$uri" "$bin/hydestoc-clock" --rig "$rig" --log-file "$dir/logs/clock.log" "${flags[@]}" &
 clock=$!
-# A TERM to this script (run_over_rigs stopping a part) stops the clock too.
-trap 'kill -TERM "$clock" 2> /dev/null' TERM INT
+# A TERM to this script (run_over_rigs stopping a part) stops the clock too;
+# the clock's own exit status is then waited for again.
+stopping=0
+trap 'stopping=1; kill -TERM "$clock" 2> /dev/null' TERM INT
 wait "$clock" || status=$?
-if [ $status -gt 128 ]; then status=0; wait "$clock" || status=$?; fi
+if [ $stopping -eq 1 ]; then status=0; wait "$clock" || status=$?; fi
 if [ $status -ne 0 ]; then
   echo "montecarlo: the clock exited $status; member logs in $dir/logs" >&2
   for f in "$dir"/logs/*.stderr; do [ -s "$f" ] && { echo "== $f" >&2; tail -5 "$f" >&2; }; done

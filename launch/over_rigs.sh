@@ -12,15 +12,25 @@ part_done() {
 }
 
 # stop_parts: each part is a session of its own (setsid), so stopping it
-# stops its clock and its set; then the parts' folders go.
+# stops its clock and its set; then the parts' folders go, unless the
+# campaign failed (they hold its logs).
 # shellcheck disable=SC2317  # run by the EXIT trap
 stop_parts() {
   local p
-  for p in "${pids[@]}"; do [ -n "$p" ] && kill -TERM -- "-$p" 2> /dev/null; done
   for p in "${pids[@]}"; do
-    [ -n "$p" ] && while kill -0 "$p" 2> /dev/null; do sleep 0.1; done
+    if [ -n "$p" ]; then kill -TERM -- "-$p" 2> /dev/null || true; fi
   done
-  rm -rf "$parts"
+  for p in "${pids[@]}"; do
+    if [ -n "$p" ]; then while kill -0 "$p" 2> /dev/null; do sleep 0.1; done; fi
+  done
+  if [ "${parts_merged:-0}" = 1 ]; then rm -rf "$parts"; fi
+}
+# part_failed I WHY: stops everything, keeping the parts' folders, with the
+# failing part's log tail on stderr.
+part_failed() {
+  echo "montecarlo: $2; its log ($parts/part-$1.log) ends:" >&2
+  tail -n 5 "$parts/part-$1.log" >&2
+  die "the parts' folders are kept in $parts; nothing merged"
 }
 
 # run_over_rigs SET K ARGS...: ARGS as montecarlo.sh's (--rigs among them).
@@ -60,7 +70,7 @@ run_over_rigs() {
   [ ${#replace[@]} -eq 0 ] && [ -e "$out" ] && die "$out: exists already (--replace to replace it)"
   ensure_built
   # Globals: the EXIT trap (stop_parts) runs after this function returns.
-  parts=$(mktemp -d "${out%/}.parts-XXXXXX")
+  parts=$(mktemp -d "${out%/}.parts-XXXXXX"); parts_merged=0
   pids=()
   local -a firsts=() counts=() tries=()
   trap stop_parts EXIT
@@ -88,7 +98,9 @@ run_over_rigs() {
         pids[i]=""
         if [ $status -ne 0 ]; then
           local range="episodes ${firsts[i]}..$((firsts[i] + counts[i] - 1))"
-          [ "${tries[i]}" -lt 3 ] || die "$range failed on ${tries[i]} rigs (see $parts/part-$i.log); nothing merged"
+          # Exit 2 is a refusal (bad input): another rig would refuse it too.
+          [ $status -ne 2 ] || part_failed "$i" "$range were refused (exit 2)"
+          [ "${tries[i]}" -lt 3 ] || part_failed "$i" "$range failed on ${tries[i]} rigs"
           note+="$range: its rig was lost (montecarlo.sh exited $status: $(grep -m 1 -o 'missing.*' "$parts/part-$i.log" || echo 'see its log')); flown again on another rig"$'\n'
           echo "montecarlo: $range: its rig was lost (exit $status); flying them again on another rig" >&2
           start_part "$i"
@@ -113,7 +125,7 @@ run_over_rigs() {
   for ((i = 0; i < k; i++)); do dirs+=("$parts/part-$i"); done
   "$bin/hydestoc-merge" --out "$out" ${replace[@]+"${replace[@]}"} --log-level warn \
     --command "launch/montecarlo.sh $set_name$given" \
-    "${dirs[@]}" || die "hydestoc-merge failed; the parts are not merged"
+    "${dirs[@]}" || die "hydestoc-merge failed; the parts are kept in $parts"
   {
     echo "episodes $first..$((first + episodes - 1)) flown over $k rigs:"
     for ((i = 0; i < k; i++)); do
@@ -121,6 +133,7 @@ run_over_rigs() {
     done
     printf '%s' "$note"
   } > "$out/rigs.txt"
+  parts_merged=1
   cat "$out/summary.txt"
   echo "montecarlo: $out (the parts' rigs in $out/rigs.txt)" >&2
 }

@@ -54,7 +54,7 @@ fi
 # running and no folder behind.
 for m in $members; do
   [ -x "$bin/hydestoc-$m" ] || die "no $bin/hydestoc-$m: build first (launch/build.sh)"
-  role_uri "$m"
+  HYDESTOC_PEERS="" role_uri "$m"  # the check only: no peers file yet
   if [ "$m" = ddpg ] && [ -z "$policy" ]; then
     die "set '$set_name' has a ddpg member: give --policy FILE"
   fi

@@ -68,11 +68,6 @@ struct ScenarioSet {
   bool actuator_noise = false;
   WindSpec wind;
   SensorSpec sensor;
-  /// Each component's own random stream of the episode (stream_seed of
-  /// `seed` by the component's name), so that no draw of one moves another's.
-  struct Streams {
-    std::uint64_t dynamics = 0, sensor = 0, wind = 0;
-  } streams;
 };
 
 struct ScenarioFile {

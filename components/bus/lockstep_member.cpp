@@ -75,13 +75,22 @@ bool LockstepMember::may_begin(std::uint32_t campaign) const {
          (identity_.role == kGuidanceRole || on_roster_of(campaign));
 }
 
+template <typename T>
+std::optional<bool> LockstepMember::from_clock(std::uint32_t campaign, const Reader<T>& reader,
+                                               dds_instance_handle_t writer) const {
+  const auto place = places_.find(campaign);
+  if (place == places_.end() || !place->second.clock_participant)
+    return std::nullopt;
+  return reader.writer_participant(writer) == place->second.clock_participant;
+}
+
 void LockstepMember::report_foreign() {
-  const std::int64_t foreign = handlers_.foreign ? handlers_.foreign() : 0;
+  const std::int64_t foreign = (handlers_.foreign ? handlers_.foreign() : 0) + foreign_clock_;
   if (foreign == foreign_reported_)
     return;
   spdlog::warn(
       "{}: refused {} input sample(s) from a participant that is not their sender on the roster "
-      "({} so far): another process writes under a member's name or role",
+      "({} so far): another process writes under a member's name or role, or as the clock",
       name_, foreign - foreign_reported_, foreign);
   foreign_reported_ = foreign;
 }
@@ -103,6 +112,12 @@ void LockstepMember::on_wake() {
   for (const auto& r : rosters_.take_all()) {
     if (!r.valid || r.sample.rig != participant_.rig())
       continue;
+    // A campaign's rosters, episode starts and ticks come from the
+    // participant that sent its first roster: its clock.
+    if (from_clock(r.sample.campaign, rosters_, r.writer) == false) {
+      ++foreign_clock_;
+      continue;
+    }
     // Rosters of clocks that have gone are forgotten; of two clocks started
     // at once, each campaign's roster history is its own.
     std::erase_if(places_, [&](const auto& entry) {
@@ -110,6 +125,8 @@ void LockstepMember::on_wake() {
     });
     RosterPlace& place = places_[r.sample.campaign];
     place.clock = r.writer;
+    if (!place.clock_participant)
+      place.clock_participant = rosters_.writer_participant(r.writer);
     place.senders.update(r.sample);
     bool on = false;
     for (std::uint32_t i = 0; i < std::min<std::uint32_t>(r.sample.count, 16); ++i) {
@@ -134,9 +151,14 @@ void LockstepMember::on_wake() {
       retired_ = true;
   }
   if (waiting_start_) {
+    const std::optional<bool> clock =
+        from_clock(waiting_start_->sample.campaign, starts_, waiting_start_->writer);
     if (!starts_.writer_alive(waiting_start_->writer)) {
       waiting_start_.reset();  // its clock has gone too
-    } else if (may_begin(waiting_start_->sample.campaign)) {
+    } else if (clock == false) {
+      ++foreign_clock_;
+      waiting_start_.reset();
+    } else if (clock && may_begin(waiting_start_->sample.campaign)) {
       begin_episode(waiting_start_->sample, waiting_start_->writer);
       waiting_start_.reset();
     }
@@ -144,6 +166,15 @@ void LockstepMember::on_wake() {
   for (const auto& s : starts_.take_all()) {
     if (!s.valid || s.sample.rig != participant_.rig())
       continue;
+    const std::optional<bool> clock = from_clock(s.sample.campaign, starts_, s.writer);
+    if (clock == false) {
+      ++foreign_clock_;
+      continue;
+    }
+    if (!clock) {  // before its campaign's first roster: judged when that comes
+      waiting_start_ = s;
+      continue;
+    }
     if (may_begin(s.sample.campaign)) {
       begin_episode(s.sample, s.writer);
       continue;
@@ -164,6 +195,10 @@ void LockstepMember::on_wake() {
     if (!t.valid || t.sample.rig != participant_.rig() || !episode_ ||
         t.sample.campaign != episode_->campaign || t.sample.episode != episode_->episode ||
         !may_act()) {
+      continue;
+    }
+    if (from_clock(t.sample.campaign, ticks_, t.writer) != true) {
+      ++foreign_clock_;
       continue;
     }
     if (t.sample.step <= last_done_) {

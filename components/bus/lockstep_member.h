@@ -89,6 +89,12 @@ class LockstepMember {
   bool may_act() const;
   bool on_roster_of(std::uint32_t campaign) const;
   bool may_begin(std::uint32_t campaign) const;
+  /// Whether a clock topic's sample of `campaign` from `writer`'s
+  /// participant comes from that campaign's clock (the participant of the
+  /// first roster seen for it); none while no roster of it has come.
+  template <typename T>
+  std::optional<bool> from_clock(std::uint32_t campaign, const Reader<T>& reader,
+                                 dds_instance_handle_t writer) const;
 
   const Participant& participant_;
   WaitSet& waitset_;
@@ -110,14 +116,16 @@ class LockstepMember {
   std::optional<hydestoc_msg_Tick> pending_;
   /// This member's place on a campaign's roster.
   struct RosterPlace {
-    dds_instance_handle_t clock = 0;  ///< the roster's writer
-    bool listed = false;              ///< has appeared on it
-    bool on = false;                  ///< on its latest version
-    RosterSenders senders;            ///< of its latest version
+    dds_instance_handle_t clock = 0;                  ///< the roster's writer
+    bool listed = false;                              ///< has appeared on it
+    bool on = false;                                  ///< on its latest version
+    RosterSenders senders;                            ///< of its latest version
+    std::optional<ParticipantKey> clock_participant;  ///< its first roster's writer's
   };
   std::map<std::uint32_t, RosterPlace> places_;  ///< by campaign, of live clocks
   bool retired_ = false;
   std::int64_t foreign_reported_ = 0;
+  std::int64_t foreign_clock_ = 0;  ///< rosters, starts and ticks from another participant
 };
 
 }  // namespace hydestoc::bus

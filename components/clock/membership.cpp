@@ -46,17 +46,17 @@ void Membership::take_hellos() {
     const std::string name = h.sample.member;
     const std::string role = h.sample.role;
     const std::optional<bus::ParticipantKey> from = hello_reader_.writer_participant(h.writer);
-    const auto known = known_.find(name);
-    if (known != known_.end() && known->second.participant != from) {
-      // A name is its first announcer's while that member is known: another
-      // process announcing it (or saying goodbye for it) is an impostor.
+    // A name is its first announcer's for good (a process's name is its
+    // own): another participant announcing it, saying goodbye for it or
+    // taking it up once it was dropped is an impostor.
+    const auto bound = bound_.find(name);
+    if (bound != bound_.end() && bound->second != from) {
       if (impostors_.insert(name).second) {
         spdlog::warn(
             "{} was announced again by another participant ({}): refused (it belongs to "
             "{})",
             name, from ? bus::participant_text(*from) : "unknown",
-            known->second.participant ? bus::participant_text(*known->second.participant)
-                                      : "unknown");
+            bound->second ? bus::participant_text(*bound->second) : "unknown");
       }
       continue;
     }
@@ -75,9 +75,10 @@ void Membership::take_hellos() {
       spdlog::warn("{}: unknown role '{}': not admitted", name, role);
       refused_.insert(name);
     } else if (!from) {
-      spdlog::warn("{}: its announcement's participant is unknown: not admitted yet", name);
+      spdlog::warn("{}: its announcement's writer has gone already: not admitted", name);
     } else {
       known_[name] = Member{role, h.sample.source, from};
+      bound_.emplace(name, from);
     }
   }
 }
@@ -95,8 +96,8 @@ void Membership::take(std::uint32_t campaign) {
 
 bool Membership::impersonates(const std::optional<bus::ParticipantKey>& from,
                               const std::string& member, const std::string& what) {
-  const auto known = known_.find(member);
-  if (known == known_.end() || known->second.participant == from)
+  const auto bound = bound_.find(member);
+  if (bound == bound_.end() || bound->second == from)
     return false;
   if (foreign_++ == 0) {
     spdlog::warn(

@@ -62,8 +62,9 @@ class Membership {
   std::string drop_late(std::uint32_t episode, std::int64_t step, std::chrono::milliseconds waited,
                         bool& wind_lost);
 
-  /// Whether `from` speaks for the known `member` from another participant
-  /// than the one that announced it; then it is counted as foreign.
+  /// Whether `from` speaks for `member` (a name admitted once) from another
+  /// participant than the one that announced it; then it is counted as
+  /// foreign.
   bool impersonates(const std::optional<bus::ParticipantKey>& from, const std::string& member,
                     const std::string& what);
   /// Samples under members' names from other participants, so far.
@@ -92,7 +93,9 @@ class Membership {
   bus::Reader<hydestoc_msg_Hello> hello_reader_;
   bus::Reader<hydestoc_msg_StepDone> done_reader_;
 
-  std::map<std::string, Member> known_;   ///< announced and not gone
+  std::map<std::string, Member> known_;  ///< announced and not gone
+  /// Every name admitted to `known_`, and the participant it is bound to.
+  std::map<std::string, std::optional<bus::ParticipantKey>> bound_;
   std::set<std::string> retired_;         ///< handed over or lost: never re-admitted
   std::set<std::string> refused_;         ///< refused for another configuration
   std::set<std::string> dropped_;         ///< a lost dynamics, sensor or arbiter: may come back

@@ -10,7 +10,9 @@ set -uo pipefail
 ga="$1/tuning/hydestoc-ga"
 work="$(mktemp -d)"
 pids=()
-trap 'for p in "${pids[@]}"; do kill -KILL "$p" 2> /dev/null; done; rm -rf "$work"' EXIT
+# mpirun is stopped with TERM, so that it takes its ranks down with it.
+trap 'for p in "${pids[@]}"; do kill -TERM "$p" 2> /dev/null; wait "$p" 2> /dev/null; done
+  rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 if ! command -v mpirun > /dev/null || ! ldd "$ga" | grep -q libmpi; then
   echo "SKIP: hydestoc-ga has no MPI here (libopenmpi-dev and openmpi-bin, then rebuild)"

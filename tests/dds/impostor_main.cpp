@@ -3,9 +3,12 @@
 // for every Tick, each listed guidance source's command (engine off, side
 // thrusters full), an actuator command, a measurement, a wind, the next
 // vehicle state, every roster member's StepDone (the dynamics' as the
-// episode's end) and a crashed episode result; for every roster, each
-// member's Hello again and a goodbye in its name. Nothing of it may change a
-// row. It reports how many Ticks it answered, so a test knows it was there.
+// episode's end), a crashed episode result and the Tick again with a live
+// change (TVC off); for every roster, each member's Hello again, a goodbye in
+// its name, and the roster again with its own participant given for every
+// member; for every episode start, the start again with another seed. As the
+// clock it writes under the clock's campaign. Nothing of it may change a row.
+// It reports how many Ticks it answered, so a test knows it was there.
 //   hydestoc-test-impostor --rig 17
 
 #include <spdlog/spdlog.h>
@@ -29,7 +32,18 @@ namespace {
 /// What the impostor writes.
 struct Forger {
   explicit Forger(const Participant& p)
-      : hello(p), command(p), actuator(p), measurement(p), wind(p), state(p), done(p), result(p) {}
+      : self(participant_text(p.key())),
+        hello(p),
+        command(p),
+        actuator(p),
+        measurement(p),
+        wind(p),
+        state(p),
+        done(p),
+        result(p),
+        roster(p),
+        start(p),
+        tick(p) {}
 
   void announce_as(const hydestoc_msg_Roster& r) {
     for (std::uint32_t i = 0; i < std::min<std::uint32_t>(r.count, 16); ++i) {
@@ -41,6 +55,16 @@ struct Forger {
       h.leaving = true;
       hello.write(h);
     }
+    hydestoc_msg_Roster forged = r;
+    for (std::uint32_t i = 0; i < std::min<std::uint32_t>(r.count, 16); ++i)
+      copy_text(forged.participants[i], self);
+    roster.write(forged);
+  }
+
+  void restart(const hydestoc_msg_EpisodeStart& e) {
+    hydestoc_msg_EpisodeStart forged = e;
+    forged.base_seed = e.base_seed + 1;
+    start.write(forged);
   }
 
   void answer(const hydestoc_msg_Tick& t, const std::vector<std::string>& members) {
@@ -87,7 +111,15 @@ struct Forger {
     r.outcome = 2;  // crashed
     copy_text(r.reason, "forged");
     result.write(r);
+    hydestoc_msg_Tick forged = t;
+    forged.has_change = true;
+    forged.change = hydestoc_msg_ArbiterChange{};
+    forged.change.set_tvc = true;
+    forged.change.tvc = false;
+    tick.write(forged);
   }
+
+  std::string self;  ///< this participant's GUID, as a roster gives it
 
   Writer<hydestoc_msg_Hello> hello;
   Writer<hydestoc_msg_GuidanceCommand> command;
@@ -97,6 +129,9 @@ struct Forger {
   Writer<hydestoc_msg_VehicleState> state;
   Writer<hydestoc_msg_StepDone> done;
   Writer<hydestoc_msg_EpisodeResult> result;
+  Writer<hydestoc_msg_Roster> roster;
+  Writer<hydestoc_msg_EpisodeStart> start;
+  Writer<hydestoc_msg_Tick> tick;
 };
 
 }  // namespace
@@ -107,10 +142,13 @@ int main(int argc, char** argv) {
   app.add_option("--rig", rig, "rig id")->required()->check(CLI::Range(0, 230));
   return run_tool(app, argc, argv, [&] {
     NodeRuntime node(rig);
-    Reader<hydestoc_msg_Tick> ticks(node.participant());
-    Reader<hydestoc_msg_Roster> rosters(node.participant());
+    // Others' samples only: not its own forgeries.
+    Reader<hydestoc_msg_Tick> ticks(node.participant(), /*others_only=*/true);
+    Reader<hydestoc_msg_Roster> rosters(node.participant(), true);
+    Reader<hydestoc_msg_EpisodeStart> starts(node.participant(), true);
     node.waitset().attach(ticks.condition());
     node.waitset().attach(rosters.condition());
+    node.waitset().attach(starts.condition());
     Forger forger(node.participant());
     std::vector<std::string> members;
     std::set<std::uint32_t> announced;  // roster versions
@@ -123,6 +161,10 @@ int main(int argc, char** argv) {
         members.assign(r.sample.members,
                        r.sample.members + std::min<std::uint32_t>(r.sample.count, 16));
         forger.announce_as(r.sample);
+      }
+      for (const auto& s : starts.take_all()) {
+        if (s.valid)
+          forger.restart(s.sample);
       }
       for (const auto& t : ticks.take_all()) {
         if (!t.valid)

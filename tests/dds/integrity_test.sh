@@ -28,7 +28,8 @@ for role in dynamics sensor; do
 done
 grep -q "refused" "$work"/a*/logs/dynamics.log && fail "a waiting member counted samples as bad"
 
-# 2. A dynamics frozen for 2.5 s (the step deadline is 1 s), then resumed.
+# 2. A dynamics frozen for 4 s (the step deadline is 1 s: it is named late
+# after the roll call, at 2 s), then resumed.
 rig=216
 up $rig "$work/b" dynamics sensor wind pid arbiter
 flags=(--controller pid --scenario reference --episodes 4 --seed 5)
@@ -39,7 +40,7 @@ for _ in $(seq 100); do grep -q "roster v" "$work/b/clock.log" 2> /dev/null && b
 sleep 0.5
 dynamics=$(pid_of "$work/b" dynamics)
 kill -STOP "$dynamics"
-sleep 2.5
+sleep 4
 kill -CONT "$dynamics"
 wait $clock || fail "the campaign did not complete after a frozen dynamics came back (exit $?)"
 grep -q "readmitted as dynamics" "$work/b/clock.log" || fail "the dynamics was not readmitted"

@@ -35,7 +35,7 @@ for _ in $(seq 300); do
   fi
   sleep 0.1
 done
-[ -n "$killed" ] || { kill $campaign; fail "found no part-0 dynamics to kill"; }
+[ -n "$killed" ] || { kill $campaign; wait $campaign; fail "found no part-0 dynamics to kill"; }
 wait $campaign || fail "--rigs 2 with a lost rig exited $?: $(tail -5 "$work/lost.err")"
 local_twin "$work/local8" "${flags[@]}" --episodes 8
 for f in episodes.csv summary.json summary.txt; do

@@ -49,7 +49,9 @@ campaign() {
   dynamics=$(awk '$2 == "dynamics" {print $1}' "$work/$name/a/pids")
   [ "$(readlink /proc/"$dynamics"/ns/net)" = "$(readlink /proc/self/ns/net)" ] &&
     fail "$name: the dynamics runs in this host's namespace"
-  ss -uanp | grep -q "pid=$dynamics," && fail "$name: the dynamics has a socket in this namespace"
+  local sockets
+  sockets=$(ss -uanp)
+  grep -q "pid=$dynamics," <<< "$sockets" && fail "$name: the dynamics has a socket in this namespace"
   stop_pids "$work/$name/a/pids"
   cmp "$work/$name/run/episodes.csv" "$work/local/episodes.csv" || fail "$name: episodes.csv differ"
   cmp "$work/$name/run/summary.json" "$work/local/summary.json" || fail "$name: summary.json differ"
