@@ -355,8 +355,7 @@ void evaluate_all(const GaJob& job, const fs::path& work, std::vector<Individual
     ind.fitness_std = e.spread;
     ind.usage = e.usage;
   };
-  std::vector<const Individual*> fresh;
-  std::vector<Individual*> fresh_out;
+  std::vector<Individual*> fresh;
   for (Individual* ind : todo) {
     ind->training_seeds = training_seeds_of(job.settings, ind->id);
     ind->evaluated = true;
@@ -364,18 +363,17 @@ void evaluate_all(const GaJob& job, const fs::path& work, std::vector<Individual
       record(*ind, *done);
     } else {
       fresh.push_back(ind);
-      fresh_out.push_back(ind);
     }
   }
   const auto done = [&](std::size_t i, const Evaluation& e) {
-    Individual& ind = *fresh_out[i];
+    Individual& ind = *fresh[i];
     record(ind, e);
     log.add(ind.id, e);
     spdlog::info("individual {} ({}): fitness {:.3f} +- {:.3f}", ind.id, ind.phase,
                  ind.fitness_mean, ind.fitness_std);
   };
   if (job.farm) {
-    job.farm(job, work, fresh, done);
+    job.farm(job, work, {fresh.begin(), fresh.end()}, done);
     return;
   }
   parallel_for(fresh.size(), job.jobs,

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cstdlib>
 #include <iterator>
 #include <stdexcept>
@@ -44,12 +45,20 @@ Participant::Participant(std::uint32_t rig) : rig_(rig) {
                          "dds_create_participant"));
 }
 
-ParticipantKey Participant::key() const {
-  dds_guid_t guid;
-  check(dds_get_guid(entity_.get(), &guid), "dds_get_guid");
+namespace {
+
+ParticipantKey key_of(const dds_guid_t& guid) {
   ParticipantKey key;
   std::copy(std::begin(guid.v), std::end(guid.v), key.begin());
   return key;
+}
+
+}  // namespace
+
+ParticipantKey Participant::key() const {
+  dds_guid_t guid;
+  check(dds_get_guid(entity_.get(), &guid), "dds_get_guid");
+  return key_of(guid);
 }
 
 std::string participant_text(const ParticipantKey& key) {
@@ -64,14 +73,10 @@ std::optional<ParticipantKey> parse_participant(const std::string& text) {
     return std::nullopt;
   ParticipantKey key;
   for (std::size_t i = 0; i < key.size(); ++i) {
-    unsigned value = 0;
-    for (const char c : text.substr(2 * i, 2)) {
-      const int digit = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
-      if (digit < 0)
-        return std::nullopt;
-      value = value * 16 + static_cast<unsigned>(digit);
-    }
-    key[i] = static_cast<std::uint8_t>(value);
+    const char* first = text.data() + 2 * i;
+    const auto [end, error] = std::from_chars(first, first + 2, key[i], 16);
+    if (error != std::errc{} || end != first + 2)
+      return std::nullopt;
   }
   return key;
 }
@@ -105,8 +110,7 @@ std::optional<ParticipantKey> matched_participant(dds_entity_t reader,
   dds_builtintopic_endpoint_t* data = dds_get_matched_publication_data(reader, writer);
   if (data == nullptr)
     return std::nullopt;
-  ParticipantKey key;
-  std::copy(std::begin(data->participant_key.v), std::end(data->participant_key.v), key.begin());
+  const ParticipantKey key = key_of(data->participant_key);
   dds_builtintopic_free_endpoint(data);
   return key;
 }

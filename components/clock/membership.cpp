@@ -50,13 +50,13 @@ void Membership::take_hellos() {
     // own): another participant announcing it, saying goodbye for it or
     // taking it up once it was dropped is an impostor.
     const auto bound = bound_.find(name);
-    if (bound != bound_.end() && bound->second != from) {
+    if (bound != bound_.end() && from != bound->second) {
       if (impostors_.insert(name).second) {
         spdlog::warn(
             "{} was announced again by another participant ({}): refused (it belongs to "
             "{})",
             name, from ? bus::participant_text(*from) : "unknown",
-            bound->second ? bus::participant_text(*bound->second) : "unknown");
+            bus::participant_text(bound->second));
       }
       continue;
     }
@@ -77,8 +77,8 @@ void Membership::take_hellos() {
     } else if (!from) {
       spdlog::warn("{}: its announcement's writer has gone already: not admitted", name);
     } else {
-      known_[name] = Member{role, h.sample.source, from};
-      bound_.emplace(name, from);
+      known_[name] = Member{role, h.sample.source};
+      bound_.emplace(name, *from);
     }
   }
 }
@@ -97,7 +97,7 @@ void Membership::take(std::uint32_t campaign) {
 bool Membership::impersonates(const std::optional<bus::ParticipantKey>& from,
                               const std::string& member, const std::string& what) {
   const auto bound = bound_.find(member);
-  if (bound == bound_.end() || bound->second == from)
+  if (bound == bound_.end() || from == bound->second)
     return false;
   if (foreign_++ == 0) {
     spdlog::warn(
@@ -131,8 +131,7 @@ void Membership::publish_roster(std::uint32_t campaign, std::uint64_t started_us
     if (m == known_.end())
       continue;  // lost since: nobody may speak for it
     bus::copy_text(r.roles[i], m->second.role);
-    if (m->second.participant)
-      bus::copy_text(r.participants[i], bus::participant_text(*m->second.participant));
+    bus::copy_text(r.participants[i], bus::participant_text(bound_.at(members[i])));
   }
   roster_writer_.write(r);
   spdlog::info("roster v{}: {}", r.version, joined(members));

@@ -73,8 +73,6 @@ class Membership {
  private:
   struct Member {
     std::string role, source;
-    /// The participant that announced it: its samples count only from there.
-    std::optional<bus::ParticipantKey> participant;
   };
   struct Done {
     std::uint32_t episode = 0;
@@ -94,8 +92,9 @@ class Membership {
   bus::Reader<hydestoc_msg_StepDone> done_reader_;
 
   std::map<std::string, Member> known_;  ///< announced and not gone
-  /// Every name admitted to `known_`, and the participant it is bound to.
-  std::map<std::string, std::optional<bus::ParticipantKey>> bound_;
+  /// Every name admitted to `known_`, and the participant that announced it:
+  /// its samples count only from there.
+  std::map<std::string, bus::ParticipantKey> bound_;
   std::set<std::string> retired_;         ///< handed over or lost: never re-admitted
   std::set<std::string> refused_;         ///< refused for another configuration
   std::set<std::string> dropped_;         ///< a lost dynamics, sensor or arbiter: may come back

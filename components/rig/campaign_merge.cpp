@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -18,19 +17,9 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in)
-    throw InputError(
-        fmt::format("{}: cannot read it (expected a campaign's run folder)", file.string()));
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 Json read_json(const fs::path& file) {
   try {
-    return Json::parse(read_text(file));
+    return Json::parse(read_file(file));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("{}: not JSON ({})", file.string(), e.what()));
   }
@@ -63,7 +52,7 @@ Part read_part(const fs::path& dir) {
   p.first = p.campaign["first_episode"].get<std::uint64_t>();
   p.episodes = p.campaign["episodes"].get<std::uint64_t>();
   const fs::path csv_file = dir / "episodes.csv";
-  const std::string text = read_text(csv_file);
+  const std::string text = read_file(csv_file);
   const std::string header = episodes_csv_header();
   if (text.compare(0, header.size(), header) != 0)
     throw InputError(

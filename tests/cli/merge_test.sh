@@ -46,5 +46,5 @@ part overlap 10 5
 refused "an overlap" "the parts overlap" "$work/a" "$work/overlap"
 part other 13 20 --tvc off
 refused "another configuration" "'tvc' differs" "$work/a" "$work/other"
-refused "no run folder" "campaign.json: cannot read it" "$work/a" "$work/nothing"
+refused "no run folder" "nothing/campaign.json: cannot open the file" "$work/a" "$work/nothing"
 echo "ok: three parts merge into one run's bytes; gaps, overlaps and other configurations are refused"
