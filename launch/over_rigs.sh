@@ -96,13 +96,21 @@ run_over_rigs() {
       if [ -n "${pids[i]}" ] && ! kill -0 "${pids[i]}" 2> /dev/null; then
         status=0; wait "${pids[i]}" || status=$?
         pids[i]=""
+        # A rig fault row (a member lost and readmitted within the part) is
+        # the rig's, not the episode's: the part is flown again like a lost rig.
+        local why=""
         if [ $status -ne 0 ]; then
+          why="montecarlo.sh exited $status: $(grep -m 1 -o 'missing.*' "$parts/part-$i.log" || echo 'see its log')"
+        elif grep -q ",rig_fault," "$parts/part-$i/episodes.csv"; then
+          why="$(grep -c ",rig_fault," "$parts/part-$i/episodes.csv") rig fault(s)"
+        fi
+        if [ -n "$why" ]; then
           local range="episodes ${firsts[i]}..$((firsts[i] + counts[i] - 1))"
           # Exit 2 is a refusal (bad input): another rig would refuse it too.
           [ $status -ne 2 ] || part_failed "$i" "$range were refused (exit 2)"
           [ "${tries[i]}" -lt 3 ] || part_failed "$i" "$range failed on ${tries[i]} rigs"
-          note+="$range: its rig was lost (montecarlo.sh exited $status: $(grep -m 1 -o 'missing.*' "$parts/part-$i.log" || echo 'see its log')); flown again on another rig"$'\n'
-          echo "montecarlo: $range: its rig was lost (exit $status); flying them again on another rig" >&2
+          note+="$range: its rig was lost ($why); flown again on another rig"$'\n'
+          echo "montecarlo: $range: its rig was lost ($why); flying them again on another rig" >&2
           start_part "$i"
         fi
       fi
