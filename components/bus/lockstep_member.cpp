@@ -171,11 +171,8 @@ void LockstepMember::on_wake() {
       ++foreign_clock_;
       continue;
     }
-    if (!clock) {  // before its campaign's first roster: judged when that comes
-      waiting_start_ = s;
-      continue;
-    }
-    if (may_begin(s.sample.campaign)) {
+    // Before its campaign's first roster it waits, to be judged when that comes.
+    if (clock && may_begin(s.sample.campaign)) {
       begin_episode(s.sample, s.writer);
       continue;
     }
