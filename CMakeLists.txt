@@ -108,7 +108,7 @@ endif()
 install(TARGETS
   hydestoc-mc hydestoc-sim hydestoc-compare hydestoc-merge hydestoc-clock
   hydestoc-dynamics hydestoc-sensor hydestoc-wind hydestoc-pid hydestoc-ddpg hydestoc-mpc
-  hydestoc-arbiter hydestoc-ctl
+  hydestoc-arbiter hydestoc-ctl hydestoc-record hydestoc-replay
   hydestoc-policy hydestoc-train hydestoc-pidfit hydestoc-hswitch hydestoc-report hydestoc-ga
   hydestoc-crossval hydestoc-learncheck
   RUNTIME DESTINATION bin)

@@ -80,3 +80,19 @@ add_executable(hydestoc-compare rig/compare_main.cpp)
 target_link_libraries(hydestoc-compare PRIVATE hydestoc_rig)
 add_executable(hydestoc-merge rig/merge_main.cpp)
 target_link_libraries(hydestoc-merge PRIVATE hydestoc_rig)
+
+# Recording a rig (rosbag2's sqlite3 layout) and reading recordings back.
+find_package(SQLite3 REQUIRED)
+add_library(hydestoc_record STATIC
+  record/bag.cpp
+  record/bag_trajectories.cpp
+  record/cdr_reader.cpp
+  record/rig_player.cpp
+  record/rig_recorder.cpp
+  record/ros_names.cpp
+  record/wire_decode.cpp)
+target_link_libraries(hydestoc_record PUBLIC hydestoc_bus hydestoc_rig SQLite::SQLite3)
+foreach(tool record replay)
+  add_executable(hydestoc-${tool} record/${tool}_main.cpp)
+  target_link_libraries(hydestoc-${tool} PRIVATE hydestoc_record)
+endforeach()

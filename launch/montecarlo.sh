@@ -17,6 +17,9 @@
 #   rig writes; one progress line for all; a rig lost mid-campaign has its
 #   episodes flown again on another, said in DIR/rigs.txt (beside the
 #   merged files, never in them).
+#   --record BAG: hydestoc-record takes every topic of the rig, from before
+#   the clock starts to its end, into BAG (rosbag2's sqlite3 layout; read it
+#   back with hydestoc-replay).
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 usage_on_help "$@"
@@ -34,13 +37,14 @@ done
 set_name="$1"; shift
 set_members "$set_name" > /dev/null
 all_args=("$@")
-rig=""; rigs=1; flags=(); files=(); sources=()  # --policy, --mpc: for the members too
+rig=""; rigs=1; record=""; flags=(); files=(); sources=()  # --policy, --mpc: for the members too
 only=()
 while [ $# -gt 0 ]; do
   if [ $# -ge 2 ] && peer_flags "$1" "$2"; then shift 2; continue; fi
   case "$1" in
     --rig) rig="$2"; shift 2 ;;
     --rigs) rigs="$2"; shift 2 ;;
+    --record) record="$2"; shift 2 ;;
     --only) only=(--only "$2"); shift 2 ;;
     --vehicle|--scenarios|--gains) files+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
     --policy|--mpc) sources+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
@@ -48,6 +52,10 @@ while [ $# -gt 0 ]; do
     *) flags+=("$1"); shift ;;
   esac
 done
+if [ -n "$record" ]; then
+  [ "$rigs" = 1 ] || die "--record: records one rig; not with --rigs"
+  [ ! -e "$record" ] || die "--record: $record exists (a bag is never overwritten)"
+fi
 if [ "$rigs" != 1 ]; then
   source "$(dirname "${BASH_SOURCE[0]}")/over_rigs.sh"
   run_over_rigs "$set_name" "$rigs" "${all_args[@]}"
@@ -66,6 +74,31 @@ role_uri clock
 # Down, the rig's own keys go (the logs stay for a look).
 trap '"$root/launch/down.sh" --run-dir "$dir"; forget_rig_credentials "$dir"
   release_rig' EXIT
+# stop_recorder: the recorder writes its bag on TERM; its failure fails the run.
+stop_recorder() {
+  kill -TERM "$recorder" 2> /dev/null
+  local rc=0
+  wait "$recorder" || rc=$?
+  recorder=""
+  [ $rc -eq 0 ] || { echo "montecarlo: hydestoc-record exited $rc ($dir/logs/record.log)" >&2; return 1; }
+}
+recorder=""
+if [ -n "$record" ]; then
+  # Up before the clock, so that it hears the campaign from its start.
+  role_uri recorder
+  CYCLONEDDS_URI="$uri" "$bin/hydestoc-record" --rig "$rig" --out "$record" \
+    --ready-file "$dir/record.ready" --log-file "$dir/logs/record.log" 2> "$dir/logs/record.stderr" &
+  recorder=$!
+  trap '[ -n "$recorder" ] && stop_recorder; "$root/launch/down.sh" --run-dir "$dir"
+    forget_rig_credentials "$dir"; release_rig' EXIT
+  for _ in $(seq 100); do
+    [ -f "$dir/record.ready" ] && break
+    kill -0 "$recorder" 2> /dev/null || break
+    sleep 0.1
+  done
+  [ -f "$dir/record.ready" ] || die "--record: hydestoc-record did not start ($dir/logs/record.stderr)"
+  role_uri clock
+fi
 status=0
 CYCLONEDDS_URI="$uri" "$bin/hydestoc-clock" --rig "$rig" --log-file "$dir/logs/clock.log" "${flags[@]}" &
 clock=$!
@@ -75,8 +108,11 @@ stopping=0
 trap 'stopping=1; kill -TERM "$clock" 2> /dev/null' TERM INT
 wait "$clock" || status=$?
 if [ $stopping -eq 1 ]; then status=0; wait "$clock" || status=$?; fi
+recorded=0
+if [ -n "$recorder" ]; then stop_recorder || recorded=1; fi
 if [ $status -ne 0 ]; then
   echo "montecarlo: the clock exited $status; member logs in $dir/logs" >&2
   for f in "$dir"/logs/*.stderr; do [ -s "$f" ] && { echo "== $f" >&2; tail -5 "$f" >&2; }; done
 fi
+[ $status -ne 0 ] || status=$recorded
 exit $status

@@ -29,6 +29,8 @@ hydestoc_test(trainer_tests components/trainer_test.cpp components/ga_test.cpp
 target_link_libraries(trainer_tests PRIVATE hydestoc_training)
 hydestoc_test(pidfit_tests components/pidfit_test.cpp)
 target_link_libraries(pidfit_tests PRIVATE hydestoc_pidfit)
+hydestoc_test(record_tests components/record_test.cpp)
+target_link_libraries(record_tests PRIVATE hydestoc_record)
 hydestoc_test(study_tests components/statistics_test.cpp components/switching_study_test.cpp)
 target_link_libraries(study_tests PRIVATE hydestoc_study)
 
@@ -67,7 +69,7 @@ target_compile_definitions(wire_tests PRIVATE HYDESTOC_BIN_DIR="${PROJECT_BINARY
 add_executable(hydestoc-test-impostor dds/impostor_main.cpp)
 target_link_libraries(hydestoc-test-impostor PRIVATE hydestoc_bus)
 foreach(t matches_local_rig operator_change faults two_rigs guidance_swap second_campaign
-    two_clocks security integrity isolated over_rigs two_hosts)
+    two_clocks security integrity isolated over_rigs two_hosts record_replay)
   add_test(NAME dds.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}_test.sh)
   set_tests_properties(dds.${t} PROPERTIES TIMEOUT 240)
 endforeach()

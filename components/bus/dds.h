@@ -73,6 +73,7 @@ class Participant {
 struct TopicQos {
   bool transient_local = false;
   int depth = 16;
+  bool keep_all = false;  ///< a reader that must lose nothing (the recorder)
 };
 
 /// Per message type: its descriptor, topic name and QoS (topic_traits.h).
@@ -83,6 +84,9 @@ template <typename T>
 class Writer {
  public:
   explicit Writer(const Participant& participant);
+  /// With other QoS than the topic's (the same durability, or readers refuse
+  /// to match): a replay's KEEP_ALL writer, which blocks rather than drops.
+  Writer(const Participant& participant, const TopicQos& qos);
   void write(const T& sample) const { check(dds_write(writer_.get(), &sample), "dds_write"); }
   /// Blocks (bounded) until every matched reader has acknowledged.
   void wait_for_acks(std::chrono::milliseconds timeout) const {
@@ -158,9 +162,12 @@ std::optional<ParticipantKey> matched_participant(dds_entity_t reader,
 }  // namespace detail
 
 template <typename T>
-Writer<T>::Writer(const Participant& participant)
+Writer<T>::Writer(const Participant& participant) : Writer(participant, TopicTraits<T>::qos()) {}
+
+template <typename T>
+Writer<T>::Writer(const Participant& participant, const TopicQos& topic_qos)
     : topic_(detail::make_topic(participant, TopicTraits<T>::descriptor(), TopicTraits<T>::kName)) {
-  dds_qos_t* qos = detail::make_qos(TopicTraits<T>::qos());
+  dds_qos_t* qos = detail::make_qos(topic_qos);
   const dds_entity_t writer = dds_create_writer(participant.get(), topic_.get(), qos, nullptr);
   dds_delete_qos(qos);
   writer_ = Entity(check(writer, "dds_create_writer"));

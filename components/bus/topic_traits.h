@@ -2,6 +2,8 @@
 
 // Each message type's topic name and QoS (see dds.h for the reasons).
 
+#include <vector>
+
 #include "components/bus/dds.h"
 #include "lander.h"
 
@@ -34,5 +36,29 @@ HYDESTOC_TOPIC(Control, "hydestoc_control", false);
 HYDESTOC_TOPIC(ControlAck, "hydestoc_control_ack", false);
 
 #undef HYDESTOC_TOPIC
+
+/// One topic of a rig, for code that handles every topic alike (the
+/// recorder).
+struct RigTopic {
+  const char* name;
+  const dds_topic_descriptor_t* descriptor;
+  TopicQos qos;
+};
+
+template <typename... T>
+std::vector<RigTopic> rig_topics_of() {
+  return {RigTopic{TopicTraits<T>::kName, TopicTraits<T>::descriptor(), TopicTraits<T>::qos()}...};
+}
+
+/// Every topic of a rig, in the IDL's order.
+inline const std::vector<RigTopic>& rig_topics() {
+  static const std::vector<RigTopic> all =
+      rig_topics_of<hydestoc_msg_Hello, hydestoc_msg_Roster, hydestoc_msg_EpisodeStart,
+                    hydestoc_msg_Tick, hydestoc_msg_VehicleState, hydestoc_msg_Measurement,
+                    hydestoc_msg_WindForce, hydestoc_msg_GuidanceCommand,
+                    hydestoc_msg_ActuatorCommand, hydestoc_msg_StepDone, hydestoc_msg_EpisodeResult,
+                    hydestoc_msg_Control, hydestoc_msg_ControlAck>();
+  return all;
+}
 
 }  // namespace hydestoc::bus

@@ -1,6 +1,6 @@
 # libFuzzer targets (HYDESTOC_FUZZ=ON, clang; tests/fuzz/run_fuzzers.sh
 # configures and runs them): one per file parser and one for the wire
-# conversion.
+# conversion, and one for a recording's samples.
 set(yaml_parsers
   vehicle "hydestoc::parse_vehicle_config"
   scenarios "hydestoc::parse_scenario_file"
@@ -19,7 +19,11 @@ add_executable(fuzz-policy policy_fuzz.cpp)
 target_link_libraries(fuzz-policy PRIVATE hydestoc_ddpg)
 add_executable(fuzz-wire wire_fuzz.cpp)
 target_link_libraries(fuzz-wire PRIVATE hydestoc_bus)
-add_dependencies(fuzzers fuzz-policy fuzz-wire)
-foreach(t vehicle scenarios gains mpc rsf policy wire)
+add_executable(fuzz-recording recording_fuzz.cpp
+  ${PROJECT_SOURCE_DIR}/components/record/cdr_reader.cpp
+  ${PROJECT_SOURCE_DIR}/components/record/wire_decode.cpp)
+target_link_libraries(fuzz-recording PRIVATE hydestoc_bus)
+add_dependencies(fuzzers fuzz-policy fuzz-wire fuzz-recording)
+foreach(t vehicle scenarios gains mpc rsf policy wire recording)
   target_link_options(fuzz-${t} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang-14 with ASan and UBSan; tests/fuzz)
 # into build-fuzz/ and runs each from a seed corpus of the shipped files of
-# its kind: the five YAML file parsers, the policy file and the wire
-# conversion.
+# its kind: the five YAML file parsers, the policy file, the wire
+# conversion and a recording's samples (tests/fuzz/seeds/recording: one
+# sample of each stepped type, from a recorded rig).
 #   tests/fuzz/run_fuzzers.sh                 # short and bounded: 10000 inputs each, seed 1 (a test)
 #   tests/fuzz/run_fuzzers.sh --seconds 600   # longer: that long each, a fresh seed
 # A finding (a crash, a sanitizer report, an exception other than the
@@ -35,9 +36,9 @@ trap 'rm -rf "$corpus"' EXIT
 declare -A seeds=(
   [vehicle]="config/vehicle.yaml" [scenarios]="config/scenarios.yaml"
   [gains]="config/pid_gains*.yaml" [mpc]="config/mpc.yaml" [rsf]="config/rsf/*.yaml"
-  [policy]="config/policies/*.json" [wire]="")
+  [policy]="config/policies/*.json" [wire]="" [recording]="tests/fuzz/seeds/recording/*")
 cd "$root"
-for target in vehicle scenarios gains mpc rsf policy wire; do
+for target in vehicle scenarios gains mpc rsf policy wire recording; do
   mkdir -p "$corpus/$target"
   for f in ${seeds[$target]}; do cp "$f" "$corpus/$target/"; done
   log="$out/findings/$target.log"

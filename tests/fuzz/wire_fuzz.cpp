@@ -13,7 +13,7 @@
 
 #include "components/arbiter/guidance_rule.h"
 #include "components/bus/convert.h"
-#include "sim/base/input_error.h"
+#include "tests/fuzz/refused_or_done.h"
 
 namespace {
 
@@ -40,19 +40,11 @@ void boolean(bool& flag) {
   flag = (byte & 1) != 0;
 }
 
-template <typename F>
-void refused_or_done(F&& convert) {
-  try {
-    convert();
-  } catch (const hydestoc::InputError&) {
-    // A refusal: what bad input must get.
-  }
-}
-
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace hydestoc;
+  using fuzz::refused_or_done;
   auto start = next_sample<hydestoc_msg_EpisodeStart>(data, size);
   terminate(start.scenario);
   terminate(start.wind);
