@@ -51,6 +51,7 @@ add_library(hydestoc_bus STATIC
   bus/guidance_node.cpp
   bus/lockstep_member.cpp
   bus/node_setup.cpp
+  bus/ros_names.cpp
   bus/roster_senders.cpp
   bus/stop_signal.cpp)
 # Below the rig: the components' types, the wire and the tools' frame.
@@ -89,7 +90,6 @@ add_library(hydestoc_record STATIC
   record/cdr_reader.cpp
   record/rig_player.cpp
   record/rig_recorder.cpp
-  record/ros_names.cpp
   record/wire_decode.cpp)
 target_link_libraries(hydestoc_record PUBLIC hydestoc_bus hydestoc_rig SQLite::SQLite3)
 foreach(tool record replay)

@@ -96,11 +96,35 @@ to_peers() {
   uri="file://$out"
 }
 
+# ros_names: whether the rig goes by ROS 2's names (HYDESTOC_ROS_NAMES=1,
+# components/bus/ros_names.h); anything but 0 or 1 stops the script.
+ros_names() {
+  case "${HYDESTOC_ROS_NAMES:-0}" in
+    0) return 1 ;;
+    1) return 0 ;;
+    *) die "HYDESTOC_ROS_NAMES: expected 0 or 1, got '$HYDESTOC_ROS_NAMES'" ;;
+  esac
+}
+
+# need_ros_domain: under ROS 2's names a rig id must be a ROS domain.
+need_ros_domain() {
+  if ros_names && [ "$rig" -gt 101 ]; then
+    die "--rig: $rig is no ROS 2 domain (0..101), which HYDESTOC_ROS_NAMES=1 needs"
+  fi
+  return 0
+}
+
 # secure_rig DIR: DDS Security is on by default for a rig the scripts start.
 # HYDESTOC_CREDENTIALS set: those credentials; HYDESTOC_INSECURE=1: none
-# (benchmarks, debugging, ROS 2 tools); else DIR/credentials, issued there
+# (benchmarks, debugging, ROS 2 tools; so too under HYDESTOC_ROS_NAMES=1);
+# else DIR/credentials, issued there
 # now (launch/credentials.sh). Exports HYDESTOC_CREDENTIALS for role_uri.
 secure_rig() {
+  if ros_names; then
+    [ -z "${HYDESTOC_CREDENTIALS:-}" ] ||
+      die "HYDESTOC_ROS_NAMES=1: the rig runs without DDS Security (ROS 2's enclaves are not made here); unset HYDESTOC_CREDENTIALS"
+    return 0
+  fi
   [ -n "${HYDESTOC_CREDENTIALS:-}" ] && return 0
   [ "${HYDESTOC_INSECURE:-}" = 1 ] && return 0
   if [ ! -f "$1/credentials/clock.xml" ]; then
@@ -128,7 +152,8 @@ join_rig() {
 }
 
 # pick_rig: sets $rig to the first rig id in 10..199 with no live set of
-# this host on it (200..230 are the tests'), holding its lock until the
+# this host on it (200..230 are the tests'; under HYDESTOC_ROS_NAMES=1 one
+# in 0..9, ROS 2 domains that neither range meets), holding its lock until the
 # script exits, so that campaigns side by side never meet. The locks are
 # the host's: in /tmp whatever $TMPDIR says (scripts run with another
 # TMPDIR, or installed from any folder, share one set of rig ids); a lock
@@ -137,8 +162,10 @@ rig_locks="/tmp/hydestoc-rig-locks"
 pick_rig() {
   rig=""
   mkdir -p "$rig_locks"
-  local id lock owner
-  for id in $(seq $((10 + $$ % 150)) 199) $(seq 10 199); do
+  local id lock owner ids
+  ids="$(seq $((10 + $$ % 150)) 199) $(seq 10 199)"
+  ros_names && ids="$(seq 0 9)"
+  for id in $ids; do
     [ -f "$runs/rig-$id/pids" ] && continue
     lock="$rig_locks/rig-$id.lock"
     if ! mkdir "$lock" 2> /dev/null; then

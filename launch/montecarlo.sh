@@ -63,6 +63,7 @@ if [ "$rigs" != 1 ]; then
 fi
 need_peer_pair
 [ -n "$rig" ] || pick_rig
+need_ros_domain
 HYDESTOC_PEERS="" role_uri clock  # refused before anything starts
 dir=$(mktemp -d "${TMPDIR:-/tmp}/hydestoc-rig$rig-XXXXXX")
 export HYDESTOC_PEERS_DIR="$dir"

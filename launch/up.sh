@@ -52,6 +52,7 @@ if [ -f "$dir/pids" ]; then
 fi
 # Every refusal before the first start: a refused set leaves nothing
 # running and no folder behind.
+need_ros_domain
 for m in $members; do
   [ -x "$bin/hydestoc-$m" ] || die "no $bin/hydestoc-$m: build first (launch/build.sh)"
   HYDESTOC_PEERS="" role_uri "$m"  # the check only: no peers file yet

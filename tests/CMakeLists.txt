@@ -50,6 +50,8 @@ add_test(NAME cli.train_resumes_after_a_kill
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_resume_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli.install_and_deb_find_their_configuration
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_test.sh ${PROJECT_BINARY_DIR})
+add_test(NAME cli.ros_messages_are_the_idls
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/ros_messages_test.sh)
 add_test(NAME cli.package_config_embeds_the_rig
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/package_test.sh ${PROJECT_BINARY_DIR})
 
@@ -68,8 +70,12 @@ target_compile_definitions(wire_tests PRIVATE HYDESTOC_BIN_DIR="${PROJECT_BINARY
 # An unwelcome process writing under the members' names (integrity_test.sh).
 add_executable(hydestoc-test-impostor dds/impostor_main.cpp)
 target_link_libraries(hydestoc-test-impostor PRIVATE hydestoc_bus)
+# A Fast DDS reader standing in for a ROS 2 node (ros_names_test.sh).
+find_package(fastrtps CONFIG REQUIRED)
+add_executable(hydestoc-test-fastdds-reader dds/fastdds_reader_main.cpp)
+target_link_libraries(hydestoc-test-fastdds-reader PRIVATE fastrtps fmt::fmt)
 foreach(t matches_local_rig operator_change faults two_rigs guidance_swap second_campaign
-    two_clocks security integrity isolated over_rigs two_hosts record_replay)
+    two_clocks security integrity isolated over_rigs two_hosts record_replay ros_names)
   add_test(NAME dds.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}_test.sh)
   set_tests_properties(dds.${t} PROPERTIES TIMEOUT 240)
 endforeach()

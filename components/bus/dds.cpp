@@ -8,7 +8,9 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "components/bus/ros_names.h"
 #include "sim/base/config_dir.h"
+#include "sim/base/input_error.h"
 
 namespace hydestoc::bus {
 
@@ -40,6 +42,10 @@ void ensure_loopback_config() {
 Participant::Participant(std::uint32_t rig) : rig_(rig) {
   if (rig > 230)
     throw std::invalid_argument(fmt::format("rig id {} is not in 0..230", rig));
+  if (ros_names_on() && rig > kRosMaxDomain)
+    throw InputError(
+        fmt::format("--rig: {} is no ROS 2 domain (0..{}), which HYDESTOC_ROS_NAMES=1 needs", rig,
+                    kRosMaxDomain));
   ensure_loopback_config();
   entity_ = Entity(check(dds_create_participant(static_cast<dds_domainid_t>(rig), nullptr, nullptr),
                          "dds_create_participant"));
@@ -85,7 +91,9 @@ namespace detail {
 
 dds_entity_t make_topic(const Participant& p, const dds_topic_descriptor_t* descriptor,
                         const char* name) {
-  return check(dds_create_topic(p.get(), descriptor, name, nullptr, nullptr), "dds_create_topic");
+  return check(
+      dds_create_topic(p.get(), descriptor, wire_topic_name(name).c_str(), nullptr, nullptr),
+      "dds_create_topic");
 }
 
 dds_qos_t* make_qos(const TopicQos& q) {

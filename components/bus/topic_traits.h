@@ -5,16 +5,26 @@
 #include <vector>
 
 #include "components/bus/dds.h"
+#include "components/bus/ros_names.h"
 #include "lander.h"
+#include "lander_ros.h"
 
 namespace hydestoc::bus {
 
-#define HYDESTOC_TOPIC(Type, name, transient)                                                 \
-  template <>                                                                                 \
-  struct TopicTraits<hydestoc_msg_##Type> {                                                   \
-    static constexpr const char* kName = name;                                                \
-    static const dds_topic_descriptor_t* descriptor() { return &hydestoc_msg_##Type##_desc; } \
-    static TopicQos qos() { return TopicQos{transient, 16}; }                                 \
+// descriptor() is the type under ROS names or not (ros_names.h); the two C
+// structs are the same fields in the same order, so either describes T.
+#define HYDESTOC_TOPIC(Type, name, transient)                                         \
+  static_assert(sizeof(hydestoc_msg_##Type) == sizeof(hydestoc_msg_dds__##Type##_));  \
+  template <>                                                                         \
+  struct TopicTraits<hydestoc_msg_##Type> {                                           \
+    static constexpr const char* kName = name;                                        \
+    static const dds_topic_descriptor_t* plain_descriptor() {                         \
+      return &hydestoc_msg_##Type##_desc;                                             \
+    }                                                                                 \
+    static const dds_topic_descriptor_t* descriptor() {                               \
+      return ros_names_on() ? &hydestoc_msg_dds__##Type##__desc : plain_descriptor(); \
+    }                                                                                 \
+    static TopicQos qos() { return TopicQos{transient, 16}; }                         \
   }
 
 // Membership and configuration: a late joiner needs the last of each.
@@ -43,11 +53,13 @@ struct RigTopic {
   const char* name;
   const dds_topic_descriptor_t* descriptor;
   TopicQos qos;
+  const char* type_name;  ///< the IDL's (hydestoc::msg::VehicleState), under ROS names too
 };
 
 template <typename... T>
 std::vector<RigTopic> rig_topics_of() {
-  return {RigTopic{TopicTraits<T>::kName, TopicTraits<T>::descriptor(), TopicTraits<T>::qos()}...};
+  return {RigTopic{TopicTraits<T>::kName, TopicTraits<T>::descriptor(), TopicTraits<T>::qos(),
+                   TopicTraits<T>::plain_descriptor()->m_typename}...};
 }
 
 /// Every topic of a rig, in the IDL's order.
@@ -59,6 +71,13 @@ inline const std::vector<RigTopic>& rig_topics() {
                     hydestoc_msg_ActuatorCommand, hydestoc_msg_StepDone, hydestoc_msg_EpisodeResult,
                     hydestoc_msg_Control, hydestoc_msg_ControlAck>();
   return all;
+}
+
+/// The ROS name of the topic of message type T (a bag's name for it).
+template <typename T>
+const std::string& ros_topic_of() {
+  static const std::string name = ros_topic_name(TopicTraits<T>::kName);
+  return name;
 }
 
 }  // namespace hydestoc::bus

@@ -5,7 +5,7 @@
 #include <array>
 
 #include "components/bus/convert.h"
-#include "components/record/ros_names.h"
+#include "components/bus/topic_traits.h"
 #include "components/record/wire_decode.h"
 #include "components/rig/trajectory_csv.h"
 #include "sim/base/input_error.h"
@@ -22,8 +22,9 @@ using EpisodeSamples = std::array<BySteps, kSteppedCount>;
 
 const std::array<std::string, kSteppedCount>& stepped_topics() {
   static const std::array<std::string, kSteppedCount> names{
-      ros_topic_of<hydestoc_msg_VehicleState>(), ros_topic_of<hydestoc_msg_Measurement>(),
-      ros_topic_of<hydestoc_msg_WindForce>(), ros_topic_of<hydestoc_msg_ActuatorCommand>()};
+      bus::ros_topic_of<hydestoc_msg_VehicleState>(), bus::ros_topic_of<hydestoc_msg_Measurement>(),
+      bus::ros_topic_of<hydestoc_msg_WindForce>(),
+      bus::ros_topic_of<hydestoc_msg_ActuatorCommand>()};
   return names;
 }
 

@@ -2,7 +2,7 @@
 
 #include <thread>
 
-#include "components/record/ros_names.h"
+#include "components/bus/topic_traits.h"
 #include "components/record/wire_decode.h"
 
 namespace hydestoc::record {
@@ -48,15 +48,15 @@ bool RigPlayer::wait_for_readers(std::chrono::milliseconds timeout) const {
 
 bool RigPlayer::play(const BagMessage& m) {
   const std::string what = "a sample of " + m.topic.name;
-  if (m.topic.name == ros_topic_of<hydestoc_msg_VehicleState>())
+  if (m.topic.name == bus::ros_topic_of<hydestoc_msg_VehicleState>())
     states_.write(decode_vehicle_state(m.data, what));
-  else if (m.topic.name == ros_topic_of<hydestoc_msg_Measurement>())
+  else if (m.topic.name == bus::ros_topic_of<hydestoc_msg_Measurement>())
     measurements_.write(decode_measurement(m.data, what));
-  else if (m.topic.name == ros_topic_of<hydestoc_msg_WindForce>())
+  else if (m.topic.name == bus::ros_topic_of<hydestoc_msg_WindForce>())
     winds_.write(decode_wind_force(m.data, what));
-  else if (m.topic.name == ros_topic_of<hydestoc_msg_GuidanceCommand>())
+  else if (m.topic.name == bus::ros_topic_of<hydestoc_msg_GuidanceCommand>())
     guidance_.write(decode_guidance_command(m.data, what));
-  else if (m.topic.name == ros_topic_of<hydestoc_msg_ActuatorCommand>())
+  else if (m.topic.name == bus::ros_topic_of<hydestoc_msg_ActuatorCommand>())
     commands_.write(decode_actuator_command(m.data, what));
   else
     return false;

@@ -3,15 +3,14 @@
 #include <dds/ddsi/ddsi_serdata.h>
 
 #include "components/bus/topic_traits.h"
-#include "components/record/ros_names.h"
 
 namespace hydestoc::record {
 
 std::vector<BagTopic> rig_bag_topics() {
   std::vector<BagTopic> topics;
   for (const bus::RigTopic& t : bus::rig_topics()) {
-    topics.push_back(BagTopic{ros_topic_name(t.name), ros_type_name(t.descriptor->m_typename),
-                              offered_qos_profiles(t.qos)});
+    topics.push_back(BagTopic{bus::ros_topic_name(t.name), bus::ros_type_name(t.type_name),
+                              bus::offered_qos_profiles(t.qos)});
   }
   return topics;
 }

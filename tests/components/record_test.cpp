@@ -9,9 +9,10 @@
 #include <cstring>
 #include <fstream>
 
+#include "components/bus/dds.h"
+#include "components/bus/ros_names.h"
 #include "components/record/bag.h"
 #include "components/record/cdr_reader.h"
-#include "components/record/ros_names.h"
 #include "sim/base/input_error.h"
 #include "sim/base/staged_dir.h"
 #include "tests/test_support.h"
@@ -93,18 +94,18 @@ TEST(CdrReader, RefusesWhatIsNotTheLayout) {
 }
 
 TEST(RosNames, AreRos2s) {
-  EXPECT_EQ(ros_topic_name("hydestoc_vehicle_state"), "/hydestoc/vehicle_state");
-  EXPECT_EQ(ros_type_name("hydestoc::msg::VehicleState"), "hydestoc/msg/VehicleState");
-  const std::string qos = offered_qos_profiles(bus::TopicQos{true, 16});
+  EXPECT_EQ(bus::ros_topic_name("hydestoc_vehicle_state"), "/hydestoc/vehicle_state");
+  EXPECT_EQ(bus::ros_type_name("hydestoc::msg::VehicleState"), "hydestoc/msg/VehicleState");
+  const std::string qos = bus::offered_qos_profiles(bus::TopicQos{true, 16});
   EXPECT_NE(qos.find("depth: 16"), std::string::npos);
   EXPECT_NE(qos.find("durability: 1"), std::string::npos);  // transient local
-  EXPECT_NE(offered_qos_profiles(bus::TopicQos{false, 16}).find("durability: 2"),
+  EXPECT_NE(bus::offered_qos_profiles(bus::TopicQos{false, 16}).find("durability: 2"),
             std::string::npos);
 }
 
 std::vector<BagTopic> two_topics() {
-  return {{"/hydestoc/tick", "hydestoc/msg/Tick", offered_qos_profiles({true, 16})},
-          {"/hydestoc/step_done", "hydestoc/msg/StepDone", offered_qos_profiles({false, 16})}};
+  return {{"/hydestoc/tick", "hydestoc/msg/Tick", bus::offered_qos_profiles({true, 16})},
+          {"/hydestoc/step_done", "hydestoc/msg/StepDone", bus::offered_qos_profiles({false, 16})}};
 }
 
 std::filesystem::path write_bag(const std::string& name) {

@@ -1,8 +1,13 @@
-#include "components/record/ros_names.h"
+#include "components/bus/ros_names.h"
 
 #include <fmt/format.h>
 
-namespace hydestoc::record {
+#include <cstdlib>
+
+#include "components/bus/dds.h"
+#include "sim/base/input_error.h"
+
+namespace hydestoc::bus {
 
 std::string ros_topic_name(const std::string& dds_topic) {
   std::string name = "/" + dds_topic;
@@ -25,7 +30,7 @@ std::string ros_type_name(const std::string& dds_type) {
   return name;
 }
 
-std::string offered_qos_profiles(const bus::TopicQos& qos) {
+std::string offered_qos_profiles(const TopicQos& qos) {
   // rmw: history 1 keep last, 2 keep all; reliability 1 reliable;
   // durability 1 transient local, 2 volatile; liveliness 1 automatic; an
   // infinite duration as rmw writes it.
@@ -37,4 +42,19 @@ std::string offered_qos_profiles(const bus::TopicQos& qos) {
       qos.depth, qos.transient_local ? 1 : 2, kInfinite, kInfinite, kInfinite);
 }
 
-}  // namespace hydestoc::record
+bool ros_names_on() {
+  static const bool on = [] {
+    const char* value = std::getenv("HYDESTOC_ROS_NAMES");
+    const std::string v = value == nullptr ? "" : value;
+    if (v != "" && v != "0" && v != "1")
+      throw InputError(fmt::format("HYDESTOC_ROS_NAMES: expected 0 or 1, got '{}'", v));
+    return v == "1";
+  }();
+  return on;
+}
+
+std::string wire_topic_name(const char* name) {
+  return ros_names_on() ? "rt" + ros_topic_name(name) : std::string(name);
+}
+
+}  // namespace hydestoc::bus

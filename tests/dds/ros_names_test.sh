@@ -1,0 +1,50 @@
+#!/usr/bin/env bash
+# Under HYDESTOC_ROS_NAMES=1 a rig goes by ROS 2's names: a Fast DDS reader
+# (rmw_fastrtps's library, standing in for a ROS 2 node) that asks for
+# rt/hydestoc/vehicle_state of the keyless type
+# hydestoc::msg::dds_::VehicleState_ receives every state the campaign
+# flew, byte for byte as recorded; the campaign equals the local rig's;
+# a reader by the plain names hears nothing; a rig id beyond ROS's domains
+# is refused.
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+export HYDESTOC_ROS_NAMES=1
+rig=9  # a ROS 2 domain outside montecarlo.sh's 10..199 and the tests' 200..230
+reader="$root/build/tests/hydestoc-test-fastdds-reader"
+[ -x "$reader" ] || fail "no $reader (launch/deps.sh installs libfastrtps-dev)"
+mkdir -p "$work/fast" "$work/plain"
+"$reader" $rig rt/hydestoc/vehicle_state hydestoc::msg::dds_::VehicleState_ \
+  "$work/fast/samples" "$work/fast/matched" > "$work/fast/log" 2>&1 &
+echo "$! fastdds" > "$work/fast/pids"; started+=("$work/fast")
+"$reader" $rig hydestoc_vehicle_state hydestoc::msg::VehicleState \
+  "$work/plain/samples" "$work/plain/matched" > "$work/plain/log" 2>&1 &
+echo "$! fastdds-plain" > "$work/plain/pids"; started+=("$work/plain")
+up $rig "$work/set" dynamics sensor wind pid arbiter
+mkdir -p "$work/rec"
+"$bin/hydestoc-record" --rig $rig --out "$work/bag" --ready-file "$work/rec/ready" \
+  --log-file "$work/rec/record.log" &
+echo "$! record" > "$work/rec/pids"; started+=("$work/rec")
+for _ in $(seq 150); do
+  [ -f "$work/fast/matched" ] && [ -f "$work/rec/ready" ] && break
+  sleep 0.1
+done
+[ -f "$work/fast/matched" ] || fail "the Fast DDS reader matched no writer of rt/hydestoc/vehicle_state"
+flags=(--controller pid --scenario reference --episodes 2 --seed 25)
+"$bin/hydestoc-clock" --rig $rig "${flags[@]}" --out "$work/dds" --log-file "$work/clock.log" \
+  --log-level warn > /dev/null 2>&1 || fail "the clock exited $?"
+local_twin "$work/local" "${flags[@]}" --trajectories 0,1
+cmp "$work/dds/episodes.csv" "$work/local/episodes.csv" || fail "under ROS names: differs from the local rig"
+sleep 1
+stop_pids "$work/rec/pids"; stop_pids "$work/fast/pids"; stop_pids "$work/plain/pids"
+[ -s "$work/bag/metadata.yaml" ] || fail "no bag recorded"
+sqlite3 "$work/bag/bag_0.db3" "SELECT hex(data) FROM messages m JOIN topics t ON t.id = m.topic_id
+  WHERE t.name = '/hydestoc/vehicle_state' ORDER BY m.data" > "$work/recorded"
+sort "$work/fast/samples" > "$work/received"
+rows=$(($(wc -l < "$work/local/trajectories/episode_000000.csv") +
+  $(wc -l < "$work/local/trajectories/episode_000001.csv") - 2))
+[ "$(wc -l < "$work/received")" -eq "$rows" ] ||
+  fail "Fast DDS received $(wc -l < "$work/received") states; the campaign flew $rows"
+cmp -s "$work/received" "$work/recorded" || fail "Fast DDS's samples differ from the recorded ones"
+[ ! -s "$work/plain/samples" ] || fail "a reader by the plain names heard the ROS-named rig"
+out=$("$bin/hydestoc-sensor" --rig 150 2>&1); rc=$?
+[ $rc -eq 2 ] && grep -q "no ROS 2 domain" <<< "$out" || fail "rig 150 under ROS names: exit $rc: $out"
+echo "ok: ROS 2 names: a Fast DDS reader received all $rows states bit for bit; the plain names hear nothing"
