@@ -43,8 +43,9 @@ int main(int argc, char** argv) {
   return hydestoc::run_tool(app, argc, argv, [&] {
     if (!options.trajectories.empty()) {
       throw hydestoc::InputError(
-          "--trajectories: per-step trajectories are written by the local rig (hydestoc-mc); "
-          "replay the episode there, bit for bit");
+          "--trajectories: the clock writes none; record the rig (launch/montecarlo.sh --record "
+          "BAG, or hydestoc-record) and write them with hydestoc-replay --bag BAG --trajectories "
+          "DIR, or replay the episode on the local rig (hydestoc-mc), bit for bit");
     }
     if (!campaign_file.empty())
       hydestoc::apply_campaign_file(campaign_file, app, options);

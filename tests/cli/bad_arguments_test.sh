@@ -51,7 +51,7 @@ expect_refused "broken.yaml: malformed YAML" "$mc" --vehicle "$work/broken.yaml"
 clock="$bin/hydestoc-clock"
 printf 'controller: pid\nepisodez: 3\n' > "$work/campaign.yaml"
 expect_refused "campaign.yaml: episodez: unknown field" "$clock" --campaign "$work/campaign.yaml"
-expect_refused "--trajectories: per-step trajectories are written by the local rig" "$clock" --trajectories 1
+expect_refused "--trajectories: the clock writes none; record the rig" "$clock" --trajectories 1
 printf 'controller: lqr\n' > "$work/campaign.yaml"
 expect_refused "campaign.yaml: controller: expected a source (pid, ddpg, mpc), hydestoc (ddpg/pid) or UPPER/LOWER of two sources (e.g. ddpg/mpc), got 'lqr'" "$clock" --campaign "$work/campaign.yaml"
 printf 'scenario: windy\n' > "$work/campaign.yaml"
