@@ -59,7 +59,9 @@ probe_roster() {
     --timeout 15 > /dev/null 2>&1
 }
 short=(--controller pid --scenario reference --episodes 2 --seed 4 --realtime 2)
-TMPDIR="$work" "$root/launch/montecarlo.sh" pid --rig 219 "${short[@]}" --out "$work/default" \
+# Long enough (about 18 s) for a probe's secured handshake on a loaded machine.
+secured=(--controller pid --scenario reference --episodes 4 --seed 4 --realtime 2)
+TMPDIR="$work" "$root/launch/montecarlo.sh" pid --rig 219 "${secured[@]}" --out "$work/default" \
   --log-level warn > /dev/null 2>&1 &
 campaign=$!
 for _ in $(seq 50); do
