@@ -153,7 +153,8 @@ join_rig() {
 
 # pick_rig: sets $rig to the first rig id in 10..199 with no live set of
 # this host on it (200..230 are the tests'; under HYDESTOC_ROS_NAMES=1 one
-# in 0..9, ROS 2 domains that neither range meets), holding its lock until the
+# in 0..8, ROS 2 domains that neither range meets, 9 being the tests'),
+# holding its lock until the
 # script exits, so that campaigns side by side never meet. The locks are
 # the host's: in /tmp whatever $TMPDIR says (scripts run with another
 # TMPDIR, or installed from any folder, share one set of rig ids); a lock
@@ -164,7 +165,7 @@ pick_rig() {
   mkdir -p "$rig_locks"
   local id lock owner ids
   ids="$(seq $((10 + $$ % 150)) 199) $(seq 10 199)"
-  ros_names && ids="$(seq 0 9)"
+  ros_names && ids="$(seq 0 8)"
   for id in $ids; do
     [ -f "$runs/rig-$id/pids" ] && continue
     lock="$rig_locks/rig-$id.lock"

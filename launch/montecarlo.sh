@@ -75,9 +75,12 @@ role_uri clock
 # Down, the rig's own keys go (the logs stay for a look).
 trap '"$root/launch/down.sh" --run-dir "$dir"; forget_rig_credentials "$dir"
   release_rig' EXIT
-# stop_recorder: the recorder writes its bag on TERM; its failure fails the run.
+# stop_recorder: the recorder writes its bag on TERM (within 30 s, else it
+# is killed); its failure fails the run.
 stop_recorder() {
-  kill -TERM "$recorder" 2> /dev/null
+  kill -TERM "$recorder" 2> /dev/null || true
+  for _ in $(seq 300); do kill -0 "$recorder" 2> /dev/null || break; sleep 0.1; done
+  kill -KILL "$recorder" 2> /dev/null || true
   local rc=0
   wait "$recorder" || rc=$?
   recorder=""
@@ -85,19 +88,22 @@ stop_recorder() {
 }
 recorder=""
 if [ -n "$record" ]; then
-  # Up before the clock, so that it hears the campaign from its start.
+  # Up before the clock, and ready once it hears every member of the set,
+  # so that it hears the campaign from its start.
   role_uri recorder
   CYCLONEDDS_URI="$uri" "$bin/hydestoc-record" --rig "$rig" --out "$record" \
-    --ready-file "$dir/record.ready" --log-file "$dir/logs/record.log" 2> "$dir/logs/record.stderr" &
+    --wait-members "$(set_members "$set_name" | wc -l)" --ready-file "$dir/record.ready" \
+    --log-file "$dir/logs/record.log" 2> "$dir/logs/record.stderr" &
   recorder=$!
-  trap '[ -n "$recorder" ] && stop_recorder; "$root/launch/down.sh" --run-dir "$dir"
+  trap '[ -z "$recorder" ] || stop_recorder || true; "$root/launch/down.sh" --run-dir "$dir"
     forget_rig_credentials "$dir"; release_rig' EXIT
-  for _ in $(seq 100); do
+  for _ in $(seq 400); do
     [ -f "$dir/record.ready" ] && break
     kill -0 "$recorder" 2> /dev/null || break
     sleep 0.1
   done
-  [ -f "$dir/record.ready" ] || die "--record: hydestoc-record did not start ($dir/logs/record.stderr)"
+  [ -f "$dir/record.ready" ] ||
+    die "--record: hydestoc-record is not recording: $(tail -1 "$dir/logs/record.stderr" 2> /dev/null)"
   role_uri clock
 fi
 status=0

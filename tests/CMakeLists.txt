@@ -70,10 +70,13 @@ target_compile_definitions(wire_tests PRIVATE HYDESTOC_BIN_DIR="${PROJECT_BINARY
 # An unwelcome process writing under the members' names (integrity_test.sh).
 add_executable(hydestoc-test-impostor dds/impostor_main.cpp)
 target_link_libraries(hydestoc-test-impostor PRIVATE hydestoc_bus)
-# A Fast DDS reader standing in for a ROS 2 node (ros_names_test.sh).
-find_package(fastrtps CONFIG REQUIRED)
-add_executable(hydestoc-test-fastdds-reader dds/fastdds_reader_main.cpp)
-target_link_libraries(hydestoc-test-fastdds-reader PRIVATE fastrtps fmt::fmt)
+# A Fast DDS reader standing in for a ROS 2 node (ros_names_test.sh, which
+# fails naming launch/deps.sh where libfastrtps-dev is missing).
+find_package(fastrtps CONFIG QUIET)
+if(fastrtps_FOUND)
+  add_executable(hydestoc-test-fastdds-reader dds/fastdds_reader_main.cpp)
+  target_link_libraries(hydestoc-test-fastdds-reader PRIVATE fastrtps fmt::fmt)
+endif()
 foreach(t matches_local_rig operator_change faults two_rigs guidance_swap second_campaign
     two_clocks security integrity isolated over_rigs two_hosts record_replay ros_names)
   add_test(NAME dds.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}_test.sh)

@@ -88,9 +88,10 @@ class Writer {
   /// to match): a replay's KEEP_ALL writer, which blocks rather than drops.
   Writer(const Participant& participant, const TopicQos& qos);
   void write(const T& sample) const { check(dds_write(writer_.get(), &sample), "dds_write"); }
-  /// Blocks (bounded) until every matched reader has acknowledged.
-  void wait_for_acks(std::chrono::milliseconds timeout) const {
-    dds_wait_for_acks(writer_.get(), DDS_MSECS(timeout.count()));
+  /// Blocks (bounded) until every matched reader has acknowledged; false if
+  /// `timeout` passed first.
+  bool wait_for_acks(std::chrono::milliseconds timeout) const {
+    return dds_wait_for_acks(writer_.get(), DDS_MSECS(timeout.count())) == DDS_RETCODE_OK;
   }
   dds_entity_t get() const { return writer_.get(); }
 

@@ -40,12 +40,25 @@ std::string yaml_quoted(const std::string& text) {
   return out + "\"";
 }
 
+/// A text column; a NULL (a database of another layout) is refused.
+std::string column_text(const BagDatabase& db, sqlite3_stmt* s, int column, const char* name) {
+  const unsigned char* text = sqlite3_column_text(s, column);
+  if (text == nullptr)
+    throw InputError(fmt::format("{}: a topic without its {}", db.file().string(), name));
+  return reinterpret_cast<const char*>(text);
+}
+
 }  // namespace
 
 BagDatabase::BagDatabase(const std::filesystem::path& file, bool writable) : file_(file) {
   const int flags = writable ? SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE : SQLITE_OPEN_READONLY;
-  if (sqlite3_open_v2(file.c_str(), &db_, flags, nullptr) != SQLITE_OK)
-    fail(writable ? "cannot create it" : "cannot open it");
+  if (sqlite3_open_v2(file.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
+    const std::string why = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);  // a handle is returned even on failure
+    db_ = nullptr;
+    throw InputError(fmt::format("{}: {} ({})", file.string(),
+                                 writable ? "cannot create it" : "cannot open it", why));
+  }
 }
 
 BagDatabase::~BagDatabase() {
@@ -208,9 +221,9 @@ BagReader::BagReader(const std::filesystem::path& folder) : folder_(folder) {
   topic_ids_.assign(topics_.size(), -1);
   int rc;
   while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
-    const std::string name = reinterpret_cast<const char*>(sqlite3_column_text(s, 1));
-    const std::string type = reinterpret_cast<const char*>(sqlite3_column_text(s, 2));
-    const std::string format = reinterpret_cast<const char*>(sqlite3_column_text(s, 3));
+    const std::string name = column_text(db, s, 1, "name");
+    const std::string type = column_text(db, s, 2, "type");
+    const std::string format = column_text(db, s, 3, "serialization_format");
     std::size_t i = 0;
     while (i < topics_.size() && topics_[i].name != name)
       ++i;
@@ -221,23 +234,39 @@ BagReader::BagReader(const std::filesystem::path& folder) : folder_(folder) {
   }
   if (rc != SQLITE_DONE)
     db.fail("cannot read the topics");
+  // Every topic and count of metadata.yaml must be the database's.
+  sqlite3_stmt* counts = db.prepare("SELECT count(*) FROM messages WHERE topic_id = ?;");
+  for (std::size_t i = 0; i < topics_.size(); ++i) {
+    if (topic_ids_[i] < 0)
+      throw InputError(fmt::format("{}: no topic {}, which metadata.yaml lists", db_file_.string(),
+                                   topics_[i].name));
+    sqlite3_bind_int64(counts, 1, topic_ids_[i]);
+    if (sqlite3_step(counts) != SQLITE_ROW)
+      db.fail("cannot count the messages");
+    const auto held = static_cast<std::uint64_t>(sqlite3_column_int64(counts, 0));
+    sqlite3_reset(counts);
+    if (held != metadata_counts_[i])
+      throw InputError(fmt::format("{}: {} messages of {}, where metadata.yaml says {}",
+                                   db_file_.string(), held, topics_[i].name, metadata_counts_[i]));
+  }
 }
 
 void BagReader::for_each(const std::function<void(const BagMessage&)>& visit) {
   BagDatabase db(db_file_, false);
-  sqlite3_stmt* s = db.prepare("SELECT topic_id,timestamp,data FROM messages ORDER BY id;");
+  sqlite3_stmt* s = db.prepare("SELECT id,topic_id,timestamp,data FROM messages ORDER BY id;");
   int rc;
   while ((rc = sqlite3_step(s)) == SQLITE_ROW) {
-    const std::int64_t id = sqlite3_column_int64(s, 0);
+    const std::int64_t topic_id = sqlite3_column_int64(s, 1);
     std::size_t i = 0;
-    while (i < topic_ids_.size() && topic_ids_[i] != id)
+    while (i < topic_ids_.size() && topic_ids_[i] != topic_id)
       ++i;
     if (i == topic_ids_.size())
-      throw InputError(
-          fmt::format("{}: a message of topic id {}, which is in no topic", db_file_.string(), id));
-    const auto* bytes = static_cast<const std::uint8_t*>(sqlite3_column_blob(s, 2));
-    const auto size = static_cast<std::size_t>(sqlite3_column_bytes(s, 2));
-    visit(BagMessage{topics_[i], sqlite3_column_int64(s, 1), {bytes, size}});
+      throw InputError(fmt::format("{}: a message of topic id {}, which is in no topic",
+                                   db_file_.string(), topic_id));
+    const auto* bytes = static_cast<const std::uint8_t*>(sqlite3_column_blob(s, 3));
+    const auto size = static_cast<std::size_t>(sqlite3_column_bytes(s, 3));
+    visit(BagMessage{
+        sqlite3_column_int64(s, 0), topics_[i], sqlite3_column_int64(s, 2), {bytes, size}});
   }
   if (rc != SQLITE_DONE)
     db.fail("cannot read the messages");

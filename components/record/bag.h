@@ -74,14 +74,16 @@ class BagWriter {
 
 /// One message read back.
 struct BagMessage {
+  std::int64_t id;  ///< its row in the database, for a refusal to name
   const BagTopic& topic;
   std::int64_t receive_ns;
   std::span<const std::uint8_t> data;
 };
 
 /// Reads a bag written in this layout: metadata.yaml first (its version,
-/// storage and file checked), then the database's messages in the order
-/// they were recorded. Anything else is refused (InputError naming the file
+/// storage and file checked), its topics and message counts against the
+/// database's, then the database's messages in the order they were
+/// recorded. Anything else is refused (InputError naming the file
 /// and what was expected).
 class BagReader {
  public:

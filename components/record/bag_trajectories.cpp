@@ -113,7 +113,7 @@ std::map<RecordedEpisode, EpisodeTrajectory> bag_trajectories(BagReader& bag) {
       ++topic;
     if (topic == kSteppedCount)
       return;
-    const StepKey key = step_key(topic, m.data, fmt::format("a sample of {}", names[topic]));
+    const StepKey key = step_key(topic, m.data, fmt::format("message {} ({})", m.id, names[topic]));
     auto [it, fresh] = episodes[key.episode][topic].try_emplace(
         key.step, std::vector<std::uint8_t>(m.data.begin(), m.data.end()));
     if (!fresh && !std::equal(m.data.begin(), m.data.end(), it->second.begin(), it->second.end()))

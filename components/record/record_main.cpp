@@ -3,8 +3,12 @@
 // takes what is still arriving (until 0.3 s pass without a sample, at most
 // 5 s) and writes the bag, which appears complete or not at all.
 //   hydestoc-record --rig 3 --out BAG [--ready-file FILE]
-// Start it before the campaign: the stepped topics keep their last 16
-// samples per key for a late reader, the others none.
+// Start it before the campaign: the transient-local topics (membership, the
+// clock's and the stepped ones) keep their last 16 samples per key (per
+// writer under ROS names) for a late reader, the volatile ones (step
+// reports, results, the operator's) none. With --wait-members N it is
+// ready (--ready-file) only once it has matched the announcement and step
+// report writers of N members, so it hears a campaign started then whole.
 
 #include <spdlog/spdlog.h>
 
@@ -12,6 +16,7 @@
 #include <thread>
 
 #include "components/bus/node_runtime.h"
+#include "components/bus/topic_traits.h"
 #include "components/record/rig_recorder.h"
 #include "sim/base/input_error.h"
 #include "sim/base/staged_dir.h"
@@ -39,6 +44,25 @@ std::uint64_t drain(record::RigRecorder& recorder, milliseconds quiet, milliseco
   return taken;
 }
 
+// Waits until the announcement and step-report readers have each matched
+// `members` writers (taking what arrives meanwhile); false after 30 s.
+bool wait_for_members(bus::NodeRuntime& node, record::RigRecorder& recorder,
+                      std::uint32_t members) {
+  const auto end = Clock::now() + std::chrono::seconds(30);
+  for (;;) {
+    const std::uint32_t heard = recorder.members_matched();
+    if (heard >= members)
+      return true;
+    if (Clock::now() >= end || node.stop().requested()) {
+      spdlog::error("rig {}: the writers of {} of {} members matched within 30 s", node.rig(),
+                    heard, members);
+      return false;
+    }
+    std::this_thread::sleep_for(milliseconds(50));
+    recorder.take_all();
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -46,19 +70,26 @@ int main(int argc, char** argv) {
                "hydestoc-record");
   std::uint32_t rig = 0;
   std::string out, ready_file;
+  std::uint32_t wait_members = 0;
   app.add_option("--rig", rig, "rig id, 0..230")->check(CLI::Range(0, 230))->required();
   app.add_option("--out", out, "the bag's folder (must not exist)")->required();
-  app.add_option("--ready-file", ready_file,
-                 "written once the readers are up (a script waits for it)");
+  app.add_option("--ready-file", ready_file, "written once recording (a script waits for it)");
+  app.add_option("--wait-members", wait_members,
+                 "be ready only once the writers of this many members are matched (30 s at most)");
   return run_tool(app, argc, argv, [&] {
-    StagedDir staged(out, false);
-    const std::string name = std::filesystem::path(out).lexically_normal().filename().string();
+    std::filesystem::path final_dir = std::filesystem::path(out).lexically_normal();
+    if (final_dir.filename().empty())  // "bag/"
+      final_dir = final_dir.parent_path();
+    const std::string name = final_dir.filename().string();
     if (name.empty() || name == "." || name == "..")
       throw InputError(fmt::format("--out: '{}' names no folder", out));
+    StagedDir staged(final_dir, false);
     record::BagWriter bag(staged.path(), name, record::rig_bag_topics());
     bus::NodeRuntime node(rig);
     record::RigRecorder recorder(node.participant(), bag);
     recorder.attach(node.waitset());
+    if (!wait_for_members(node, recorder, wait_members))
+      return 1;
     if (!ready_file.empty())
       write_file_atomically(ready_file, "recording\n");
     spdlog::info("rig {}: recording into {}", rig, out);

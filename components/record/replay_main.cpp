@@ -71,6 +71,9 @@ int write_trajectories(record::BagReader& bag, const std::string& bag_dir, const
           fmt::format("--episodes: episode {} is not whole: {}", episode, it->second.missing));
     write(episode, it->second);
   }
+  if (written == 0)
+    throw InputError(
+        fmt::format("--bag: {} holds no whole episode of campaign {}", bag_dir, chosen));
   staged.commit();
   spdlog::info("{} trajectories of campaign {} written into {}", written, chosen, out);
   return 0;
@@ -104,7 +107,11 @@ int play_into_rig(record::BagReader& bag, std::uint32_t rig, double speed) {
       spdlog::info("rig {}: {} samples played", rig, played);
     }
   });
-  player.wait_for_acks(std::chrono::seconds(5));
+  if (!player.wait_for_acks(std::chrono::seconds(5))) {
+    spdlog::error("rig {}: {} samples played, but not every reader had them within 5 s", rig,
+                  played);
+    return 1;
+  }
   spdlog::info("rig {}: {} samples played{}", rig, played,
                node.stop().requested() ? " (stopped)" : "");
   return 0;

@@ -1,5 +1,7 @@
 #include "components/record/rig_player.h"
 
+#include <fmt/format.h>
+
 #include <thread>
 
 #include "components/bus/topic_traits.h"
@@ -47,7 +49,7 @@ bool RigPlayer::wait_for_readers(std::chrono::milliseconds timeout) const {
 }
 
 bool RigPlayer::play(const BagMessage& m) {
-  const std::string what = "a sample of " + m.topic.name;
+  const std::string what = fmt::format("message {} ({})", m.id, m.topic.name);
   if (m.topic.name == bus::ros_topic_of<hydestoc_msg_VehicleState>())
     states_.write(decode_vehicle_state(m.data, what));
   else if (m.topic.name == bus::ros_topic_of<hydestoc_msg_Measurement>())
@@ -63,12 +65,13 @@ bool RigPlayer::play(const BagMessage& m) {
   return true;
 }
 
-void RigPlayer::wait_for_acks(std::chrono::milliseconds timeout) const {
-  states_.wait_for_acks(timeout);
-  measurements_.wait_for_acks(timeout);
-  winds_.wait_for_acks(timeout);
-  guidance_.wait_for_acks(timeout);
-  commands_.wait_for_acks(timeout);
+bool RigPlayer::wait_for_acks(std::chrono::milliseconds timeout) const {
+  // Each in turn: a late one still gets its own `timeout`.
+  bool all = states_.wait_for_acks(timeout);
+  all = measurements_.wait_for_acks(timeout) && all;
+  all = winds_.wait_for_acks(timeout) && all;
+  all = guidance_.wait_for_acks(timeout) && all;
+  return commands_.wait_for_acks(timeout) && all;
 }
 
 }  // namespace hydestoc::record

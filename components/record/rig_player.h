@@ -23,9 +23,10 @@ class RigPlayer {
   bool wait_for_readers(std::chrono::milliseconds timeout) const;
   /// Writes `message` if it is a stepped sample; returns whether it was.
   bool play(const BagMessage& message);
-  /// Blocks (bounded) until every reader has every sample written so far.
-  /// (A write blocks, rather than drops, while readers lag.)
-  void wait_for_acks(std::chrono::milliseconds timeout) const;
+  /// Blocks (bounded) until every reader has every sample written so far;
+  /// false if `timeout` passed first. (A write blocks, rather than drops,
+  /// while readers lag.)
+  bool wait_for_acks(std::chrono::milliseconds timeout) const;
 
  private:
   bus::Writer<hydestoc_msg_VehicleState> states_;

@@ -2,6 +2,9 @@
 
 #include <dds/ddsi/ddsi_serdata.h>
 
+#include <algorithm>
+#include <string_view>
+
 #include "components/bus/topic_traits.h"
 
 namespace hydestoc::record {
@@ -29,6 +32,24 @@ RigRecorder::RigRecorder(const bus::Participant& participant, BagWriter& bag) : 
         bus::check(dds_create_readcondition(reader, DDS_ANY_STATE), "dds_create_readcondition"));
     streams_.push_back(std::move(s));
   }
+}
+
+std::uint32_t RigRecorder::matched(const char* topic) const {
+  const std::vector<bus::RigTopic>& topics = bus::rig_topics();
+  for (std::size_t i = 0; i < topics.size(); ++i) {
+    if (std::string_view(topics[i].name) != topic)
+      continue;
+    dds_subscription_matched_status_t status{};
+    bus::check(dds_get_subscription_matched_status(streams_[i].reader.get(), &status),
+               "dds_get_subscription_matched_status");
+    return status.current_count;
+  }
+  return 0;
+}
+
+std::uint32_t RigRecorder::members_matched() const {
+  return std::min(matched(bus::TopicTraits<hydestoc_msg_Hello>::kName),
+                  matched(bus::TopicTraits<hydestoc_msg_StepDone>::kName));
 }
 
 void RigRecorder::attach(bus::WaitSet& waitset) const {

@@ -21,11 +21,16 @@ class RigRecorder {
   void attach(bus::WaitSet& waitset) const;
   /// Takes what has arrived into the bag; returns how many messages.
   std::size_t take_all();
+  /// How many members' writers are matched: the smaller of the writers of
+  /// announcements and of step reports (every member writes both).
+  std::uint32_t members_matched() const;
 
  private:
   struct Stream {
     bus::Entity topic, reader, condition;
   };
+  std::uint32_t matched(const char* topic) const;
+
   BagWriter& bag_;
   std::vector<Stream> streams_;
 };

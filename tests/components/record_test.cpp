@@ -87,7 +87,9 @@ TEST(CdrReader, RefusesWhatIsNotTheLayout) {
   EXPECT_THROW(r4.finish(), InputError);
   try {
     CdrReader r5(shortened.bytes, "a sample of /hydestoc/tick");
+    r5.u32();
     r5.f64();
+    ADD_FAILURE() << "read past the end";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/hydestoc/tick"), std::string::npos) << e.what();
   }
@@ -195,6 +197,7 @@ TEST(Bag, RefusesAnotherLayoutNamingTheFile) {
   refused(replaced("- bag-refused_0.db3", "- gone_0.db3"), "gone_0.db3");
   refused("rosbag2_bagfile_information: [", "not YAML");
   refused(replaced("/hydestoc/tick", "/hydestoc/other"), "/hydestoc/tick");
+  refused(replaced("message_count: 1\n", "message_count: 4\n"), "metadata.yaml says 4");
   std::filesystem::remove(dir / "metadata.yaml");
   EXPECT_THROW(BagReader{dir}, InputError);
 }

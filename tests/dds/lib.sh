@@ -6,7 +6,19 @@ source "$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/launch/common.sh"
 work=$(mktemp -d "${TMPDIR:-/tmp}/hydestoc-ddstest-XXXXXX")
 started=()
 cleanup() {  # KEEP=1 keeps the files for a post-mortem; the processes always go
+  local p
+  # The test's background jobs first (a launch script, a clock): TERM, so a
+  # script brings its own set down, at most 30 s each, before its folder goes.
+  for p in $(jobs -p); do kill -TERM "$p" 2> /dev/null; done
+  for p in $(jobs -p); do
+    for _ in $(seq 300); do kill -0 "$p" 2> /dev/null || break; sleep 0.1; done
+  done
   for d in "${started[@]}"; do stop_pids "$d/pids"; done
+  # Whatever still runs from this test's folder (its logs are there).
+  if pkill -TERM -f -- "$work/" 2> /dev/null; then
+    sleep 1
+    pkill -KILL -f -- "$work/" 2> /dev/null
+  fi
   if [ -n "${KEEP:-}" ]; then echo "kept $work" >&2; else rm -rf "$work"; fi
 }
 trap cleanup EXIT

@@ -8,7 +8,7 @@
 # is refused.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 export HYDESTOC_ROS_NAMES=1
-rig=9  # a ROS 2 domain outside montecarlo.sh's 10..199 and the tests' 200..230
+rig=9  # the tests' ROS 2 domain: montecarlo.sh picks 0..8 under ROS names
 reader="$root/build/tests/hydestoc-test-fastdds-reader"
 [ -x "$reader" ] || fail "no $reader (launch/deps.sh installs libfastrtps-dev)"
 mkdir -p "$work/fast" "$work/plain"
@@ -28,19 +28,25 @@ for _ in $(seq 150); do
   sleep 0.1
 done
 [ -f "$work/fast/matched" ] || fail "the Fast DDS reader matched no writer of rt/hydestoc/vehicle_state"
+[ -f "$work/rec/ready" ] || fail "hydestoc-record did not start"
 flags=(--controller pid --scenario reference --episodes 2 --seed 25)
 "$bin/hydestoc-clock" --rig $rig "${flags[@]}" --out "$work/dds" --log-file "$work/clock.log" \
   --log-level warn > /dev/null 2>&1 || fail "the clock exited $?"
 local_twin "$work/local" "${flags[@]}" --trajectories 0,1
 cmp "$work/dds/episodes.csv" "$work/local/episodes.csv" || fail "under ROS names: differs from the local rig"
-sleep 1
+rows=$(($(wc -l < "$work/local/trajectories/episode_000000.csv") +
+  $(wc -l < "$work/local/trajectories/episode_000001.csv") - 2))
+for _ in $(seq 100); do  # the last states may still be on their way
+  [ "$(wc -l < "$work/fast/samples")" -ge "$rows" ] && break
+  sleep 0.1
+done
+kill -0 "$(awk '{print $1}' "$work/plain/pids")" 2> /dev/null ||
+  fail "the plain-names reader died: $(cat "$work/plain/log")"
 stop_pids "$work/rec/pids"; stop_pids "$work/fast/pids"; stop_pids "$work/plain/pids"
 [ -s "$work/bag/metadata.yaml" ] || fail "no bag recorded"
 sqlite3 "$work/bag/bag_0.db3" "SELECT hex(data) FROM messages m JOIN topics t ON t.id = m.topic_id
   WHERE t.name = '/hydestoc/vehicle_state' ORDER BY m.data" > "$work/recorded"
 sort "$work/fast/samples" > "$work/received"
-rows=$(($(wc -l < "$work/local/trajectories/episode_000000.csv") +
-  $(wc -l < "$work/local/trajectories/episode_000001.csv") - 2))
 [ "$(wc -l < "$work/received")" -eq "$rows" ] ||
   fail "Fast DDS received $(wc -l < "$work/received") states; the campaign flew $rows"
 cmp -s "$work/received" "$work/recorded" || fail "Fast DDS's samples differ from the recorded ones"
