@@ -9,7 +9,8 @@
 // a member that joins late needs the last samples (membership, the roster,
 // the episode start and the stepped data a swapped-in guidance process
 // reads at its first step); history depth 16 per instance, more than the
-// one step in flight the lockstep protocol allows.
+// one step in flight the lockstep protocol allows (readers keep all until
+// taken: see Reader's constructor).
 
 #include <dds/dds.h>
 
@@ -177,7 +178,13 @@ Writer<T>::Writer(const Participant& participant, const TopicQos& topic_qos)
 template <typename T>
 Reader<T>::Reader(const Participant& participant, bool others_only)
     : topic_(detail::make_topic(participant, TopicTraits<T>::descriptor(), TopicTraits<T>::kName)) {
-  dds_qos_t* qos = detail::make_qos(TopicTraits<T>::qos());
+  // A reader keeps every sample until it is taken (StepCache bounds what is
+  // kept after): with KEEP_LAST, another writer of the same key (an
+  // impostor, a replay, the history a late-matched writer delivers at once)
+  // could push the sender's own sample out before it is taken.
+  TopicQos topic_qos = TopicTraits<T>::qos();
+  topic_qos.keep_all = true;
+  dds_qos_t* qos = detail::make_qos(topic_qos);
   if (others_only)
     dds_qset_ignorelocal(qos, DDS_IGNORELOCAL_PARTICIPANT);
   const dds_entity_t reader = dds_create_reader(participant.get(), topic_.get(), qos, nullptr);
