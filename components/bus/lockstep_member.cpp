@@ -20,6 +20,7 @@ LockstepMember::LockstepMember(const Participant& participant, WaitSet& waitset,
       config_digest_(config_digest),
       name_(fmt::format("{}-{}", identity_.source.empty() ? identity_.role : identity_.source,
                         ::getpid())),
+      own_participant_(participant_text(participant.key())),
       hello_(participant),
       done_(participant),
       starts_(participant),
@@ -107,14 +108,26 @@ void LockstepMember::begin_episode(const hydestoc_msg_EpisodeStart& start,
   report_done(-1, 0, false);
 }
 
+bool LockstepMember::misstates_me(const hydestoc_msg_Roster& roster) const {
+  for (std::uint32_t i = 0; i < std::min<std::uint32_t>(roster.count, 16); ++i) {
+    if (name_ == roster.members[i] && own_participant_ != roster.participants[i])
+      return true;
+  }
+  return false;
+}
+
 void LockstepMember::on_wake() {
   handlers_.drain(may_act());
   for (const auto& r : rosters_.take_all()) {
     if (!r.valid || r.sample.rig != participant_.rig())
       continue;
     // A campaign's rosters, episode starts and ticks come from the
-    // participant that sent its first roster: its clock.
-    if (from_clock(r.sample.campaign, rosters_, r.writer) == false) {
+    // participant that sent its first roster: its clock. A roster that
+    // lists this member speaking from another participant than its own was
+    // not written by the clock that admitted it (which lists the
+    // participant of its Hello): it is never taken, nor its writer for the
+    // clock, even when it comes first.
+    if (from_clock(r.sample.campaign, rosters_, r.writer) == false || misstates_me(r.sample)) {
       ++foreign_clock_;
       continue;
     }

@@ -95,6 +95,8 @@ class LockstepMember {
   template <typename T>
   std::optional<bool> from_clock(std::uint32_t campaign, const Reader<T>& reader,
                                  dds_instance_handle_t writer) const;
+  /// Whether `roster` lists this member with another participant than its own.
+  bool misstates_me(const hydestoc_msg_Roster& roster) const;
 
   const Participant& participant_;
   WaitSet& waitset_;
@@ -102,6 +104,7 @@ class LockstepMember {
   Handlers handlers_;
   std::uint64_t config_digest_;
   std::string name_;
+  std::string own_participant_;  ///< this process's participant, as a roster gives it
   Writer<hydestoc_msg_Hello> hello_;
   Writer<hydestoc_msg_StepDone> done_;
   Reader<hydestoc_msg_EpisodeStart> starts_;

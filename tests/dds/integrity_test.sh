@@ -54,14 +54,22 @@ diff <(awk -F, -v e="$faulted" '$1 != e' "$work/b/run/episodes.csv") \
   fail "the episodes after the readmission differ from the local rig's"
 # 3. An impostor on rig 213: every Tick, it writes each input of every
 # member under the names and roles of the roster (hydestoc-test-impostor).
+# It joins a running campaign (as the outsider did): one that is
+# there before a member has heard its clock's first roster can be taken for
+# the clock by that member, which only DDS Security prevents (README).
 rig=213
 up $rig "$work/c" dynamics sensor wind pid arbiter
+flags=(--controller pid --scenario reference --episodes 6 --seed 6)
+"$bin/hydestoc-clock" --rig $rig "${flags[@]}" --realtime 4 --out "$work/c/run" \
+  --log-file "$work/c/clock.log" \
+  > /dev/null 2>&1 &
+clock=$!
+for _ in $(seq 100); do grep -q "roster v1" "$work/c/clock.log" 2> /dev/null && break; sleep 0.1; done
+sleep 0.5
 "$root/build/tests/hydestoc-test-impostor" --rig $rig --log-file "$work/c/impostor.log" \
   > /dev/null 2>&1 &
 echo "$! impostor" >> "$work/c/pids"
-flags=(--controller pid --scenario reference --episodes 6 --seed 6)
-"$bin/hydestoc-clock" --rig $rig "${flags[@]}" --out "$work/c/run" --log-file "$work/c/clock.log" \
-  > /dev/null 2>&1 || fail "the campaign beside an impostor exited $?"
+wait $clock || fail "the campaign beside an impostor exited $?"
 stop_pids "$work/c/pids"
 local_twin "$work/local3" "${flags[@]}"
 cmp "$work/c/run/episodes.csv" "$work/local3/episodes.csv" || fail "the impostor changed rows"
