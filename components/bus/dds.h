@@ -74,7 +74,7 @@ class Participant {
 struct TopicQos {
   bool transient_local = false;
   int depth = 16;
-  bool keep_all = false;  ///< a reader that must lose nothing (the recorder)
+  bool keep_all = false;  ///< keep every sample until taken or acknowledged (readers, a replay)
 };
 
 /// Per message type: its descriptor, topic name and QoS (topic_traits.h).
