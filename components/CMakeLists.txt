@@ -14,6 +14,7 @@ add_library(hydestoc_ddpg STATIC
   ddpg/adam.cpp
   ddpg/agent.cpp
   ddpg/mlp.cpp
+  ddpg/n_step_window.cpp
   ddpg/ou_noise.cpp
   ddpg/policy.cpp
   ddpg/replay_buffer.cpp

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "components/ddpg/n_step_window.h"
 #include "components/ddpg/policy.h"
 #include "components/ddpg/replay_buffer.h"
 #include "components/rig/progress.h"
@@ -82,10 +83,17 @@ Validation validate(TrainingEnvironment& env, DdpgAgent& agent, const Policy& po
   return v;
 }
 
+/// The agent's settings: with n-step transitions it bootstraps n steps ahead.
+DdpgSettings bootstrapping_agent(const TrainerSettings& s) {
+  DdpgSettings a = s.agent;
+  a.gamma = std::pow(a.gamma, s.n_step);
+  return a;
+}
+
 /// Everything that changes while training: what a checkpoint holds.
 struct TrainingRun {
   TrainingRun(const TrainingJob& job, Rng& init)
-      : agent(kPolicyStateSize, kPolicyActionSize, job.settings.agent, init),
+      : agent(kPolicyStateSize, kPolicyActionSize, bootstrapping_agent(job.settings), init),
         replay(kPolicyStateSize, kPolicyActionSize,
                static_cast<std::int64_t>(job.settings.replay_capacity)),
         noise(kPolicyActionSize, job.settings.noise),
@@ -255,6 +263,12 @@ void validate_settings(const TrainerSettings& s) {
     throw InputError(
         fmt::format("--noise-sigma: expected a value in [0, 10], got {}", s.noise.sigma));
   }
+  if (s.updates_per_step < 1 || s.updates_per_step > 100) {
+    throw InputError(
+        fmt::format("--updates-per-step: expected 1 to 100, got {}", s.updates_per_step));
+  }
+  if (s.n_step < 1 || s.n_step > 100)
+    throw InputError(fmt::format("--n-step: expected 1 to 100, got {}", s.n_step));
   if (s.agent.batch < 1)
     throw InputError(fmt::format("--batch: expected at least 1, got {}", s.agent.batch));
   if (s.episodes == 0 || s.max_steps < 1 || s.validate_every == 0 || s.validation_episodes < 1) {
@@ -287,6 +301,10 @@ std::uint64_t training_fingerprint(const TrainingJob& job) {
     text += fmt::format(" td3 {} {:a} {:a}", a.policy_delay, a.target_noise, a.target_noise_clip);
   if (job.setup.arbiter.side_modulation != SideModulation::kOff)
     text += fmt::format(" side {}", side_modulation_name(job.setup.arbiter.side_modulation));
+  if (s.n_step != 1)
+    text += fmt::format(" nstep {}", s.n_step);
+  if (s.updates_per_step != 1)
+    text += fmt::format(" updates {}", s.updates_per_step);
   if (job.rsf.landing_bonus != LandingBonus::kFlat)
     text += fmt::format(" bonus {}", landing_bonus_name(job.rsf.landing_bonus));
   if (job.rsf.touchdown_impact != 0.0)
@@ -332,10 +350,12 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
 
   ReplayBuffer::Batch batch(kPolicyStateSize, kPolicyActionSize, s.agent.batch);
   Eigen::MatrixXf z(kPolicyStateSize, 1);
+  NStepWindow window(s.n_step, s.agent.gamma);
   Progress progress("training episodes", s.episodes, run.next_episode);
   for (std::uint64_t e = run.next_episode; e < s.episodes; ++e) {
     Eigen::VectorXf f = env.reset(mix_seed(s.seed, kTrainingSeedSalt), e);
     run.noise.reset();
+    window.clear();
     double ret = 0.0;
     DdpgUpdate last;
     std::int64_t k = 0;
@@ -350,9 +370,10 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
       a = a.cwiseMax(-1.0f).cwiseMin(1.0f);
       const EnvStep step = env.step(a);
       const Eigen::VectorXf next = run.policy.standardised(step.features);
-      run.replay.add(z.col(0), a, float(step.reward * s.reward_scale), next, step.terminal);
+      window.add(z.col(0), a, step.reward * s.reward_scale, next, step.terminal,
+                 step.done ? !step.terminal : k + 1 == s.max_steps, run.replay);
       ret += step.reward;
-      if (run.replay.size() >= s.agent.batch) {
+      for (int u = 0; u < s.updates_per_step && run.replay.size() >= s.agent.batch; ++u) {
         run.replay.sample(run.sampling, batch);
         last = run.agent.update(batch);
       }

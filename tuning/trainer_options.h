@@ -15,12 +15,13 @@ namespace hydestoc {
 struct TrainerOverrides {
   std::optional<double> actor_lr, critic_lr, tau, gamma, huber, reward_scale, state_clip,
       noise_sigma, noise_theta;
-  std::optional<int> batch;
+  std::optional<int> batch, n_step, updates_per_step;
   std::string algorithm = "ddpg";  ///< or td3
 };
 
 /// --algorithm, --actor-lr, --critic-lr, --tau, --gamma, --huber,
-/// --reward-scale, --state-clip, --batch, --noise-sigma, --noise-theta.
+/// --reward-scale, --state-clip, --batch, --n-step, --updates-per-step, --noise-sigma,
+/// --noise-theta.
 void add_trainer_overrides(CLI::App& app, TrainerOverrides& overrides);
 /// The given overrides into `settings` (validate_settings checks them).
 void apply_trainer_overrides(const TrainerOverrides& overrides, TrainerSettings& settings);

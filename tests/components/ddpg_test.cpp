@@ -10,6 +10,7 @@
 #include "components/ddpg/adam.h"
 #include "components/ddpg/agent.h"
 #include "components/ddpg/mlp.h"
+#include "components/ddpg/n_step_window.h"
 #include "components/ddpg/ou_noise.h"
 #include "components/ddpg/replay_buffer.h"
 #include "sim/base/eigen_blocking.h"
@@ -141,6 +142,63 @@ TEST(ReplayBuffer, WrapsAroundKeepingTheNewestAndSamplesOnlyThem) {
     EXPECT_EQ(batch.dones(0, j), r == 4.0f ? 1.0f : 0.0f);
   }
   EXPECT_EQ(seen, (std::set<float>{2.0f, 3.0f, 4.0f}));
+}
+
+/// Steps 0..count-1 of an episode: state i, action -i, reward 10^i, next state i + 1.
+void fly(NStepWindow& window, ReplayBuffer& replay, int count, bool terminal_end,
+         bool truncated_end) {
+  for (int i = 0; i < count; ++i) {
+    const bool last = i == count - 1;
+    window.add(Eigen::VectorXf::Constant(1, float(i)), Eigen::VectorXf::Constant(1, float(-i)),
+               std::pow(10.0, i), Eigen::VectorXf::Constant(1, float(i + 1)), last && terminal_end,
+               last && truncated_end, replay);
+  }
+}
+
+TEST(NStepWindow, SumsNDiscountedRewardsAndBootstrapsFromTheNthNextState) {
+  NStepWindow window(3, 0.5);
+  ReplayBuffer replay(1, 1, 100);
+  fly(window, replay, 6, true, false);
+  ASSERT_EQ(replay.size(), 6);  // a real end flushes the window
+  // Step 1: r1 + 0.5 r2 + 0.25 r3 = 10 + 50 + 250, bootstrapping from state 4.
+  const ReplayBuffer::Transition t1 = replay.transition(1);
+  EXPECT_EQ(t1.state[0], 1.0f);
+  EXPECT_EQ(t1.action[0], -1.0f);
+  EXPECT_EQ(t1.reward, 310.0f);
+  EXPECT_EQ(t1.next_state[0], 4.0f);
+  EXPECT_FALSE(t1.done);
+  // The last three end the episode with the rewards left, no bootstrap.
+  EXPECT_EQ(replay.transition(4).reward, 10000.0f + 0.5f * 100000.0f);
+  EXPECT_EQ(replay.transition(5).reward, 100000.0f);
+  for (int i = 3; i < 6; ++i) {
+    EXPECT_TRUE(replay.transition(i).done);
+    EXPECT_EQ(replay.transition(i).next_state[0], 6.0f);
+  }
+}
+
+TEST(NStepWindow, ATruncationDropsWhatCannotBeBootstrappedAndOneStepIsTheOneStepTransition) {
+  NStepWindow window(3, 0.5);
+  ReplayBuffer replay(1, 1, 100);
+  fly(window, replay, 6, false, true);
+  EXPECT_EQ(replay.size(), 4);  // steps 0..3; 4 and 5 lack their third step
+  EXPECT_EQ(replay.transition(3).next_state[0], 6.0f);
+  EXPECT_FALSE(replay.transition(3).done);
+  fly(window, replay, 2, false, false);  // an episode cut off before its window filled
+  EXPECT_EQ(replay.size(), 4);
+  window.clear();
+  fly(window, replay, 3, false, false);  // the next one: nothing of the last mixes in
+  ASSERT_EQ(replay.size(), 5);
+  EXPECT_EQ(replay.transition(4).reward, 1.0f + 0.5f * 10.0f + 0.25f * 100.0f);
+
+  NStepWindow one(1, 0.5);
+  ReplayBuffer single(1, 1, 100);
+  fly(one, single, 3, true, false);
+  ASSERT_EQ(single.size(), 3);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(single.transition(i).reward, float(std::pow(10.0, i)));
+    EXPECT_EQ(single.transition(i).next_state[0], float(i + 1));
+    EXPECT_EQ(single.transition(i).done, i == 2);
+  }
 }
 
 TEST(OuNoise, MeanAndVarianceMatchTheStationaryProcess) {

@@ -1,0 +1,44 @@
+#pragma once
+
+// n-step transitions for the replay (as in D4PG, Barth-Maron et al. 2018):
+// the window holds an episode's last n steps and hands the replay
+// (s_t, a_t, sum_{i<n} gamma^i r_{t+i}, s_{t+n}, done), so a reward reaches
+// the critic's target n steps sooner; the agent then bootstraps with gamma^n.
+// At a real end every step still in the window goes in with the rewards
+// left (nothing to bootstrap); at a truncation they are dropped, since their
+// targets would need steps that were never flown. With n = 1 it is the
+// one-step transition, bit for bit.
+
+#include <Eigen/Dense>
+#include <deque>
+
+#include "components/ddpg/replay_buffer.h"
+
+namespace hydestoc {
+
+class NStepWindow {
+ public:
+  /// n >= 1 (std::invalid_argument otherwise).
+  NStepWindow(int n, double gamma);
+
+  /// One step of the episode; `terminal` is a real end (no bootstrap),
+  /// `truncated` an end without one.
+  void add(const Eigen::VectorXf& state, const Eigen::VectorXf& action, double reward,
+           const Eigen::VectorXf& next_state, bool terminal, bool truncated, ReplayBuffer& replay);
+  /// Forgets what is held (a new episode).
+  void clear() { steps_.clear(); }
+
+ private:
+  struct Step {
+    Eigen::VectorXf state, action;
+    double reward;
+  };
+  /// The front step's transition to `next_state`, then drops it.
+  void emit_front(const Eigen::VectorXf& next_state, bool done, ReplayBuffer& replay);
+
+  int n_;
+  double gamma_;
+  std::deque<Step> steps_;
+};
+
+}  // namespace hydestoc
