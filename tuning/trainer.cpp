@@ -84,7 +84,7 @@ Validation validate(TrainingEnvironment& env, DdpgAgent& agent, const Policy& po
 }
 
 /// The agent's settings: with n-step transitions it bootstraps n steps ahead.
-DdpgSettings bootstrapping_agent(const TrainerSettings& s) {
+DdpgSettings agent_settings_for_n_step(const TrainerSettings& s) {
   DdpgSettings a = s.agent;
   a.gamma = std::pow(a.gamma, s.n_step);
   return a;
@@ -93,7 +93,7 @@ DdpgSettings bootstrapping_agent(const TrainerSettings& s) {
 /// Everything that changes while training: what a checkpoint holds.
 struct TrainingRun {
   TrainingRun(const TrainingJob& job, Rng& init)
-      : agent(kPolicyStateSize, kPolicyActionSize, bootstrapping_agent(job.settings), init),
+      : agent(kPolicyStateSize, kPolicyActionSize, agent_settings_for_n_step(job.settings), init),
         replay(kPolicyStateSize, kPolicyActionSize,
                static_cast<std::int64_t>(job.settings.replay_capacity)),
         noise(kPolicyActionSize, job.settings.noise),
@@ -267,8 +267,10 @@ void validate_settings(const TrainerSettings& s) {
     throw InputError(
         fmt::format("--updates-per-step: expected 1 to 100, got {}", s.updates_per_step));
   }
-  if (s.n_step < 1 || s.n_step > 100)
-    throw InputError(fmt::format("--n-step: expected 1 to 100, got {}", s.n_step));
+  if (s.n_step < 1 || s.n_step > 100 || s.n_step > s.max_steps) {
+    throw InputError(
+        fmt::format("--n-step: expected 1 to 100 and at most --max-steps, got {}", s.n_step));
+  }
   if (s.agent.batch < 1)
     throw InputError(fmt::format("--batch: expected at least 1, got {}", s.agent.batch));
   if (s.episodes == 0 || s.max_steps < 1 || s.validate_every == 0 || s.validation_episodes < 1) {

@@ -11,7 +11,8 @@ NStepWindow::NStepWindow(int n, double gamma) : n_(n), gamma_(gamma) {
 }
 
 void NStepWindow::emit_front(const Eigen::VectorXf& next_state, bool done, ReplayBuffer& replay) {
-  // The first reward as it is, so that n = 1 stores exactly the one-step reward.
+  // The first reward as it is, not added to 0 (which would turn -0.0 into
+  // +0.0), so that n = 1 stores exactly the one-step reward.
   double ret = steps_.front().reward;
   double discount = gamma_;
   for (auto s = std::next(steps_.begin()); s != steps_.end(); ++s) {

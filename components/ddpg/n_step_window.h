@@ -1,13 +1,15 @@
 #pragma once
 
 // n-step transitions for the replay (as in D4PG, Barth-Maron et al. 2018):
-// the window holds an episode's last n steps and hands the replay
+// the window holds the episode's steps not yet handed on (fewer than n
+// between calls) and hands the replay
 // (s_t, a_t, sum_{i<n} gamma^i r_{t+i}, s_{t+n}, done), so a reward reaches
 // the critic's target n steps sooner; the agent then bootstraps with gamma^n.
 // At a real end every step still in the window goes in with the rewards
 // left (nothing to bootstrap); at a truncation they are dropped, since their
 // targets would need steps that were never flown. With n = 1 it is the
-// one-step transition, bit for bit.
+// one-step transition, bit for bit. The n-step return is not corrected for
+// the exploration noise in its later actions (neither is D4PG's).
 
 #include <Eigen/Dense>
 #include <deque>

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <set>
 
 #include "components/ddpg/adam.h"
@@ -155,19 +156,22 @@ void fly(NStepWindow& window, ReplayBuffer& replay, int count, bool terminal_end
   }
 }
 
-TEST(NStepWindow, SumsNDiscountedRewardsAndBootstrapsFromTheNthNextState) {
+TEST(NStepWindow, EachTransitionSumsNDiscountedRewardsAndEndsNStepsOn) {
   NStepWindow window(3, 0.5);
   ReplayBuffer replay(1, 1, 100);
   fly(window, replay, 6, true, false);
   ASSERT_EQ(replay.size(), 6);  // a real end flushes the window
-  // Step 1: r1 + 0.5 r2 + 0.25 r3 = 10 + 50 + 250, bootstrapping from state 4.
-  const ReplayBuffer::Transition t1 = replay.transition(1);
-  EXPECT_EQ(t1.state[0], 1.0f);
-  EXPECT_EQ(t1.action[0], -1.0f);
-  EXPECT_EQ(t1.reward, 310.0f);
-  EXPECT_EQ(t1.next_state[0], 4.0f);
-  EXPECT_FALSE(t1.done);
-  // The last three end the episode with the rewards left, no bootstrap.
+  // Steps 0..3 have three steps ahead: r_t + 0.5 r_t+1 + 0.25 r_t+2, to state t + 3.
+  for (int t = 0; t < 4; ++t) {
+    const ReplayBuffer::Transition tr = replay.transition(t);
+    EXPECT_EQ(tr.state[0], float(t));
+    EXPECT_EQ(tr.action[0], float(-t));
+    EXPECT_EQ(tr.reward, float(31.0 * std::pow(10.0, t)));  // 10^t (1 + 5 + 25)
+    EXPECT_EQ(tr.next_state[0], float(t + 3));
+    EXPECT_EQ(tr.done, t == 3);  // step 3's third step is the last
+  }
+  EXPECT_EQ(replay.transition(1).reward, 10.0f + 50.0f + 250.0f);
+  // The last two end the episode with the rewards left, no bootstrap.
   EXPECT_EQ(replay.transition(4).reward, 10000.0f + 0.5f * 100000.0f);
   EXPECT_EQ(replay.transition(5).reward, 100000.0f);
   for (int i = 3; i < 6; ++i) {
@@ -176,26 +180,51 @@ TEST(NStepWindow, SumsNDiscountedRewardsAndBootstrapsFromTheNthNextState) {
   }
 }
 
-TEST(NStepWindow, ATruncationDropsWhatCannotBeBootstrappedAndOneStepIsTheOneStepTransition) {
+TEST(NStepWindow, AnEpisodeShorterThanNEndsWithWhatItHad) {
+  NStepWindow window(3, 0.5);
+  ReplayBuffer replay(1, 1, 100);
+  fly(window, replay, 2, true, false);
+  ASSERT_EQ(replay.size(), 2);
+  EXPECT_EQ(replay.transition(0).reward, 1.0f + 0.5f * 10.0f);
+  EXPECT_EQ(replay.transition(1).reward, 10.0f);
+  EXPECT_TRUE(replay.transition(0).done);
+  EXPECT_EQ(replay.transition(0).next_state[0], 2.0f);
+  fly(window, replay, 2, false, true);  // truncated before the window filled: nothing
+  EXPECT_EQ(replay.size(), 2);
+}
+
+TEST(NStepWindow, ATruncationDropsWhatCannotBeBootstrapped) {
   NStepWindow window(3, 0.5);
   ReplayBuffer replay(1, 1, 100);
   fly(window, replay, 6, false, true);
   EXPECT_EQ(replay.size(), 4);  // steps 0..3; 4 and 5 lack their third step
   EXPECT_EQ(replay.transition(3).next_state[0], 6.0f);
   EXPECT_FALSE(replay.transition(3).done);
-  fly(window, replay, 2, false, false);  // an episode cut off before its window filled
+  fly(window, replay, 2, false, false);  // an episode left with two steps in the window
   EXPECT_EQ(replay.size(), 4);
   window.clear();
   fly(window, replay, 3, false, false);  // the next one: nothing of the last mixes in
   ASSERT_EQ(replay.size(), 5);
   EXPECT_EQ(replay.transition(4).reward, 1.0f + 0.5f * 10.0f + 0.25f * 100.0f);
+}
 
+TEST(NStepWindow, OneStepIsTheOneStepTransitionBitForBit) {
   NStepWindow one(1, 0.5);
   ReplayBuffer single(1, 1, 100);
-  fly(one, single, 3, true, false);
+  ReplayBuffer direct(1, 1, 100);
+  const double rewards[] = {-0.0, 0.1, -3.7e-5};
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::VectorXf s = Eigen::VectorXf::Constant(1, float(i));
+    const Eigen::VectorXf a = Eigen::VectorXf::Constant(1, float(-i));
+    const Eigen::VectorXf next = Eigen::VectorXf::Constant(1, float(i + 1));
+    one.add(s, a, rewards[i], next, i == 2, false, single);
+    direct.add(s, a, float(rewards[i]), next, i == 2);
+  }
   ASSERT_EQ(single.size(), 3);
   for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(single.transition(i).reward, float(std::pow(10.0, i)));
+    const float r = single.transition(i).reward;
+    const float d = direct.transition(i).reward;
+    EXPECT_EQ(std::memcmp(&r, &d, sizeof r), 0) << i;  // -0.0 stays -0.0
     EXPECT_EQ(single.transition(i).next_state[0], float(i + 1));
     EXPECT_EQ(single.transition(i).done, i == 2);
   }
