@@ -263,10 +263,6 @@ void validate_settings(const TrainerSettings& s) {
     throw InputError(
         fmt::format("--noise-sigma: expected a value in [0, 10], got {}", s.noise.sigma));
   }
-  if (s.updates_per_step < 1 || s.updates_per_step > 100) {
-    throw InputError(
-        fmt::format("--updates-per-step: expected 1 to 100, got {}", s.updates_per_step));
-  }
   if (s.n_step < 1 || s.n_step > 100 || s.n_step > s.max_steps) {
     throw InputError(
         fmt::format("--n-step: expected 1 to 100 and at most --max-steps, got {}", s.n_step));
@@ -305,8 +301,6 @@ std::uint64_t training_fingerprint(const TrainingJob& job) {
     text += fmt::format(" side {}", side_modulation_name(job.setup.arbiter.side_modulation));
   if (s.n_step != 1)
     text += fmt::format(" nstep {}", s.n_step);
-  if (s.updates_per_step != 1)
-    text += fmt::format(" updates {}", s.updates_per_step);
   if (job.rsf.landing_bonus != LandingBonus::kFlat)
     text += fmt::format(" bonus {}", landing_bonus_name(job.rsf.landing_bonus));
   if (job.rsf.touchdown_impact != 0.0)
@@ -352,12 +346,11 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
 
   ReplayBuffer::Batch batch(kPolicyStateSize, kPolicyActionSize, s.agent.batch);
   Eigen::MatrixXf z(kPolicyStateSize, 1);
-  NStepWindow window(s.n_step, s.agent.gamma);
+  NStepWindow window(kPolicyStateSize, kPolicyActionSize, s.n_step, s.agent.gamma);
   Progress progress("training episodes", s.episodes, run.next_episode);
   for (std::uint64_t e = run.next_episode; e < s.episodes; ++e) {
     Eigen::VectorXf f = env.reset(mix_seed(s.seed, kTrainingSeedSalt), e);
     run.noise.reset();
-    window.clear();
     double ret = 0.0;
     DdpgUpdate last;
     std::int64_t k = 0;
@@ -375,7 +368,7 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
       window.add(z.col(0), a, step.reward * s.reward_scale, next, step.terminal,
                  step.done ? !step.terminal : k + 1 == s.max_steps, run.replay);
       ret += step.reward;
-      for (int u = 0; u < s.updates_per_step && run.replay.size() >= s.agent.batch; ++u) {
+      if (run.replay.size() >= s.agent.batch) {
         run.replay.sample(run.sampling, batch);
         last = run.agent.update(batch);
       }

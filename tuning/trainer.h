@@ -38,8 +38,6 @@ struct TrainerSettings {
   /// Transitions span this many steps (components/ddpg/n_step_window.h);
   /// the critic then bootstraps with gamma^n_step.
   int n_step = 1;
-  /// Agent updates per environment step, once the replay holds a batch.
-  int updates_per_step = 1;
   /// The policy's standardised state is clipped to +-state_clip (0: none):
   /// a run-away state then cannot saturate the actor for good.
   double state_clip = 5.0;

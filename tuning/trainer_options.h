@@ -15,12 +15,12 @@ namespace hydestoc {
 struct TrainerOverrides {
   std::optional<double> actor_lr, critic_lr, tau, gamma, huber, reward_scale, state_clip,
       noise_sigma, noise_theta;
-  std::optional<int> batch, n_step, updates_per_step;
+  std::optional<int> batch, n_step;
   std::string algorithm = "ddpg";  ///< or td3
 };
 
 /// --algorithm, --actor-lr, --critic-lr, --tau, --gamma, --huber,
-/// --reward-scale, --state-clip, --batch, --n-step, --updates-per-step, --noise-sigma,
+/// --reward-scale, --state-clip, --batch, --n-step, --noise-sigma,
 /// --noise-theta.
 void add_trainer_overrides(CLI::App& app, TrainerOverrides& overrides);
 /// The given overrides into `settings` (validate_settings checks them).

@@ -7,12 +7,14 @@
 // the critic's target n steps sooner; the agent then bootstraps with gamma^n.
 // At a real end every step still in the window goes in with the rewards
 // left (nothing to bootstrap); at a truncation they are dropped, since their
-// targets would need steps that were never flown. With n = 1 it is the
-// one-step transition, bit for bit. The n-step return is not corrected for
-// the exploration noise in its later actions (neither is D4PG's).
+// targets would need steps that were never flown. Either way the window is
+// empty after an episode's last step. With n = 1 it is the one-step
+// transition, bit for bit. The n-step return is not corrected for the
+// exploration noise in its later actions (neither is D4PG's). A ring sized
+// at construction: adding a step allocates nothing.
 
 #include <Eigen/Dense>
-#include <deque>
+#include <vector>
 
 #include "components/ddpg/replay_buffer.h"
 
@@ -21,26 +23,24 @@ namespace hydestoc {
 class NStepWindow {
  public:
   /// n >= 1 (std::invalid_argument otherwise).
-  NStepWindow(int n, double gamma);
+  NStepWindow(int state_size, int action_size, int n, double gamma);
 
   /// One step of the episode; `terminal` is a real end (no bootstrap),
   /// `truncated` an end without one.
   void add(const Eigen::VectorXf& state, const Eigen::VectorXf& action, double reward,
            const Eigen::VectorXf& next_state, bool terminal, bool truncated, ReplayBuffer& replay);
-  /// Forgets what is held (a new episode).
-  void clear() { steps_.clear(); }
 
  private:
-  struct Step {
-    Eigen::VectorXf state, action;
-    double reward;
-  };
-  /// The front step's transition to `next_state`, then drops it.
-  void emit_front(const Eigen::VectorXf& next_state, bool done, ReplayBuffer& replay);
+  /// The oldest step's transition to `next_state`, then drops it.
+  void emit_oldest(const Eigen::VectorXf& next_state, bool done, ReplayBuffer& replay);
+  int slot(int i) const { return (first_ + i) % n_; }
 
   int n_;
   double gamma_;
-  std::deque<Step> steps_;
+  Eigen::MatrixXf states_, actions_;  ///< a step per column
+  std::vector<double> rewards_;
+  int first_ = 0;  ///< the oldest step's column
+  int held_ = 0;
 };
 
 }  // namespace hydestoc

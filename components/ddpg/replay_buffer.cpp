@@ -17,8 +17,8 @@ ReplayBuffer::Batch::Batch(int state_size, int action_size, int batch)
       next_states(state_size, batch),
       dones(1, batch) {}
 
-void ReplayBuffer::add(const Eigen::VectorXf& state, const Eigen::VectorXf& action, float reward,
-                       const Eigen::VectorXf& next_state, bool done) {
+void ReplayBuffer::add(const Column& state, const Column& action, float reward,
+                       const Column& next_state, bool done) {
   states_.col(next_) = state;
   actions_.col(next_) = action;
   rewards_(0, next_) = reward;

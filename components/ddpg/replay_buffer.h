@@ -19,8 +19,10 @@ class ReplayBuffer {
 
   ReplayBuffer(int state_size, int action_size, std::int64_t capacity);
 
-  void add(const Eigen::VectorXf& state, const Eigen::VectorXf& action, float reward,
-           const Eigen::VectorXf& next_state, bool done);
+  /// Takes any float column (a vector, a matrix's column) without a copy.
+  using Column = Eigen::Ref<const Eigen::VectorXf>;
+  void add(const Column& state, const Column& action, float reward, const Column& next_state,
+           bool done);
   std::int64_t size() const { return size_; }
   std::int64_t capacity() const { return capacity_; }
   int state_size() const { return static_cast<int>(states_.rows()); }

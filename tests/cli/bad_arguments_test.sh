@@ -81,7 +81,6 @@ expect_refused "--huber: expected 0 (squared loss) or a positive value" "$train"
 expect_refused "--state-clip: expected 0 (none) or a positive value" "$train" --state-clip -2
 expect_refused "--n-step: expected 1 to 100 and at most --max-steps, got 0" "$train" --n-step 0
 expect_refused "--n-step: expected 1 to 100 and at most --max-steps, got 20" "$train" --n-step 20 --max-steps 10
-expect_refused "--updates-per-step: expected 1 to 100, got 101" "$train" --updates-per-step 101
 learncheck="$1/tuning/hydestoc-learncheck"
 expect_refused "--seeds: expected at least 1, got 0" "$learncheck" --seeds 0
 expect_refused "--jobs: expected at least 1, got 0" "$learncheck" --jobs 0

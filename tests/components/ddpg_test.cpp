@@ -157,7 +157,7 @@ void fly(NStepWindow& window, ReplayBuffer& replay, int count, bool terminal_end
 }
 
 TEST(NStepWindow, EachTransitionSumsNDiscountedRewardsAndEndsNStepsOn) {
-  NStepWindow window(3, 0.5);
+  NStepWindow window(1, 1, 3, 0.5);
   ReplayBuffer replay(1, 1, 100);
   fly(window, replay, 6, true, false);
   ASSERT_EQ(replay.size(), 6);  // a real end flushes the window
@@ -181,7 +181,7 @@ TEST(NStepWindow, EachTransitionSumsNDiscountedRewardsAndEndsNStepsOn) {
 }
 
 TEST(NStepWindow, AnEpisodeShorterThanNEndsWithWhatItHad) {
-  NStepWindow window(3, 0.5);
+  NStepWindow window(1, 1, 3, 0.5);
   ReplayBuffer replay(1, 1, 100);
   fly(window, replay, 2, true, false);
   ASSERT_EQ(replay.size(), 2);
@@ -191,25 +191,26 @@ TEST(NStepWindow, AnEpisodeShorterThanNEndsWithWhatItHad) {
   EXPECT_EQ(replay.transition(0).next_state[0], 2.0f);
   fly(window, replay, 2, false, true);  // truncated before the window filled: nothing
   EXPECT_EQ(replay.size(), 2);
+  fly(window, replay, 3, false, false);  // and the next episode starts afresh
+  ASSERT_EQ(replay.size(), 3);
+  EXPECT_EQ(replay.transition(2).reward, 1.0f + 0.5f * 10.0f + 0.25f * 100.0f);
 }
 
 TEST(NStepWindow, ATruncationDropsWhatCannotBeBootstrapped) {
-  NStepWindow window(3, 0.5);
+  NStepWindow window(1, 1, 3, 0.5);
   ReplayBuffer replay(1, 1, 100);
   fly(window, replay, 6, false, true);
   EXPECT_EQ(replay.size(), 4);  // steps 0..3; 4 and 5 lack their third step
   EXPECT_EQ(replay.transition(3).next_state[0], 6.0f);
   EXPECT_FALSE(replay.transition(3).done);
-  fly(window, replay, 2, false, false);  // an episode left with two steps in the window
-  EXPECT_EQ(replay.size(), 4);
-  window.clear();
-  fly(window, replay, 3, false, false);  // the next one: nothing of the last mixes in
+  fly(window, replay, 3, false, false);  // the next episode: nothing of the last mixes in
   ASSERT_EQ(replay.size(), 5);
+  EXPECT_EQ(replay.transition(4).state[0], 0.0f);
   EXPECT_EQ(replay.transition(4).reward, 1.0f + 0.5f * 10.0f + 0.25f * 100.0f);
 }
 
 TEST(NStepWindow, OneStepIsTheOneStepTransitionBitForBit) {
-  NStepWindow one(1, 0.5);
+  NStepWindow one(1, 1, 1, 0.5);
   ReplayBuffer single(1, 1, 100);
   ReplayBuffer direct(1, 1, 100);
   const double rewards[] = {-0.0, 0.1, -3.7e-5};
