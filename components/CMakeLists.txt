@@ -23,6 +23,7 @@ target_link_libraries(hydestoc_ddpg PUBLIC hydestoc_base Eigen3::Eigen nlohmann_
 
 # The MPC guidance: planning on Ceres.
 add_library(hydestoc_mpc STATIC
+  mpc/disturbance_estimate.cpp
   mpc/mpc_config.cpp
   mpc/mpc_guidance.cpp
   mpc/plan_model.cpp)

@@ -11,7 +11,7 @@ plan:
   touchdown_vy_mps: -0.25 # the planned vertical speed as the feet reach the pad
   glide_slope: 0.5        # the glide cone: |x| <= glide_offset_m + glide_slope * feet height
   glide_offset_m: 0.15
-  descent_slope_per_s: 2.0  # the descent envelope: sink rate <= descent_offset_mps + slope * feet height
+  descent_slope_per_s: 1.25 # the descent envelope: sink rate <= descent_offset_mps + slope * feet height
   descent_offset_mps: 0.3
 weights:                  # residual = weight * error (least squares)
   x: 10.0                 # at touchdown: m
@@ -34,3 +34,6 @@ solver:
 validity:                 # a plan that ends farther off is no plan: the arbiter falls back
   max_miss_m: 1.0
   max_speed_error_mps: 1.0
+robustness:               # the descent envelope guards against what the plan cannot foresee:
+  envelope_full_at_mps2: 1.0  # its weight grows with the measured unexplained vertical acceleration (rms), full from this (0: always full)
+  disturbance_memory_s: 1.0   # how long a disturbance is remembered

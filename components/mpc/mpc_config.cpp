@@ -56,6 +56,13 @@ MpcConfig parse_mpc_config(const ConfigNode& root) {
   const ConfigNode v = root.child("validity");
   c.max_miss_m = v.number("max_miss_m", 0.0, 100.0);
   c.max_speed_error_mps = v.number("max_speed_error_mps", 0.0, 100.0);
+
+  // Optional: without it the envelope is always fully on (the MPC before it).
+  if (root.has("robustness")) {
+    const ConfigNode r = root.child("robustness");
+    c.envelope_full_at_mps2 = r.number("envelope_full_at_mps2", 0.0, 1e3);
+    c.disturbance_memory_s = r.number("disturbance_memory_s", 0.01, 100.0);
+  }
   root.check_no_unknown_keys();
   return c;
 }

@@ -46,6 +46,11 @@ struct MpcConfig {
   /// plan: the command is marked invalid and the arbiter falls back.
   double max_miss_m = 0.0;
   double max_speed_error_mps = 0.0;
+  /// The descent envelope's weight in proportion to the disturbance the
+  /// plan model does not explain (disturbance_estimate.h): full from this
+  /// rms vertical acceleration up, none without any; 0: always full.
+  double envelope_full_at_mps2 = 0.0;
+  double disturbance_memory_s = 1.0;  ///< how long a disturbance is remembered
 };
 
 MpcConfig load_mpc_config(const std::filesystem::path& file);

@@ -24,11 +24,14 @@ MpcGuidance::MpcGuidance(const MpcConfig& config, const VehicleConfig& vehicle)
     : config_(config),
       vehicle_(vehicle),
       plan_(static_cast<std::size_t>(LandingPlanCost::parameter_count(config))),
-      last_flown_(kControls, 0.0) {}
+      last_flown_(kControls, 0.0),
+      disturbance_(config.disturbance_memory_s, vehicle.step_s) {}
 
 void MpcGuidance::reset() {
   warm_ = false;
   engine_sum_ = 0.0;
+  disturbance_.reset();
+  last_command_.reset();
   stats_ = {};
 }
 
@@ -65,33 +68,45 @@ void MpcGuidance::cold_start(const Measurement& m, double mass_kg) {
 
 // The engine burns off or between its minimum and top: a plan below the
 // minimum flies as minimum-throttle pulses of the same mean.
-double MpcGuidance::realise_throttle(double p) {
+double MpcGuidance::pulse_throttle(double p) {
   const double minimum = vehicle_.main_throttle_offset;
-  double flown = p;
-  if (p < minimum) {
-    engine_sum_ += p;
-    flown = engine_sum_ >= 0.5 * minimum ? minimum : 0.0;
-    engine_sum_ -= flown;
-  } else {
+  if (p >= minimum) {
     engine_sum_ = 0.0;
+    return p;
   }
-  if (flown <= 0.0)
-    return 0.0;
-  // fe > 0 is the engine on; fe = 0+ its minimum.
-  return std::max((flown - minimum) / vehicle_.main_throttle_gain, 1e-9);
+  engine_sum_ += p;
+  const double flown = engine_sum_ >= 0.5 * minimum ? minimum : 0.0;
+  engine_sum_ -= flown;
+  return flown;
 }
 
-bool MpcGuidance::solve(const Measurement& m, const PlanModel& model,
+MpcConfig MpcGuidance::weighed_for(const Measurement& m, const PlanState<double>& start) {
+  // Only the vertical axis: the side thrusters' dead band and pulses (the
+  // arbiter's) would read as a disturbance sideways.
+  if (last_command_ && last_command_->step + 1 == m.step) {
+    const PlanState<double> predicted = plan_step(last_command_->model, last_command_->start,
+                                                  last_command_->control, vehicle_.step_s);
+    disturbance_.observe((start.vy - predicted.vy) / vehicle_.step_s);
+  }
+  MpcConfig weighed = config_;
+  if (config_.envelope_full_at_mps2 > 0.0) {
+    weighed.weights.descent *=
+        std::min(1.0, disturbance_.rms_mps2() / config_.envelope_full_at_mps2);
+  }
+  return weighed;
+}
+
+bool MpcGuidance::solve(const Measurement& m, const MpcConfig& config, const PlanModel& model,
                         const PlanState<double>& start, int max_iterations) {
   const double expected_horizon = plan_.back();  // within its bounds on either path
   ceres::Problem problem;
   auto* cost = new ceres::DynamicAutoDiffCostFunction<LandingPlanCost, kStride>(new LandingPlanCost(
-      model, config_, vehicle_.main_flow_kgps_per_throttle, start, last_flown_, expected_horizon));
-  cost->AddParameterBlock(LandingPlanCost::parameter_count(config_));
-  cost->SetNumResiduals(LandingPlanCost::residual_count(config_));
+      model, config, vehicle_.main_flow_kgps_per_throttle, start, last_flown_, expected_horizon));
+  cost->AddParameterBlock(LandingPlanCost::parameter_count(config));
+  cost->SetNumResiduals(LandingPlanCost::residual_count(config));
   double* z = plan_.data();
   problem.AddResidualBlock(cost, nullptr, z);
-  for (int k = 0; k < config_.knots; ++k) {
+  for (int k = 0; k < config.knots; ++k) {
     problem.SetParameterLowerBound(z, kControls * k + kThrottle, 0.0);
     problem.SetParameterUpperBound(z, kControls * k + kThrottle, 1.0);
     for (int c : {kSide, kNozzle}) {
@@ -99,9 +114,9 @@ bool MpcGuidance::solve(const Measurement& m, const PlanModel& model,
       problem.SetParameterUpperBound(z, kControls * k + c, 1.0);
     }
   }
-  const int horizon_index = kControls * config_.knots;
-  problem.SetParameterLowerBound(z, horizon_index, config_.horizon_min_s);
-  problem.SetParameterUpperBound(z, horizon_index, config_.horizon_max_s);
+  const int horizon_index = kControls * config.knots;
+  problem.SetParameterLowerBound(z, horizon_index, config.horizon_min_s);
+  problem.SetParameterUpperBound(z, horizon_index, config.horizon_max_s);
 
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
@@ -111,22 +126,20 @@ bool MpcGuidance::solve(const Measurement& m, const PlanModel& model,
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
 
-  const PlanEnd<double> end = roll_out(model, config_, vehicle_.main_flow_kgps_per_throttle, start,
+  const PlanEnd<double> end = roll_out(model, config, vehicle_.main_flow_kgps_per_throttle, start,
                                        z, [](int, const PlanState<double>&) {});
   stats_.iterations += static_cast<int>(summary.iterations.size()) - 1;
   stats_.converged = summary.termination_type == ceres::CONVERGENCE;
   stats_.horizon_s = plan_.back();
   stats_.miss_m = std::hypot(end.touchdown.x, end.feet_height);
-  stats_.speed_error_mps =
-      std::hypot(end.touchdown.vx, end.touchdown.vy - config_.touchdown_vy_mps);
+  stats_.speed_error_mps = std::hypot(end.touchdown.vx, end.touchdown.vy - config.touchdown_vy_mps);
   spdlog::debug(
       "mpc step {}: {} iterations ({}), horizon {:.3f} s, plan ends {:.3f} m and {:.3f} m/s off "
       "its touchdown",
       m.step, summary.iterations.size() - 1, stats_.converged ? "converged" : "at the cap",
       stats_.horizon_s, stats_.miss_m, stats_.speed_error_mps);
   return summary.termination_type != ceres::FAILURE && finite(plan_) &&
-         stats_.miss_m <= config_.max_miss_m &&
-         stats_.speed_error_mps <= config_.max_speed_error_mps;
+         stats_.miss_m <= config.max_miss_m && stats_.speed_error_mps <= config.max_speed_error_mps;
 }
 
 std::optional<ActuatorCommand> MpcGuidance::command(const Measurement& m) {
@@ -134,10 +147,14 @@ std::optional<ActuatorCommand> MpcGuidance::command(const Measurement& m) {
     return ActuatorCommand{};
   const PlanModel model = plan_model(vehicle_, std::max(0.0, m.propellant_kg));
   const PlanState<double> start = plan_state(model, m);
+  const MpcConfig config = weighed_for(m, start);
+  last_command_.reset();
   stats_ = {};
+  stats_.envelope_weight =
+      config_.weights.descent > 0.0 ? config.weights.descent / config_.weights.descent : 1.0;
   bool usable = false;
   if (warm_) {
-    usable = solve(m, model, start, config_.max_iterations_warm);
+    usable = solve(m, config, model, start, config_.max_iterations_warm);
     stats_.retried = !usable;
   }
   // A warm start that leads nowhere (a gust, or a first plan stopped at its
@@ -145,7 +162,7 @@ std::optional<ActuatorCommand> MpcGuidance::command(const Measurement& m) {
   // falls back only when that fails too.
   if (!usable) {
     cold_start(m, model.mass_kg);
-    usable = solve(m, model, start, config_.max_iterations_cold);
+    usable = solve(m, config, model, start, config_.max_iterations_cold);
   }
   if (!usable) {
     warm_ = false;
@@ -154,10 +171,16 @@ std::optional<ActuatorCommand> MpcGuidance::command(const Measurement& m) {
   warm_ = true;
   for (int c = 0; c < kControls; ++c)
     last_flown_[static_cast<std::size_t>(c)] = plan_[static_cast<std::size_t>(c)];
+  const double throttle = pulse_throttle(config_.throttle_max * plan_[kThrottle]);
   ActuatorCommand out;
-  out.fe = realise_throttle(config_.throttle_max * plan_[kThrottle]);
+  // fe > 0 is the engine on; fe = 0+ its minimum.
+  out.fe =
+      throttle > 0.0
+          ? std::max((throttle - vehicle_.main_throttle_offset) / vehicle_.main_throttle_gain, 1e-9)
+          : 0.0;
   out.fs = plan_[kSide];
   out.psi_rad = config_.nozzle_max_rad * plan_[kNozzle];
+  last_command_ = Flown{m.step, model, start, {throttle, out.fs, out.psi_rad}};
   // The next plan starts one step later, one step nearer touchdown.
   plan_.back() = std::max(config_.horizon_min_s, plan_.back() - vehicle_.step_s);
   return out;

@@ -11,6 +11,13 @@
 //   - the side power: as planned; the arbiter's side modulation
 //     (--side-modulation sigma-delta) realises what lies in the dead band;
 //   - the nozzle: as planned.
+// Its descent envelope, a margin against what the plan cannot foresee, is
+// weighed in proportion to the disturbance it measures (the vertical
+// acceleration its model did not predict for the command it sent), so that a
+// vehicle meeting none brakes late and hard, near the propellant optimum.
+// While another source flies (above a switch, in a blend) the MPC's command
+// is not what flew, the difference reads as a disturbance, and the envelope
+// is on until about a second after the MPC takes over.
 // The budget is an iteration cap, never time, and the solver runs on one
 // thread with dense linear algebra, so a command depends on its inputs alone.
 // A plan that ends farther from its touchdown than the validity bounds, or a
@@ -21,6 +28,7 @@
 #include <optional>
 #include <vector>
 
+#include "components/mpc/disturbance_estimate.h"
 #include "components/mpc/mpc_config.h"
 #include "components/mpc/plan_model.h"
 #include "sim/signals.h"
@@ -36,6 +44,7 @@ struct MpcSolveStats {
   double horizon_s = 0.0;
   double miss_m = 0.0;           ///< of the plan's touchdown from the target
   double speed_error_mps = 0.0;  ///< of the plan's touchdown velocity
+  double envelope_weight = 0.0;  ///< the descent envelope's share of its weight, [0, 1]
 };
 
 /// Copyable; reset() for every episode.
@@ -51,9 +60,20 @@ class MpcGuidance {
   void cold_start(const Measurement& m, double mass_kg);
   /// Improves plan_ from its current value within the budget; whether the
   /// result is usable (the validity bounds, finite, no solver failure).
-  bool solve(const Measurement& m, const PlanModel& model, const PlanState<double>& start,
-             int max_iterations);
-  double realise_throttle(double p);
+  bool solve(const Measurement& m, const MpcConfig& config, const PlanModel& model,
+             const PlanState<double>& start, int max_iterations);
+  /// The throttle the engine flies for a planned p (the pulse train).
+  double pulse_throttle(double p);
+  /// Observes what the last command did and weighs the envelope for this step.
+  MpcConfig weighed_for(const Measurement& m, const PlanState<double>& start);
+
+  /// The last step's command and the state it was flown from.
+  struct Flown {
+    std::int64_t step = 0;
+    PlanModel model;
+    PlanState<double> start;
+    PlanControl<double> control;
+  };
 
   MpcConfig config_;
   VehicleConfig vehicle_;
@@ -61,6 +81,8 @@ class MpcGuidance {
   std::vector<double> last_flown_;  ///< the first knot flown last step, normalised
   bool warm_ = false;
   double engine_sum_ = 0.0;  ///< the throttle pulse train's running error
+  DisturbanceEstimate disturbance_;
+  std::optional<Flown> last_command_;
   MpcSolveStats stats_;
 };
 

@@ -33,6 +33,9 @@ expect_refused "--controller: expected a source" "$mc" --controller pid/pid --ep
 sed 's/^  x: [0-9.]*/  x: -4.0/' "$(dirname "$0")/../../config/mpc.yaml" > "$work/bad_mpc.yaml"
 expect_refused "bad_mpc.yaml: weights.x: expected a number in [0, 1000000], got '-4.0'" "$mc" \
   --controller mpc --mpc "$work/bad_mpc.yaml" --episodes 1
+sed 's/^  disturbance_memory_s: [0-9.]*/  disturbance_memory_s: 0/' "$(dirname "$0")/../../config/mpc.yaml" > "$work/bad_memory.yaml"
+expect_refused "bad_memory.yaml: robustness.disturbance_memory_s: expected a number in [0.01, 100], got '0'" "$mc" \
+  --controller mpc --mpc "$work/bad_memory.yaml" --episodes 1
 expect_refused "--scenario: expected one of" "$mc" --scenario windy --episodes 1
 expect_refused "--wind: expected one of" "$mc" --wind gale --episodes 1
 expect_refused "--tvc: expected on or off" "$mc" --tvc maybe --episodes 1

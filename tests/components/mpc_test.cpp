@@ -4,10 +4,15 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "components/dynamics/dynamics.h"
+#include "components/mpc/disturbance_estimate.h"
 #include "components/mpc/mpc_config.h"
+#include "components/mpc/mpc_guidance.h"
 #include "components/mpc/plan_model.h"
 #include "components/rig/campaign.h"
 #include "sim/actuators.h"
@@ -51,6 +56,55 @@ TEST(MpcPlanModel, PredictsTheSimulatedVehicleOverASecondOfPoweredFlight) {
   }
 }
 
+TEST(MpcDisturbanceEstimate, ConvergesToTheResidualsRmsAndForgetsItOverItsMemory) {
+  DisturbanceEstimate e(1.0, 1.0 / 60.0);
+  EXPECT_EQ(e.rms_mps2(), 0.0);
+  for (int k = 0; k < 600; ++k)  // ten memories of +-3 m/s^2
+    e.observe(k % 2 == 0 ? 3.0 : -3.0);
+  EXPECT_NEAR(e.rms_mps2(), 3.0, 1e-3);
+  for (int k = 0; k < 60; ++k)  // one memory of nothing: the mean square falls by e
+    e.observe(0.0);
+  EXPECT_NEAR(e.rms_mps2(), 3.0 * std::exp(-0.5), 0.02);
+  e.reset();
+  EXPECT_EQ(e.rms_mps2(), 0.0);
+}
+
+// The shipped MPC flown on the Simbody vehicle from rest 20 m up, in calm
+// air with no noise, or with a vertical force the plan model does not know
+// (+-100 N, alternating each step); the descent envelope's weight at each
+// step until a foot touches.
+std::vector<double> envelope_weights(bool shaken) {
+  const VehicleConfig v = testing::shipped_vehicle();
+  MpcGuidance mpc(load_mpc_config(shipped_config_dir() / "mpc.yaml"), v);
+  Dynamics dynamics(v, testing::shipped_scenarios().rules);
+  RigidPose pose;
+  pose.y_m = 20.0;
+  VehicleState s = dynamics.reset(testing::calm_start(pose));
+  std::vector<double> weights;
+  while (!s.foot_contact[0] && !s.foot_contact[1] && weights.size() < 600) {
+    const std::optional<ActuatorCommand> command = mpc.command(exact_measurement(s));
+    if (!command)
+      break;
+    weights.push_back(mpc.last_solve().envelope_weight);
+    const double push = shaken ? (weights.size() % 2 == 0 ? 100.0 : -100.0) : 0.0;
+    s = dynamics.step(*command, WindForce{0.0, push});
+  }
+  return weights;
+}
+
+TEST(MpcGuidance, KeepsItsDescentEnvelopeInProportionToTheDisturbanceItMeasures) {
+  // Calm: the plan model explains the motion (it leaves at most 0.0017
+  // m/s^2 rms, measured), so the envelope stays off and the plan brakes
+  // late and hard. Shaken (3.3 m/s^2 rms unexplained): fully on from the
+  // first second to the ground.
+  const std::vector<double> calm = envelope_weights(false);
+  ASSERT_GT(calm.size(), 120u);
+  EXPECT_LT(*std::max_element(calm.begin(), calm.end()), 0.1);
+  const std::vector<double> shaken = envelope_weights(true);
+  ASSERT_GT(shaken.size(), 120u);
+  EXPECT_EQ(*std::min_element(shaken.begin() + 60, shaken.end()), 1.0);
+}
+
 CampaignOptions mpc_campaign() {
   CampaignOptions o;
   o.controller = "mpc";
@@ -61,8 +115,8 @@ CampaignOptions mpc_campaign() {
 
 TEST(MpcGuidance, LandsFixedReferenceEpisodesSoftlyAndNearTheTarget) {
   // 20 fixed reference episodes (kick, gusts, actuator and sensor noise).
-  // Measured with the shipped settings on 100 episodes of seed 5: 100
-  // landed, miss 0.019 m, touchdown speed 0.32 m/s; the bars are far from
+  // Measured with the shipped settings on 200 episodes of seed 5: 200
+  // landed, miss 0.018 m, touchdown speed 0.27 m/s; the bars are far from
   // those, so another build's last bits cannot cross them. A warm start
   // that leads nowhere is solved again from the cold guess within the step:
   // without that, every episode's second step fell back (the first plan
@@ -84,24 +138,50 @@ TEST(MpcGuidance, LandsFixedReferenceEpisodesSoftlyAndNearTheTarget) {
   EXPECT_LE(fell_back, 4);
 }
 
+// The shipped settings with `from` replaced by `to` (each must be there), in a
+// temporary file.
+std::filesystem::path mpc_settings_with(
+    const std::string& name, std::initializer_list<std::pair<const char*, const char*>> changes) {
+  const std::filesystem::path file = ::testing::TempDir() + "/" + name;
+  std::string text = read_file(shipped_config_dir() / "mpc.yaml");
+  for (const auto& [from, to] : changes) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos)
+      text.replace(at, std::string(from).size(), to);
+  }
+  write_file_atomically(file, text);
+  return file;
+}
+
+TEST(MpcGuidance, FliesACalmStartWithin30PercentOfThePropellantOptimum) {
+  // From rest 20 m up (the calm set: no noise, no kick, no gust) the
+  // optimum, free fall then full thrust, burns 0.94 kg. With the envelope
+  // kept whatever the disturbance it brakes early for noise that never
+  // comes. Measured: 1.08 kg, against 1.54 kg with the envelope always on.
+  CampaignOptions o = mpc_campaign();
+  o.scenario = "calm";
+  const EpisodeRecord relaxed = LocalRig(make_rig_setup(o)).run_episode(1, 0);
+  o.mpc_file = mpc_settings_with("mpc_envelope_always.yaml",
+                                 {{"envelope_full_at_mps2: ", "envelope_full_at_mps2: 0 #"}});
+  const EpisodeRecord always = LocalRig(make_rig_setup(o)).run_episode(1, 0);
+  ASSERT_EQ(relaxed.result.outcome, Outcome::kLanded);
+  ASSERT_EQ(always.result.outcome, Outcome::kLanded);
+  EXPECT_LT(relaxed.result.fuel_kg, 1.3 * 0.94);
+  EXPECT_GT(always.result.fuel_kg - relaxed.result.fuel_kg, 0.1);
+}
+
 TEST(MpcGuidance, WithNoUsablePlanEveryStepFallsBackToPidAndFliesPidsEpisode) {
   // Validity bounds no plan can meet: the MPC sends no command, the arbiter
   // falls back to pid at every step until touchdown, and the episode is the
   // PID's own, bit for bit.
-  const std::filesystem::path bad = ::testing::TempDir() + "/mpc_never.yaml";
   // (and a budget of one iteration, so that the test is quick)
-  std::string text = read_file(shipped_config_dir() / "mpc.yaml");
-  for (const auto& [from, to] : {std::pair{"max_miss_m: 1.0", "max_miss_m: 0.0"},
-                                 {"max_speed_error_mps: 1.0", "max_speed_error_mps: 0.0"},
-                                 {"max_iterations_cold: 50", "max_iterations_cold: 1"},
-                                 {"max_iterations_warm: 15", "max_iterations_warm: 1"}}) {
-    const std::size_t at = text.find(from);
-    ASSERT_NE(at, std::string::npos) << from;
-    text.replace(at, std::string(from).size(), to);
-  }
-  write_file_atomically(bad, text);
   CampaignOptions o = mpc_campaign();
-  o.mpc_file = bad;
+  o.mpc_file =
+      mpc_settings_with("mpc_never.yaml", {{"max_miss_m: 1.0", "max_miss_m: 0.0"},
+                                           {"max_speed_error_mps: 1.0", "max_speed_error_mps: 0.0"},
+                                           {"max_iterations_cold: 50", "max_iterations_cold: 1"},
+                                           {"max_iterations_warm: 15", "max_iterations_warm: 1"}});
   LocalRig mpc(make_rig_setup(o));
   o.controller = "pid";
   LocalRig pid(make_rig_setup(o));
