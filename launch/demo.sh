@@ -2,12 +2,13 @@
 # The main job: installs what is missing, builds, then runs a Monte Carlo
 # campaign over DDS for each guidance law on the same seeds and prints the
 # comparison, paired on the episodes: the best configuration the project
-# ships — HYDESTOC tuned (DDPG above h_switch, PID below with the HYDESTOC
-# gains, a blended handover, side-thruster modulation) — and beside it the
-# study's laws: the reference PID, DDPG with the shipped policy and the
-# study's HYDESTOC (the same switch, the reference PID, no blend, no
-# modulation); and the MPC guidance alone (config/mpc.yaml, modulated side
-# thrusters). Run folders land under runs/demo-<time>/.
+# ships — DDPG over the MPC (DDPG above h_switch, the MPC below, a blended
+# handover, side-thruster modulation) — then HYDESTOC tuned (the same with
+# the PID and the HYDESTOC gains below), and beside them the study's laws:
+# the reference PID, DDPG with the shipped policy and the study's HYDESTOC
+# (the same switch, the reference PID, no blend, no modulation); and the
+# MPC guidance alone (config/mpc.yaml, modulated side thrusters). Run
+# folders land under runs/demo-<time>/.
 #   launch/demo.sh [--episodes N] [--seed S] [--scenario SET] [--policy FILE] [--h-switch M]
 #                  [--gains FILE]   (the study's laws' PID gains; default: the reference PID)
 set -euo pipefail
@@ -15,7 +16,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 usage_on_help "$@"
 episodes=30; seed=1; scenario=reference; h_switch=8
 policy="$root/config/policies/ddpg-reference.json"; gains=()
-tuned=(--gains "$root/config/pid_gains_hydestoc.yaml" --blend-steps 60 --side-modulation sigma-delta)
+switches=(--blend-steps 60 --side-modulation sigma-delta)
+tuned=(--gains "$root/config/pid_gains_hydestoc.yaml" "${switches[@]}")
 while [ $# -gt 0 ]; do
   case "$1" in
     --episodes) episodes="$2"; shift 2 ;;
@@ -31,7 +33,7 @@ if in_source_tree; then "$root/launch/deps.sh"; fi
 ensure_built
 out="$runs/demo-$(date +%Y%m%d-%H%M%S)"
 mkdir -p "$out"
-laws=(hydestoc-tuned pid ddpg hydestoc mpc)
+laws=(ddpg-mpc hydestoc-tuned pid ddpg hydestoc mpc)
 for law in "${laws[@]}"; do
   echo "== $law over DDS: $episodes $scenario episodes from seed $seed"
   case "$law" in
@@ -39,6 +41,7 @@ for law in "${laws[@]}"; do
     ddpg) members=(hydestoc --policy "$policy" --controller ddpg) ;;
     hydestoc) members=(hydestoc --policy "$policy" --controller hydestoc --h-switch "$h_switch" "${gains[@]}") ;;
     hydestoc-tuned) members=(hydestoc --policy "$policy" --controller hydestoc --h-switch "$h_switch" "${tuned[@]}") ;;
+    ddpg-mpc) members=(ddpg-mpc --policy "$policy" --controller ddpg/mpc --h-switch "$h_switch" "${switches[@]}") ;;
     mpc) members=(mpc --controller mpc --side-modulation sigma-delta) ;;
   esac
   "$root/launch/montecarlo.sh" "${members[@]}" --scenario "$scenario" \

@@ -31,7 +31,7 @@ void MpcGuidance::reset() {
   warm_ = false;
   engine_sum_ = 0.0;
   disturbance_.reset();
-  last_command_.reset();
+  last_sent_.reset();
   stats_ = {};
 }
 
@@ -80,20 +80,20 @@ double MpcGuidance::pulse_throttle(double p) {
   return flown;
 }
 
-MpcConfig MpcGuidance::weighed_for(const Measurement& m, const PlanState<double>& start) {
-  // Only the vertical axis: the side thrusters' dead band and pulses (the
-  // arbiter's) would read as a disturbance sideways.
-  if (last_command_ && last_command_->step + 1 == m.step) {
-    const PlanState<double> predicted = plan_step(last_command_->model, last_command_->start,
-                                                  last_command_->control, vehicle_.step_s);
-    disturbance_.observe((start.vy - predicted.vy) / vehicle_.step_s);
-  }
-  MpcConfig weighed = config_;
-  if (config_.envelope_full_at_mps2 > 0.0) {
-    weighed.weights.descent *=
-        std::min(1.0, disturbance_.rms_mps2() / config_.envelope_full_at_mps2);
-  }
-  return weighed;
+void MpcGuidance::observe_last_command(const Measurement& m, const PlanState<double>& start) {
+  if (!last_sent_ || last_sent_->step + 1 != m.step)
+    return;
+  const PlanState<double> predicted =
+      plan_step(last_sent_->model, last_sent_->start, last_sent_->control, vehicle_.step_s);
+  // Only the vertical axis: sideways the thrusters' dead band and the
+  // arbiter's pulses would read as a disturbance.
+  disturbance_.observe((start.vy - predicted.vy) / vehicle_.step_s);
+}
+
+double MpcGuidance::envelope_weight() const {
+  if (config_.envelope_full_at_mps2 <= 0.0)
+    return 1.0;
+  return std::min(1.0, disturbance_.rms_mps2() / config_.envelope_full_at_mps2);
 }
 
 bool MpcGuidance::solve(const Measurement& m, const MpcConfig& config, const PlanModel& model,
@@ -147,11 +147,12 @@ std::optional<ActuatorCommand> MpcGuidance::command(const Measurement& m) {
     return ActuatorCommand{};
   const PlanModel model = plan_model(vehicle_, std::max(0.0, m.propellant_kg));
   const PlanState<double> start = plan_state(model, m);
-  const MpcConfig config = weighed_for(m, start);
-  last_command_.reset();
+  observe_last_command(m, start);
+  last_sent_.reset();
   stats_ = {};
-  stats_.envelope_weight =
-      config_.weights.descent > 0.0 ? config.weights.descent / config_.weights.descent : 1.0;
+  stats_.envelope_weight = envelope_weight();
+  MpcConfig config = config_;
+  config.weights.descent *= stats_.envelope_weight;
   bool usable = false;
   if (warm_) {
     usable = solve(m, config, model, start, config_.max_iterations_warm);
@@ -180,7 +181,7 @@ std::optional<ActuatorCommand> MpcGuidance::command(const Measurement& m) {
           : 0.0;
   out.fs = plan_[kSide];
   out.psi_rad = config_.nozzle_max_rad * plan_[kNozzle];
-  last_command_ = Flown{m.step, model, start, {throttle, out.fs, out.psi_rad}};
+  last_sent_ = Sent{m.step, model, start, {throttle, out.fs, out.psi_rad}};
   // The next plan starts one step later, one step nearer touchdown.
   plan_.back() = std::max(config_.horizon_min_s, plan_.back() - vehicle_.step_s);
   return out;

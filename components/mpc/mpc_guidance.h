@@ -12,12 +12,12 @@
 //     (--side-modulation sigma-delta) realises what lies in the dead band;
 //   - the nozzle: as planned.
 // Its descent envelope, a margin against what the plan cannot foresee, is
-// weighed in proportion to the disturbance it measures (the vertical
+// weighted in proportion to the disturbance it measures (the vertical
 // acceleration its model did not predict for the command it sent), so that a
 // vehicle meeting none brakes late and hard, near the propellant optimum.
 // While another source flies (above a switch, in a blend) the MPC's command
 // is not what flew, the difference reads as a disturbance, and the envelope
-// is on until about a second after the MPC takes over.
+// stays on after the MPC takes over until the estimate has forgotten it.
 // The budget is an iteration cap, never time, and the solver runs on one
 // thread with dense linear algebra, so a command depends on its inputs alone.
 // A plan that ends farther from its touchdown than the validity bounds, or a
@@ -64,11 +64,14 @@ class MpcGuidance {
              const PlanState<double>& start, int max_iterations);
   /// The throttle the engine flies for a planned p (the pulse train).
   double pulse_throttle(double p);
-  /// Observes what the last command did and weighs the envelope for this step.
-  MpcConfig weighed_for(const Measurement& m, const PlanState<double>& start);
+  /// Compares the motion since the last step with what the command sent
+  /// then should have done, and feeds the difference to disturbance_.
+  void observe_last_command(const Measurement& m, const PlanState<double>& start);
+  /// The descent envelope's share of its weight for the disturbance seen.
+  double envelope_weight() const;
 
-  /// The last step's command and the state it was flown from.
-  struct Flown {
+  /// A step's command as sent and the state it was planned from.
+  struct Sent {
     std::int64_t step = 0;
     PlanModel model;
     PlanState<double> start;
@@ -82,7 +85,7 @@ class MpcGuidance {
   bool warm_ = false;
   double engine_sum_ = 0.0;  ///< the throttle pulse train's running error
   DisturbanceEstimate disturbance_;
-  std::optional<Flown> last_command_;
+  std::optional<Sent> last_sent_;
   MpcSolveStats stats_;
 };
 

@@ -69,17 +69,17 @@ TEST(MpcDisturbanceEstimate, ConvergesToTheResidualsRmsAndForgetsItOverItsMemory
   EXPECT_EQ(e.rms_mps2(), 0.0);
 }
 
-// The shipped MPC flown on the Simbody vehicle from rest 20 m up, in calm
-// air with no noise, or with a vertical force the plan model does not know
-// (+-100 N, alternating each step); the descent envelope's weight at each
-// step until a foot touches.
-std::vector<double> envelope_weights(bool shaken) {
+// `mpc` flown on the Simbody vehicle from rest 20 m up (after a reset), in
+// calm air with no noise, or with a vertical force the plan model does not
+// know (+-100 N, alternating each step); the descent envelope's weight at
+// each step until a foot touches.
+std::vector<double> envelope_weights(MpcGuidance& mpc, bool shaken) {
   const VehicleConfig v = testing::shipped_vehicle();
-  MpcGuidance mpc(load_mpc_config(shipped_config_dir() / "mpc.yaml"), v);
   Dynamics dynamics(v, testing::shipped_scenarios().rules);
   RigidPose pose;
   pose.y_m = 20.0;
   VehicleState s = dynamics.reset(testing::calm_start(pose));
+  mpc.reset();
   std::vector<double> weights;
   while (!s.foot_contact[0] && !s.foot_contact[1] && weights.size() < 600) {
     const std::optional<ActuatorCommand> command = mpc.command(exact_measurement(s));
@@ -93,16 +93,18 @@ std::vector<double> envelope_weights(bool shaken) {
 }
 
 TEST(MpcGuidance, KeepsItsDescentEnvelopeInProportionToTheDisturbanceItMeasures) {
-  // Calm: the plan model explains the motion (it leaves at most 0.0017
-  // m/s^2 rms, measured), so the envelope stays off and the plan brakes
-  // late and hard. Shaken (3.3 m/s^2 rms unexplained): fully on from the
-  // first second to the ground.
-  const std::vector<double> calm = envelope_weights(false);
-  ASSERT_GT(calm.size(), 120u);
-  EXPECT_LT(*std::max_element(calm.begin(), calm.end()), 0.1);
-  const std::vector<double> shaken = envelope_weights(true);
+  // Shaken (3.3 m/s^2 rms unexplained): fully on from the first second to
+  // the ground. Then, reset, calm: the plan model explains the motion (it
+  // leaves at most 0.0017 m/s^2 rms, measured), so the envelope stays off
+  // and the plan brakes late and hard; nothing of the shaken episode is
+  // remembered.
+  MpcGuidance mpc(load_mpc_config(shipped_config_dir() / "mpc.yaml"), testing::shipped_vehicle());
+  const std::vector<double> shaken = envelope_weights(mpc, true);
   ASSERT_GT(shaken.size(), 120u);
   EXPECT_EQ(*std::min_element(shaken.begin() + 60, shaken.end()), 1.0);
+  const std::vector<double> calm = envelope_weights(mpc, false);
+  ASSERT_GT(calm.size(), 120u);
+  EXPECT_LT(*std::max_element(calm.begin(), calm.end()), 0.1);
 }
 
 CampaignOptions mpc_campaign() {
