@@ -3,7 +3,7 @@
 // How much of the vehicle's motion the plan model does not explain: the
 // running root-mean-square of the vertical acceleration left over when the
 // step's measured change of velocity is compared with what the plan model
-// predicts for the command flown (thrust noise, gusts, a kick, sensor
+// predicts for the command sent (thrust noise, gusts, a kick, sensor
 // noise; the model's own error is far below them). The MPC keeps its
 // descent envelope, a margin for exactly these, in proportion to it, so a
 // vehicle that meets none brakes late and hard, near the propellant optimum.
