@@ -197,10 +197,26 @@ need_new_out() {
 
 # set_members SET: the members of SET in launch/sets.conf.
 set_members() {
-  local line
-  line=$(grep -E "^$1[[:space:]]" "$root/launch/sets.conf" | head -n 1) ||
-    die "unknown set '$1'; sets: $(grep -vE '^(#|$)' "$root/launch/sets.conf" | awk '{print $1}' | xargs)"
+  local line=""
+  [ "$1" = source ] || line=$(grep -E "^$1[[:space:]]" "$root/launch/sets.conf" | head -n 1 || true)
+  [ -n "$line" ] ||
+    die "unknown set '$1'; sets: $(grep -vE '^(#|$|source[[:space:]])' "$root/launch/sets.conf" | awk '{print $1}' | xargs)"
   echo "$line" | awk '{for (i = 2; i <= NF; i++) print $i}'
+}
+
+# The guidance sources of launch/sets.conf ("source NAME [FLAG [required]]").
+# guidance_sources: their names; is_guidance_source NAME. source_flag NAME:
+# its settings flag (empty: none). flag_source FLAG: the source whose
+# settings flag FLAG is (empty: none). source_required NAME: whether it must
+# be given its flag.
+guidance_sources() { awk '$1 == "source" {print $2}' "$root/launch/sets.conf" | xargs; }
+source_flag() { awk -v n="$1" '$1 == "source" && $2 == n {print $3}' "$root/launch/sets.conf"; }
+flag_source() {
+  if [ -n "$1" ]; then awk -v f="$1" '$1 == "source" && $3 == f {print $2}' "$root/launch/sets.conf"; fi
+}
+is_guidance_source() { [[ " $(guidance_sources) " == *" $1 "* ]]; }
+source_required() {
+  [ "$(awk -v n="$1" '$1 == "source" && $2 == n {print $4}' "$root/launch/sets.conf")" = required ]
 }
 
 # stop_pids FILE: SIGTERM each process listed, SIGKILL what is left after 5 s.

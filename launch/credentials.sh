@@ -20,7 +20,8 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 usage_on_help "$@"
 out=""
-roles="dynamics sensor wind arbiter pid ddpg mpc clock ctl recorder replay"
+all_roles="dynamics sensor wind arbiter $(guidance_sources) clock ctl recorder replay"
+roles="$all_roles"
 metadata=NONE
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -52,12 +53,12 @@ publishes() {
     sensor) echo "$member hydestoc_measurement" ;;
     wind) echo "$member hydestoc_wind_force" ;;
     arbiter) echo "$member hydestoc_actuator_command" ;;
-    pid | ddpg | mpc) echo "$member hydestoc_guidance_command" ;;
     clock) echo "hydestoc_roster hydestoc_episode_start hydestoc_tick hydestoc_control_ack" ;;
     ctl) echo "hydestoc_control" ;;
     recorder) echo "" ;;
     replay) echo "$member hydestoc_vehicle_state hydestoc_measurement hydestoc_wind_force hydestoc_guidance_command hydestoc_actuator_command" ;;
-    *) die "--roles: unknown role '$1' (dynamics sensor wind arbiter pid ddpg mpc clock ctl recorder replay)" ;;
+    *) is_guidance_source "$1" || die "--roles: unknown role '$1' ($all_roles)"
+      echo "$member hydestoc_guidance_command" ;;
   esac
 }
 for r in $roles; do publishes "$r" > /dev/null; done

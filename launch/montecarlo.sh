@@ -37,7 +37,7 @@ done
 set_name="$1"; shift
 set_members "$set_name" > /dev/null
 all_args=("$@")
-rig=""; rigs=1; record=""; flags=(); files=(); sources=()  # --policy, --mpc: for the members too
+rig=""; rigs=1; record=""; flags=(); files=(); sources=()  # sources' settings: for the members too
 only=()
 while [ $# -gt 0 ]; do
   if [ $# -ge 2 ] && peer_flags "$1" "$2"; then shift 2; continue; fi
@@ -47,9 +47,13 @@ while [ $# -gt 0 ]; do
     --record) record="$2"; shift 2 ;;
     --only) only=(--only "$2"); shift 2 ;;
     --vehicle|--scenarios|--gains) files+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
-    --policy|--mpc) sources+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
     --isolated) shift ;;  # done above
-    *) flags+=("$1"); shift ;;
+    *)
+      if [ $# -ge 2 ] && [ -n "$(flag_source "$1")" ]; then
+        sources+=("$1" "$2"); flags+=("$1" "$2"); shift 2
+      else
+        flags+=("$1"); shift
+      fi ;;
   esac
 done
 if [ -n "$record" ]; then

@@ -34,12 +34,17 @@ hy=(--controller hydestoc --h-switch 8 --scenario reference --episodes 2 --seed 
   fail "montecarlo.sh hydestoc exited $?"
 local_twin "$work/local3" "${hy[@]}"
 cmp "$work/dds3/episodes.csv" "$work/local3/episodes.csv" || fail "hydestoc over DDS differs"
+# The MPC with settings of its own (a harder planned touchdown), which
+# montecarlo.sh and up.sh pass to the mpc member by its sets.conf line.
+sed 's/^  touchdown_vy_mps: [-0-9.]*/  touchdown_vy_mps: -0.6/' "$root/config/mpc.yaml" > "$work/mpc.yaml"
 mpc=(--controller pid --scenario reference --episodes 2 --seed 23 --side-modulation sigma-delta
      --switch-at 30:mode=mpc)
-"$root/launch/montecarlo.sh" mpc "${mpc[@]}" --out "$work/dds5" --log-level warn > /dev/null ||
-  fail "montecarlo.sh mpc exited $?"
-local_twin "$work/local5" "${mpc[@]}"
+"$root/launch/montecarlo.sh" mpc "${mpc[@]}" --mpc "$work/mpc.yaml" --out "$work/dds5" \
+  --log-level warn > /dev/null || fail "montecarlo.sh mpc exited $?"
+local_twin "$work/local5" "${mpc[@]}" --mpc "$work/mpc.yaml"
 cmp "$work/dds5/episodes.csv" "$work/local5/episodes.csv" || fail "mpc over DDS differs"
 grep -q "30:mode=mpc" "$work/dds5/episodes.csv" || fail "the swap to mpc is not recorded"
+local_twin "$work/local6" "${mpc[@]}"
+cmp -s "$work/local5/episodes.csv" "$work/local6/episodes.csv" && fail "the --mpc file changed nothing"
 echo "ok: DDS == local rig: pid, with a scheduled change, modulated, hydestoc with a DDPG source," \
-  "and a swap from pid to mpc"
+  "and a swap from pid to an mpc with its own settings file"
