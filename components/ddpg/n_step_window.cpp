@@ -13,7 +13,8 @@ NStepWindow::NStepWindow(int state_size, int action_size, int n, double gamma)
   rewards_.resize(static_cast<std::size_t>(n));
 }
 
-void NStepWindow::emit_oldest(const Eigen::VectorXf& next_state, bool done, ReplayBuffer& replay) {
+void NStepWindow::emit_oldest(const ReplayBuffer::Column& next_state, bool done,
+                              ReplayBuffer& replay) {
   // The first reward as it is, not added to 0 (which would turn -0.0 into
   // +0.0), so that n = 1 stores exactly the one-step reward.
   double ret = rewards_[static_cast<std::size_t>(first_)];
@@ -27,9 +28,9 @@ void NStepWindow::emit_oldest(const Eigen::VectorXf& next_state, bool done, Repl
   --held_;
 }
 
-void NStepWindow::add(const Eigen::VectorXf& state, const Eigen::VectorXf& action, double reward,
-                      const Eigen::VectorXf& next_state, bool terminal, bool truncated,
-                      ReplayBuffer& replay) {
+void NStepWindow::add(const ReplayBuffer::Column& state, const ReplayBuffer::Column& action,
+                      double reward, const ReplayBuffer::Column& next_state, bool terminal,
+                      bool truncated, ReplayBuffer& replay) {
   const int last = slot(held_);
   states_.col(last) = state;
   actions_.col(last) = action;

@@ -27,12 +27,13 @@ class NStepWindow {
 
   /// One step of the episode; `terminal` is a real end (no bootstrap),
   /// `truncated` an end without one.
-  void add(const Eigen::VectorXf& state, const Eigen::VectorXf& action, double reward,
-           const Eigen::VectorXf& next_state, bool terminal, bool truncated, ReplayBuffer& replay);
+  void add(const ReplayBuffer::Column& state, const ReplayBuffer::Column& action, double reward,
+           const ReplayBuffer::Column& next_state, bool terminal, bool truncated,
+           ReplayBuffer& replay);
 
  private:
   /// The oldest step's transition to `next_state`, then drops it.
-  void emit_oldest(const Eigen::VectorXf& next_state, bool done, ReplayBuffer& replay);
+  void emit_oldest(const ReplayBuffer::Column& next_state, bool done, ReplayBuffer& replay);
   int slot(int i) const { return (first_ + i) % n_; }
 
   int n_;
