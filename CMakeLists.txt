@@ -105,9 +105,10 @@ endif()
 # policies) into share/hydestoc/config, where an installed tool looks for it
 # (sim/base/config_dir.h), and the launch scripts. cpack -G DEB packs the
 # same.
+list(TRANSFORM hydestoc_guidance_sources PREPEND hydestoc- OUTPUT_VARIABLE hydestoc_source_nodes)
 install(TARGETS
   hydestoc-mc hydestoc-sim hydestoc-compare hydestoc-merge hydestoc-clock
-  hydestoc-dynamics hydestoc-sensor hydestoc-wind hydestoc-pid hydestoc-ddpg hydestoc-mpc
+  hydestoc-dynamics hydestoc-sensor hydestoc-wind hydestoc-pid ${hydestoc_source_nodes}
   hydestoc-arbiter hydestoc-ctl hydestoc-record hydestoc-replay
   hydestoc-policy hydestoc-train hydestoc-pidfit hydestoc-hswitch hydestoc-report hydestoc-ga
   hydestoc-crossval hydestoc-learncheck
@@ -129,7 +130,7 @@ install(FILES README.md DESTINATION share/doc/hydestoc)
 # laws and the trainer: find_package(hydestoc CONFIG) gives hydestoc::rig,
 # hydestoc::training, ... and hydestoc_CONFIG_DIR (the shipped
 # configuration). The DDS layer stays the nodes' own.
-set(hydestoc_exported base tool vehicle simbody_model sim components ddpg mpc rig training)
+set(hydestoc_exported base tool vehicle simbody_model sim components ${hydestoc_guidance_sources} rig training)
 foreach(name ${hydestoc_exported})
   set_target_properties(hydestoc_${name} PROPERTIES EXPORT_NAME ${name})
   list(APPEND hydestoc_exported_targets hydestoc_${name})

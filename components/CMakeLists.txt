@@ -66,9 +66,17 @@ foreach(node dynamics sensor wind arbiter ctl)
   add_executable(hydestoc-${node} ${node}/main.cpp)
   target_link_libraries(hydestoc-${node} PRIVATE hydestoc_bus)
 endforeach()
-foreach(node pid ddpg mpc)
-  add_executable(hydestoc-${node} ${node}/main.cpp)
-  target_link_libraries(hydestoc-${node} PRIVATE hydestoc_bus hydestoc_rig)
+add_executable(hydestoc-pid pid/main.cpp)
+target_link_libraries(hydestoc-pid PRIVATE hydestoc_bus hydestoc_rig)
+# The guidance sources besides the PID, each with its library hydestoc_NAME
+# and its node hydestoc-NAME: one main, the registry's entry named
+# (rig/guidance_source.cpp). The top level installs and exports them.
+set(hydestoc_guidance_sources ddpg mpc)
+set(hydestoc_guidance_sources ${hydestoc_guidance_sources} PARENT_SCOPE)
+foreach(source ${hydestoc_guidance_sources})
+  add_executable(hydestoc-${source} rig/source_node_main.cpp)
+  target_compile_definitions(hydestoc-${source} PRIVATE HYDESTOC_SOURCE_KIND="${source}")
+  target_link_libraries(hydestoc-${source} PRIVATE hydestoc_bus hydestoc_rig)
 endforeach()
 add_executable(hydestoc-clock
   clock/campaign_file.cpp

@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
   app.add_option("--seed", c.seed, "campaign seed (the same for every configuration)")
       ->capture_default_str();
   app.add_option("--wind", c.wind, "replace the set's wind");
-  app.add_option("--policy", c.policy_file, "the DDPG policy")->required();
+  app.add_option("--policy", c.settings_files[kDdpgSource], "the DDPG policy")->required();
   add_arbiter_options(app, c);
   add_jobs_option(app, c);
   app.add_option("--gains", c.gains_file, "PID gains (default: the shipped ones)");

@@ -19,8 +19,7 @@ RigSetup agent_only(const RigSetup& setup, bool tvc) {
   s.arbiter.side_modulation = setup.arbiter.side_modulation;
   s.schedule.clear();
   s.open_loop.reset();
-  s.policy.reset();
-  s.mpc.reset();
+  s.sources.clear();
   return s;
 }
 

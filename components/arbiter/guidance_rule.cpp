@@ -11,17 +11,13 @@ namespace {
 
 constexpr const char* kHydestoc = "hydestoc";
 
-bool known(const std::string& source) {
-  const auto& names = guidance_source_names();
-  return std::find(names.begin(), names.end(), source) != names.end();
+bool source_name(const std::string& name) {
+  return !name.empty() && name != kHydestoc && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+  });
 }
 
 }  // namespace
-
-const std::vector<std::string>& guidance_source_names() {
-  static const std::vector<std::string> names{kPidSource, kDdpgSource, kMpcSource};
-  return names;
-}
 
 std::string rule_name(const GuidanceRule& rule) {
   if (rule.lower.empty())
@@ -37,13 +33,14 @@ GuidanceRule parse_rule(const std::string& name, const std::string& what) {
   const auto slash = name.find('/');
   GuidanceRule rule{name.substr(0, slash),
                     slash == std::string::npos ? "" : name.substr(slash + 1)};
-  const bool ok = known(rule.upper) && (slash == std::string::npos || known(rule.lower)) &&
+  const bool ok = source_name(rule.upper) &&
+                  (slash == std::string::npos || source_name(rule.lower)) &&
                   rule.upper != rule.lower;
   if (!ok) {
-    throw InputError(fmt::format(
-        "{}: expected a source (pid, ddpg, mpc), hydestoc (ddpg/pid) or UPPER/LOWER of two "
-        "sources (e.g. ddpg/mpc), got '{}'",
-        what, name));
+    throw InputError(
+        fmt::format("{}: expected a source (e.g. pid), hydestoc (ddpg/pid) or UPPER/LOWER of two "
+                    "sources (e.g. ddpg/mpc), got '{}'",
+                    what, name));
   }
   return rule;
 }

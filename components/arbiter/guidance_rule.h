@@ -1,13 +1,15 @@
 #pragma once
 
 // Which guidance source flies: the arbiter's rule over named sources.
-//   a single source ("pid", "ddpg", "mpc"): it flies every step;
+//   a single source ("pid", "ddpg", "mpc", ...): it flies every step;
 //   an upper over a lower source ("UPPER/LOWER", e.g. "ddpg/mpc"): the upper
 //   one above h_switch, the lower one at or below it; "hydestoc" is the
 //   study's "ddpg/pid".
 // A source the rule wants that sent no usable command falls back in a fixed
 // order: the rule's other source, then "pid", then any other source there,
-// by name.
+// by name. The rule names sources without knowing them: which sources there
+// are is the rig's registry (components/rig/guidance_source.h) and, over
+// DDS, the roster.
 
 #include <string>
 #include <vector>
@@ -16,10 +18,6 @@ namespace hydestoc {
 
 inline constexpr const char* kPidSource = "pid";
 inline constexpr const char* kDdpgSource = "ddpg";
-inline constexpr const char* kMpcSource = "mpc";
-
-/// The guidance sources a rig can have, by name.
-const std::vector<std::string>& guidance_source_names();
 
 struct GuidanceRule {
   std::string upper = kPidSource;  ///< flies above h_switch (always, with no lower)
@@ -29,7 +27,8 @@ struct GuidanceRule {
 
 /// "pid", "mpc", "hydestoc", "ddpg/mpc", ...
 std::string rule_name(const GuidanceRule& rule);
-/// Parses a rule name; an unknown source or form is refused naming `what`.
+/// Parses a rule name; a malformed one (a source name is lower-case letters,
+/// digits, '-' and '_'; two sources must differ) is refused naming `what`.
 GuidanceRule parse_rule(const std::string& name, const std::string& what);
 /// The sources the rule flies (upper, then lower).
 std::vector<std::string> rule_sources(const GuidanceRule& rule);

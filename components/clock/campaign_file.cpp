@@ -51,7 +51,7 @@ void apply_campaign_file(const std::filesystem::path& file, const CLI::App& app,
   // The file's values are checked here, so that a refusal names the file
   // and its field rather than the flag the field stands for.
   try {
-    make_rig_setup(o, /*policy_here=*/false);
+    make_rig_setup(o, all_source_names());
   } catch (const InputError& e) {
     const std::string message = e.what();
     for (const auto& [key, flag] : taken) {

@@ -31,7 +31,7 @@ constexpr const char* kGuidance = bus::kGuidanceRole;
 LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, ClockTiming timing)
     : node_(node),
       options_(std::move(options)),
-      setup_(make_rig_setup(options_, /*policy_here=*/false)),
+      setup_(make_rig_setup(options_, all_source_names())),
       timing_(timing),
       desk_(node),
       start_writer_(node.participant()),

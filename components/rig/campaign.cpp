@@ -42,9 +42,8 @@ void add_guidance_options(CLI::App& app, CampaignOptions& o) {
       ->capture_default_str();
   app.add_option("--tvc", o.tvc, "thrust vector control: on or off")->capture_default_str();
   add_arbiter_options(app, o);
-  app.add_option("--policy", o.policy_file, "DDPG policy file (for rules with ddpg)");
-  app.add_option("--mpc", o.mpc_file,
-                 "MPC settings file (for rules with mpc; default: the shipped mpc.yaml)");
+  for (const SourceKind& kind : guidance_source_kinds())
+    app.add_option(kind.settings_flag, o.settings_files[kind.name], kind.settings_help);
 }
 
 void add_campaign_options(CLI::App& app, CampaignOptions& o) {
@@ -77,7 +76,25 @@ void add_jobs_option(CLI::App& app, CampaignOptions& o) {
       ->capture_default_str();
 }
 
-RigSetup make_rig_setup(const CampaignOptions& o, bool sources_here) {
+namespace {
+
+void check_sources_known(const GuidanceRule& rule, const std::string& what) {
+  for (const std::string& name : rule_sources(rule)) {
+    if (name != kPidSource)
+      guidance_source_kind(name, what);  // refuses an unknown one
+  }
+}
+
+}  // namespace
+
+std::set<std::string> all_source_names() {
+  std::set<std::string> names{kPidSource};
+  for (const SourceKind& kind : guidance_source_kinds())
+    names.insert(kind.name);
+  return names;
+}
+
+RigSetup make_rig_setup(const CampaignOptions& o, const std::set<std::string>& flown_elsewhere) {
   RigSetup setup;
   setup.vehicle = load_vehicle_config(or_shipped(o.vehicle_file, "vehicle.yaml"));
   setup.scenarios = load_scenario_file(or_shipped(o.scenarios_file, "scenarios.yaml"));
@@ -89,6 +106,7 @@ RigSetup make_rig_setup(const CampaignOptions& o, bool sources_here) {
     setup.wind = o.wind;
   }
   setup.arbiter.rule = parse_rule(o.controller, "--controller");
+  check_sources_known(setup.arbiter.rule, "--controller");
   if (!(o.h_switch_m >= 0.0) || !std::isfinite(o.h_switch_m)) {
     throw InputError(
         fmt::format("--h-switch: expected a height >= 0 in metres, got {}", o.h_switch_m));
@@ -103,18 +121,24 @@ RigSetup make_rig_setup(const CampaignOptions& o, bool sources_here) {
   setup.arbiter.side_modulation = parse_side_modulation(o.side_modulation, "--side-modulation");
   for (const std::string& text : o.switch_at) {
     setup.schedule.push_back(parse_scheduled_change(text, "--switch-at"));
+    if (setup.schedule.back().change.rule)
+      check_sources_known(*setup.schedule.back().change.rule, "--switch-at mode");
   }
   const std::set<std::string> needed = needed_sources(setup);
-  if (sources_here && needed.count(kDdpgSource) && o.policy_file.empty()) {
-    // Refuse rather than silently fly PID where DDPG was asked for.
-    throw InputError(
-        "--controller/--switch-at: a rule with ddpg needs the DDPG source: give "
-        "--policy FILE");
+  for (const SourceKind& kind : guidance_source_kinds()) {
+    const auto given = o.settings_files.find(kind.name);
+    const fs::path file = given == o.settings_files.end() ? fs::path{} : given->second;
+    const bool flown_here = needed.count(kind.name) && !flown_elsewhere.count(kind.name);
+    if (flown_here && file.empty() && kind.shipped_file.empty()) {
+      // Refuse rather than silently fly PID where this source was asked for.
+      throw InputError(
+          fmt::format("--controller/--switch-at: a rule with {} needs {}: give {} FILE", kind.name,
+                      kind.settings_what, kind.settings_flag));
+    }
+    if (!file.empty() || flown_here)
+      setup.sources.emplace(kind.name,
+                            kind.load(or_shipped(file, kind.shipped_file.c_str()), setup.vehicle));
   }
-  if (!o.policy_file.empty())
-    setup.policy = load_policy(o.policy_file);
-  if (!o.mpc_file.empty() || (sources_here && needed.count(kMpcSource)))
-    setup.mpc = load_mpc_config(or_shipped(o.mpc_file, "mpc.yaml"));
   if (o.episodes == 0)
     throw InputError("--episodes: expected at least 1, got 0");
   return setup;
@@ -137,6 +161,37 @@ CampaignColumns flown_columns(const ArbiterSettings& s, const std::string& wind)
   return CampaignColumns{rule_name(s.rule), s.h_switch_m, s.tvc, wind};
 }
 
+namespace {
+
+// Per source the rules fly (and per settings file given): the file and the
+// FNV-1a 64 of its bytes, so that a campaign names what each law was.
+nlohmann::ordered_json source_settings_json(const CampaignOptions& o) {
+  std::set<std::string> flown;
+  for (const std::string& source : rule_sources(parse_rule(o.controller, "--controller")))
+    flown.insert(source);
+  for (const std::string& text : o.switch_at) {
+    const ScheduledChange c = parse_scheduled_change(text, "--switch-at");
+    if (c.change.rule) {
+      for (const std::string& source : rule_sources(*c.change.rule))
+        flown.insert(source);
+    }
+  }
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const SourceKind& kind : guidance_source_kinds()) {
+    const auto given = o.settings_files.find(kind.name);
+    const fs::path file = given == o.settings_files.end() ? fs::path{} : given->second;
+    if (file.empty() && (kind.shipped_file.empty() || !flown.count(kind.name)))
+      continue;
+    const fs::path path = or_shipped(file, kind.shipped_file.c_str());
+    out[kind.name] = {{"file", file.empty() ? kind.shipped_file : file.string()},
+                      {"shipped", file.empty()},
+                      {"digest", fmt::format("{:016x}", fnv1a64(read_file(path)))}};
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string campaign_json(const CampaignOptions& o, const std::string& wind) {
   const nlohmann::ordered_json campaign{
       {"controller", o.controller},
@@ -154,6 +209,7 @@ std::string campaign_json(const CampaignOptions& o, const std::string& wind) {
       {"command", o.command},
       {"config_digest",
        fmt::format("{:016x}", config_digest(o.vehicle_file, o.scenarios_file, o.gains_file))},
+      {"source_settings", source_settings_json(o)},
       {"version", hydestoc_version()}};
   return campaign.dump(2) + "\n";
 }

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -35,8 +36,9 @@ struct CampaignOptions {
   std::filesystem::path vehicle_file;
   std::filesystem::path scenarios_file;
   std::filesystem::path gains_file;
-  std::filesystem::path policy_file;  ///< the DDPG source's policy
-  std::filesystem::path mpc_file;     ///< the MPC source's settings (empty: the shipped ones)
+  /// Each guidance source's settings file, by source name (the kind's
+  /// settings flag, e.g. --policy for ddpg); absent or empty: the shipped one.
+  std::map<std::string, std::filesystem::path> settings_files;
   std::vector<std::string> switch_at;
   std::vector<std::uint64_t> trajectories;
   std::filesystem::path out;
@@ -51,17 +53,23 @@ struct CampaignOptions {
 /// --side-modulation.
 void add_arbiter_options(CLI::App& app, CampaignOptions& options);
 /// Adds how the vehicle is guided: --controller, --h-switch, --tvc, the
-/// arbiter's options, --policy and --mpc.
+/// arbiter's options and each guidance source's settings flag (--policy,
+/// --mpc, ...).
 void add_guidance_options(CLI::App& app, CampaignOptions& options);
 /// Adds the guidance options and --scenario, --episodes, --first-episode,
 /// --seed, --wind, --vehicle, --scenarios, --gains, --switch-at,
 /// --trajectories, --out and --replace.
 void add_campaign_options(CLI::App& app, CampaignOptions& options);
 
-/// Loads and validates every file and argument; throws InputError. A rig
-/// whose guidance sources are other processes (the DDS clock) passes
-/// `sources_here` false: then neither --policy nor an MPC file is loaded.
-RigSetup make_rig_setup(const CampaignOptions& options, bool sources_here = true);
+/// Loads and validates every file and argument; throws InputError. The
+/// sources the rules fly are made from their settings files, but for those
+/// in `flown_elsewhere` (the DDS clock's are all other processes; the Python
+/// caller may fly ddpg itself): their files are loaded only when given.
+RigSetup make_rig_setup(const CampaignOptions& options,
+                        const std::set<std::string>& flown_elsewhere = {});
+/// Every source name: the flown_elsewhere of a rig whose sources are all
+/// other processes.
+std::set<std::string> all_source_names();
 /// The guidance sources the campaign's rules (its controller, its scheduled
 /// changes) fly.
 std::set<std::string> needed_sources(const RigSetup& setup);

@@ -1,12 +1,55 @@
 #include "components/rig/guidance_source.h"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <memory>
 
 #include "components/arbiter/guidance_rule.h"
 #include "components/mpc/mpc_guidance.h"
 #include "components/rig/local_rig.h"
+#include "sim/base/input_error.h"
 
 namespace hydestoc {
+namespace {
+
+SourceMaker mpc_source_maker(const MpcConfig& config, const VehicleConfig& vehicle) {
+  return [config, vehicle] {
+    auto mpc = std::make_shared<MpcGuidance>(config, vehicle);
+    return GuidanceSource{[mpc] { mpc->reset(); },
+                          [mpc](const Measurement& m) { return mpc->command(m); }};
+  };
+}
+
+}  // namespace
+
+const std::vector<SourceKind>& guidance_source_kinds() {
+  static const std::vector<SourceKind> kinds{
+      {kDdpgSource, "--policy", "DDPG policy file (for rules with ddpg)", "", "the DDPG policy",
+       "DDPG guidance from a trained policy, each lockstep step.",
+       [](const std::filesystem::path& file, const VehicleConfig&) {
+         return policy_source_maker(load_policy(file));
+       }},
+      {"mpc", "--mpc", "MPC settings file (for rules with mpc; default: the shipped mpc.yaml)",
+       "mpc.yaml", "the MPC settings",
+       "MPC guidance (Ceres, receding horizon), each lockstep step.",
+       [](const std::filesystem::path& file, const VehicleConfig& vehicle) {
+         return mpc_source_maker(load_mpc_config(file), vehicle);
+       }},
+  };
+  return kinds;
+}
+
+const SourceKind& guidance_source_kind(const std::string& name, const std::string& what) {
+  std::vector<std::string> names{kPidSource};
+  for (const SourceKind& kind : guidance_source_kinds()) {
+    if (kind.name == name)
+      return kind;
+    names.push_back(kind.name);
+  }
+  throw InputError(fmt::format("{}: unknown guidance source '{}' (expected one of {})", what, name,
+                               fmt::join(names, ", ")));
+}
 
 GuidanceSource pid_source(const PidGains& gains, const VehicleConfig& vehicle) {
   auto pid = std::make_shared<Pid>(gains, vehicle.leg_foot_m);
@@ -15,24 +58,20 @@ GuidanceSource pid_source(const PidGains& gains, const VehicleConfig& vehicle) {
       [pid](const Measurement& m) -> std::optional<ActuatorCommand> { return pid->command(m); }};
 }
 
-GuidanceSource policy_source(const Policy& policy) {
-  auto p = std::make_shared<Policy>(policy);
-  return {[] {},
-          [p](const Measurement& m) -> std::optional<ActuatorCommand> { return p->command(m); }};
-}
-
-GuidanceSource mpc_source(const MpcConfig& config, const VehicleConfig& vehicle) {
-  auto mpc = std::make_shared<MpcGuidance>(config, vehicle);
-  return {[mpc] { mpc->reset(); }, [mpc](const Measurement& m) { return mpc->command(m); }};
+SourceMaker policy_source_maker(const Policy& policy) {
+  return [policy] {
+    auto p = std::make_shared<Policy>(policy);
+    return GuidanceSource{
+        [] {},
+        [p](const Measurement& m) -> std::optional<ActuatorCommand> { return p->command(m); }};
+  };
 }
 
 std::map<std::string, GuidanceSource> make_guidance_sources(const RigSetup& setup) {
   std::map<std::string, GuidanceSource> sources;
   sources.emplace(kPidSource, pid_source(setup.gains, setup.vehicle));
-  if (setup.policy)
-    sources.emplace(kDdpgSource, policy_source(*setup.policy));
-  if (setup.mpc)
-    sources.emplace(kMpcSource, mpc_source(*setup.mpc, setup.vehicle));
+  for (const auto& [name, make] : setup.sources)
+    sources.emplace(name, make());
   return sources;
 }
 

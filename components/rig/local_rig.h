@@ -5,8 +5,8 @@
 //   1. scheduled live changes for step k reach the arbiter;
 //   2. wind turns VehicleState_k into WindForce_k; the sensor turns it into
 //      Measurement_k;
-//   3. every guidance source (guidance_source.h: PID; DDPG with a policy;
-//      MPC with its configuration) turns Measurement_k into its command,
+//   3. every guidance source (guidance_source.h: the PID, and each other
+//      source the campaign has) turns Measurement_k into its command,
 //      every step, selected or not, so that a hand-over is bumpless;
 //   4. the arbiter selects ActuatorCommand_k;
 //   5. dynamics integrates it with WindForce_k to VehicleState_{k+1}.
@@ -21,9 +21,7 @@
 #include <vector>
 
 #include "components/arbiter/arbiter.h"
-#include "components/ddpg/policy.h"
 #include "components/dynamics/dynamics.h"
-#include "components/mpc/mpc_config.h"
 #include "components/pid/pid.h"
 #include "components/rig/guidance_source.h"
 #include "components/sensor/sensor.h"
@@ -53,10 +51,8 @@ struct RigSetup {
   /// Commands held from the start to the end instead of guidance (the
   /// study's open-loop validation); the arbiter is bypassed.
   std::optional<ActuatorCommand> open_loop;
-  /// The DDPG guidance source "ddpg", if the campaign has one.
-  std::optional<Policy> policy;
-  /// The MPC guidance source "mpc", if the campaign has one.
-  std::optional<MpcConfig> mpc;
+  /// The guidance sources besides the PID, by name (guidance_source.h).
+  std::map<std::string, SourceMaker> sources;
 };
 
 /// One step as the rig saw it, for trajectory files.

@@ -29,11 +29,13 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   app.add_option("--seed", o.seed, "their base seed")->capture_default_str();
-  app.add_option("--mpc", o.mpc_file, "MPC settings file (default: the shipped mpc.yaml)");
+  std::filesystem::path mpc_file;
+  app.add_option("--mpc", mpc_file, "MPC settings file (default: the shipped mpc.yaml)");
   return run_tool(app, argc, argv, [&] {
+    o.settings_files["mpc"] = mpc_file;
     const RigSetup setup = make_rig_setup(o);
     LocalRig rig(setup);
-    MpcGuidance mpc(*setup.mpc, setup.vehicle);
+    MpcGuidance mpc(load_mpc_config(or_shipped(mpc_file, "mpc.yaml")), setup.vehicle);
     std::vector<double> us;
     std::int64_t iterations = 0, invalid = 0, retried = 0;
     for (std::uint64_t i = 0; i < o.episodes; ++i) {

@@ -28,7 +28,7 @@ expect_refused() {  # expect_refused "message fragment" command...
 }
 
 mc="$bin/hydestoc-mc"
-expect_refused "--controller: expected a source (pid, ddpg, mpc), hydestoc (ddpg/pid) or UPPER/LOWER of two sources (e.g. ddpg/mpc), got 'lqr'" "$mc" --controller lqr --episodes 1
+expect_refused "--controller: unknown guidance source 'lqr' (expected one of pid, ddpg, mpc)" "$mc" --controller lqr --episodes 1
 expect_refused "--controller: expected a source" "$mc" --controller pid/pid --episodes 1
 sed 's/^  x: [0-9.]*/  x: -4.0/' "$(dirname "$0")/../../config/mpc.yaml" > "$work/bad_mpc.yaml"
 expect_refused "bad_mpc.yaml: weights.x: expected a number in [0, 1000000], got '-4.0'" "$mc" \
@@ -56,16 +56,16 @@ printf 'controller: pid\nepisodez: 3\n' > "$work/campaign.yaml"
 expect_refused "campaign.yaml: episodez: unknown field" "$clock" --campaign "$work/campaign.yaml"
 expect_refused "--trajectories: the clock writes none; record the rig" "$clock" --trajectories 1
 printf 'controller: lqr\n' > "$work/campaign.yaml"
-expect_refused "campaign.yaml: controller: expected a source (pid, ddpg, mpc), hydestoc (ddpg/pid) or UPPER/LOWER of two sources (e.g. ddpg/mpc), got 'lqr'" "$clock" --campaign "$work/campaign.yaml"
+expect_refused "campaign.yaml: controller: unknown guidance source 'lqr' (expected one of pid, ddpg, mpc)" "$clock" --campaign "$work/campaign.yaml"
 printf 'scenario: windy\n' > "$work/campaign.yaml"
 expect_refused "campaign.yaml: scenario: expected one of" "$clock" --campaign "$work/campaign.yaml"
 printf 'switch_at: {10: "mode=lqr"}\n' > "$work/campaign.yaml"
-expect_refused "campaign.yaml: switch_at mode: expected a source (pid, ddpg, mpc)" "$clock" --campaign "$work/campaign.yaml"
+expect_refused "campaign.yaml: switch_at mode: unknown guidance source 'lqr'" "$clock" --campaign "$work/campaign.yaml"
 printf 'side_modulation: pwm\n' > "$work/campaign.yaml"
 expect_refused "campaign.yaml: side_modulation: expected one of" "$clock" --campaign "$work/campaign.yaml"
 expect_refused "--change: expected mode=..." "$bin/hydestoc-ctl" --change speed=3
 
-expect_refused "needs the DDPG source: give --policy FILE" "$mc" --controller hydestoc --episodes 1
+expect_refused "needs the DDPG policy: give --policy FILE" "$mc" --controller hydestoc --episodes 1
 printf '{"format": "hydestoc-policy", "version": 1' > "$work/cut.json"
 expect_refused "cut.json: not a usable policy: truncated" "$mc" --controller ddpg --policy "$work/cut.json" --episodes 1
 expect_refused "--rig" "$bin/hydestoc-sensor" --rig 300
@@ -160,7 +160,7 @@ expect_refused "--bound: expected GAIN=LO:HI with finite LO < HI" "$pidfit" --bo
 expect_refused "main_engine.kp: the starting gain 10 is not strictly inside the fit's bounds (20, 30)" \
   "$pidfit" --ensemble reference:1 --bound main_engine.kp=20:30
 expect_refused "--side-modulation: expected off or sigma-delta" "$pidfit" --side-modulation on
-expect_refused "needs the DDPG source: give --policy FILE" "$pidfit" --controller hydestoc
+expect_refused "needs the DDPG policy: give --policy FILE" "$pidfit" --controller hydestoc
 ga="$1/tuning/hydestoc-ga"
 expect_refused "--preset: expected tiny, small or paper, got 'huge'" "$ga" --preset huge
 expect_refused "expected population >= 2" "$ga" --preset tiny --population 1

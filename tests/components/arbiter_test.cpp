@@ -144,9 +144,9 @@ TEST(Arbiter, LiveChangesParseAndApplyAndBadOnesAreRefused) {
   arbiter.reset();
   EXPECT_EQ(rule_name(arbiter.settings().rule), "pid");
   arbiter.apply(parse_change("mode=ddpg/mpc", "test"));
-  EXPECT_EQ(arbiter.settings().rule, (GuidanceRule{kDdpgSource, kMpcSource}));
-  for (const char* bad : {"mode=lqr", "mode=pid/pid", "mode=ddpg/", "mode=/pid", "mode=a/b/c",
-                          "h_switch=-1", "h_switch=abc", "tvc=maybe", "gain=3", ""}) {
+  EXPECT_EQ(arbiter.settings().rule, (GuidanceRule{kDdpgSource, "mpc"}));
+  for (const char* bad : {"mode=LQR", "mode=l q", "mode=pid/pid", "mode=ddpg/", "mode=/pid",
+                          "mode=a/b/c", "h_switch=-1", "h_switch=abc", "tvc=maybe", "gain=3", ""}) {
     EXPECT_THROW(parse_change(bad, "test"), InputError) << bad;
   }
 }
@@ -156,7 +156,7 @@ TEST(GuidanceRule, NamesReadBackAndTheStudysHybridIsDdpgOverPid) {
     EXPECT_EQ(rule_name(parse_rule(name, "test")), name);
   EXPECT_EQ(parse_rule("hydestoc", "test"), parse_rule("ddpg/pid", "test"));
   EXPECT_EQ(rule_sources(parse_rule("ddpg/mpc", "test")),
-            (std::vector<std::string>{kDdpgSource, kMpcSource}));
+            (std::vector<std::string>{kDdpgSource, "mpc"}));
 }
 
 TEST(Arbiter, AnUpperOverLowerRuleOfAnySourcesSwitchesAndFallsBackToItsOtherThenPid) {
@@ -164,11 +164,11 @@ TEST(Arbiter, AnUpperOverLowerRuleOfAnySourcesSwitchesAndFallsBackToItsOtherThen
   Arbiter arbiter(ArbiterSettings{parse_rule("ddpg/mpc", "test"), 8.0, true, false}, v);
   const GuidanceCommands all{{kPidSource, ActuatorCommand{0.1, 0, 0}},
                              {kDdpgSource, ActuatorCommand{0.2, 0, 0}},
-                             {kMpcSource, ActuatorCommand{0.3, 0, 0}}};
+                             {"mpc", ActuatorCommand{0.3, 0, 0}}};
   EXPECT_EQ(arbiter.select(at_feet_height(v, 9.0), all).source, kDdpgSource);
-  EXPECT_EQ(arbiter.select(at_feet_height(v, 7.0), all).source, kMpcSource);
+  EXPECT_EQ(arbiter.select(at_feet_height(v, 7.0), all).source, "mpc");
   GuidanceCommands no_mpc = all;
-  no_mpc.erase(kMpcSource);
+  no_mpc.erase("mpc");
   Selection s = arbiter.select(at_feet_height(v, 7.0), no_mpc);
   EXPECT_EQ(s.source, kDdpgSource);  // the rule's other source first
   EXPECT_TRUE(s.fell_back);

@@ -164,8 +164,8 @@ TEST(MpcGuidance, FliesACalmStartWithin30PercentOfThePropellantOptimum) {
   CampaignOptions o = mpc_campaign();
   o.scenario = "calm";
   const EpisodeRecord relaxed = LocalRig(make_rig_setup(o)).run_episode(1, 0);
-  o.mpc_file = mpc_settings_with("mpc_envelope_always.yaml",
-                                 {{"envelope_full_at_mps2: ", "envelope_full_at_mps2: 0 #"}});
+  o.settings_files["mpc"] = mpc_settings_with(
+      "mpc_envelope_always.yaml", {{"envelope_full_at_mps2: ", "envelope_full_at_mps2: 0 #"}});
   const EpisodeRecord always = LocalRig(make_rig_setup(o)).run_episode(1, 0);
   ASSERT_EQ(relaxed.result.outcome, Outcome::kLanded);
   ASSERT_EQ(always.result.outcome, Outcome::kLanded);
@@ -179,7 +179,7 @@ TEST(MpcGuidance, WithNoUsablePlanEveryStepFallsBackToPidAndFliesPidsEpisode) {
   // PID's own, bit for bit.
   // (and a budget of one iteration, so that the test is quick)
   CampaignOptions o = mpc_campaign();
-  o.mpc_file =
+  o.settings_files["mpc"] =
       mpc_settings_with("mpc_never.yaml", {{"max_miss_m: 1.0", "max_miss_m: 0.0"},
                                            {"max_speed_error_mps: 1.0", "max_speed_error_mps: 0.0"},
                                            {"max_iterations_cold: 50", "max_iterations_cold: 1"},

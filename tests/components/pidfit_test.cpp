@@ -64,7 +64,7 @@ TEST(PidFit, FliesTheSetupsGuidanceAndWeighsByItsScales) {
   CampaignOptions o;
   o.out = "unused";
   o.controller = "hydestoc";
-  o.policy_file = shipped_config_dir() / "policies" / "ddpg-reference.json";
+  o.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / "ddpg-reference.json";
   const RigSetup hydestoc = make_rig_setup(o);
   const std::vector<double> flown_pid = pid_fit_residuals(pid, tiny_fit(), pid.gains);
   EXPECT_NE(pid_fit_residuals(hydestoc, tiny_fit(), pid.gains), flown_pid);

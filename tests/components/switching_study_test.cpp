@@ -15,7 +15,8 @@ namespace {
 
 SwitchingStudyOptions tiny(const std::filesystem::path& out) {
   SwitchingStudyOptions o;
-  o.campaign.policy_file = shipped_config_dir() / "policies" / "ddpg-reference.json";
+  o.campaign.settings_files[kDdpgSource] =
+      shipped_config_dir() / "policies" / "ddpg-reference.json";
   o.campaign.episodes = 6;
   o.campaign.seed = 3;
   o.campaign.out = out;

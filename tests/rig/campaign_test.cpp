@@ -9,9 +9,13 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "sim/base/fnv.h"
 #include "sim/base/input_error.h"
 #include "tests/test_support.h"
 
@@ -76,7 +80,7 @@ TEST(LocalRig, ShippedPolicyLandsAndFittedGainsLandCloserThanTheReference) {
   const auto flown = [](const CampaignOptions& o) { return landed_and_mean_miss(o, 1, 25); };
   CampaignOptions ddpg;
   ddpg.controller = "ddpg";
-  ddpg.policy_file = shipped_config_dir() / "policies" / "ddpg-reference.json";
+  ddpg.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / "ddpg-reference.json";
   EXPECT_EQ(flown(ddpg).first, 25);
   CampaignOptions fitted;
   fitted.gains_file = shipped_config_dir() / "pid_gains_fitted.yaml";
@@ -94,7 +98,7 @@ TEST(LocalRig, TunedHydestocLandsAndMissesLessThanEitherOfItsPartsAlone) {
   // 0.129 m, margins wide enough for another build's last bits.
   const auto flown = [](CampaignOptions o) {
     o.gains_file = shipped_config_dir() / "pid_gains_hydestoc.yaml";
-    o.policy_file = shipped_config_dir() / "policies" / "ddpg-reference.json";
+    o.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / "ddpg-reference.json";
     o.blend_steps = 60;
     o.side_modulation = "sigma-delta";
     return landed_and_mean_miss(o, 5, 40);
@@ -189,6 +193,31 @@ TEST(Campaign, ScheduledTvcChangeTakesEffectAtItsStep) {
   EXPECT_NE(psi(99), 0.0);  // on until the change, off from it
   for (std::size_t k = 100; k < 150; ++k)
     EXPECT_EQ(psi(k), 0.0) << "step " << k;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Campaign, RecordsTheSettingsFileOfEachSourceItFlies) {
+  const std::filesystem::path dir = testing::temp_dir("source-settings");
+  CampaignOptions o = small_campaign(dir / "ddpg", 1);
+  o.controller = "ddpg";
+  const std::filesystem::path policy = shipped_config_dir() / "policies" / "ddpg-reference.json";
+  o.settings_files[kDdpgSource] = policy;
+  run_local_campaign(o);
+  const auto ddpg = nlohmann::json::parse(read(dir / "ddpg" / "campaign.json"))["source_settings"];
+  ASSERT_EQ(ddpg.size(), 1u);  // the MPC is not flown, and no file was given for it
+  EXPECT_EQ(ddpg["ddpg"]["file"], policy.string());
+  EXPECT_EQ(ddpg["ddpg"]["digest"], fmt::format("{:016x}", fnv1a64(read(policy))));
+
+  o = small_campaign(dir / "mpc", 1);
+  o.controller = "pid";
+  o.switch_at = {"30:mode=mpc"};
+  run_local_campaign(o);
+  const auto mpc = nlohmann::json::parse(read(dir / "mpc" / "campaign.json"))["source_settings"];
+  ASSERT_EQ(mpc.size(), 1u);
+  EXPECT_EQ(mpc["mpc"]["file"], "mpc.yaml");
+  EXPECT_TRUE(mpc["mpc"]["shipped"].get<bool>());
+  EXPECT_EQ(mpc["mpc"]["digest"],
+            fmt::format("{:016x}", fnv1a64(read(shipped_config_dir() / "mpc.yaml"))));
   std::filesystem::remove_all(dir);
 }
 

@@ -122,7 +122,7 @@ struct Trajectory {
 
 py::dict run_episode(std::uint64_t seed, std::uint64_t episode, const py::kwargs& kwargs) {
   LocalRig rig(rig_setup_from(options_from(kwargs, "hydestoc.run_episode")));
-  if (needed_sources(rig.setup()).count(kDdpgSource) && !rig.setup().policy)
+  if (needed_sources(rig.setup()).count(kDdpgSource) && !rig.setup().sources.count(kDdpgSource))
     throw InputError("hydestoc.run_episode: a rule with ddpg needs policy=FILE");
   Trajectory trajectory;
   const EpisodeRecord record =
@@ -281,8 +281,8 @@ PYBIND11_MODULE(_hydestoc, m) {
             GuidanceCommands external;
             for (const auto& [key, value] : commands) {
               const std::string name = key.cast<std::string>();
-              const std::vector<std::string>& known = guidance_source_names();
-              if (std::find(known.begin(), known.end(), name) == known.end()) {
+              const std::set<std::string> known = all_source_names();
+              if (!known.count(name)) {
                 throw InputError(fmt::format("Rig.step: '{}' is no guidance source (expected {})",
                                              name, fmt::join(known, ", ")));
               }
@@ -302,7 +302,8 @@ PYBIND11_MODULE(_hydestoc, m) {
                          "function's rewards")
       .def(py::init([](const std::string& rsf, bool tvc, const py::kwargs& kwargs) {
              CampaignOptions o = options_from(kwargs, "hydestoc.TrainingEnv");
-             return LandingEnv(make_rig_setup(o, false), reward_shaping_named(rsf), tvc);
+             return LandingEnv(make_rig_setup(o, all_source_names()), reward_shaping_named(rsf),
+                               tvc);
            }),
            py::arg("rsf") = "reference", py::arg("tvc") = true)
       .def("reset", &LandingEnv::reset, py::arg("seed"), py::arg("episode"))

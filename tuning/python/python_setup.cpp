@@ -7,7 +7,7 @@
 #include <map>
 
 #include "components/arbiter/arbiter.h"
-#include "components/mpc/mpc_config.h"
+#include "components/rig/guidance_source.h"
 #include "sim/base/input_error.h"
 
 namespace py = pybind11;
@@ -15,40 +15,52 @@ namespace py = pybind11;
 namespace hydestoc {
 namespace {
 
+using Setter = std::function<void(CampaignOptions&, const py::handle&)>;
+
+std::string py_str(const py::handle& value) {
+  return py::str(value).cast<std::string>();  // str or os.PathLike
+}
+
 template <typename T>
-std::function<void(CampaignOptions&, const py::handle&)> field(T CampaignOptions::*member) {
+Setter field(T CampaignOptions::*member) {
   return [member](CampaignOptions& o, const py::handle& value) { o.*member = value.cast<T>(); };
 }
 
-std::function<void(CampaignOptions&, const py::handle&)> path_field(
-    std::filesystem::path CampaignOptions::*member) {
-  return [member](CampaignOptions& o, const py::handle& value) {
-    o.*member = py::str(value).cast<std::string>();  // str or os.PathLike
-  };
+Setter path_field(std::filesystem::path CampaignOptions::*member) {
+  return [member](CampaignOptions& o, const py::handle& value) { o.*member = py_str(value); };
 }
 
-const std::map<std::string, std::function<void(CampaignOptions&, const py::handle&)>>& setters() {
-  static const std::map<std::string, std::function<void(CampaignOptions&, const py::handle&)>>
-      table{
-          {"controller", field(&CampaignOptions::controller)},
-          {"scenario", field(&CampaignOptions::scenario)},
-          {"episodes", field(&CampaignOptions::episodes)},
-          {"first_episode", field(&CampaignOptions::first_episode)},
-          {"seed", field(&CampaignOptions::seed)},
-          {"h_switch", field(&CampaignOptions::h_switch_m)},
-          {"tvc", field(&CampaignOptions::tvc)},
-          {"latch", field(&CampaignOptions::latch)},
-          {"blend_steps", field(&CampaignOptions::blend_steps)},
-          {"side_modulation", field(&CampaignOptions::side_modulation)},
-          {"wind", field(&CampaignOptions::wind)},
-          {"vehicle", path_field(&CampaignOptions::vehicle_file)},
-          {"scenarios", path_field(&CampaignOptions::scenarios_file)},
-          {"gains", path_field(&CampaignOptions::gains_file)},
-          {"policy", path_field(&CampaignOptions::policy_file)},
-          {"mpc", path_field(&CampaignOptions::mpc_file)},
-          {"switch_at", field(&CampaignOptions::switch_at)},
-          {"jobs", field(&CampaignOptions::jobs)},
-      };
+std::map<std::string, Setter> make_setters() {
+  std::map<std::string, Setter> table{
+      {"controller", field(&CampaignOptions::controller)},
+      {"scenario", field(&CampaignOptions::scenario)},
+      {"episodes", field(&CampaignOptions::episodes)},
+      {"first_episode", field(&CampaignOptions::first_episode)},
+      {"seed", field(&CampaignOptions::seed)},
+      {"h_switch", field(&CampaignOptions::h_switch_m)},
+      {"tvc", field(&CampaignOptions::tvc)},
+      {"latch", field(&CampaignOptions::latch)},
+      {"blend_steps", field(&CampaignOptions::blend_steps)},
+      {"side_modulation", field(&CampaignOptions::side_modulation)},
+      {"wind", field(&CampaignOptions::wind)},
+      {"vehicle", path_field(&CampaignOptions::vehicle_file)},
+      {"scenarios", path_field(&CampaignOptions::scenarios_file)},
+      {"gains", path_field(&CampaignOptions::gains_file)},
+      {"switch_at", field(&CampaignOptions::switch_at)},
+      {"jobs", field(&CampaignOptions::jobs)},
+  };
+  // Each source's settings file, named as its flag: policy=, mpc=, ...
+  for (const SourceKind& kind : guidance_source_kinds()) {
+    table.emplace(kind.settings_flag.substr(2),
+                  [name = kind.name](CampaignOptions& o, const py::handle& value) {
+                    o.settings_files[name] = py_str(value);
+                  });
+  }
+  return table;
+}
+
+const std::map<std::string, Setter>& setters() {
+  static const std::map<std::string, Setter> table = make_setters();
   return table;
 }
 
@@ -78,13 +90,12 @@ CampaignOptions options_from(const py::kwargs& kwargs, const std::string& what) 
 }
 
 RigSetup rig_setup_from(const CampaignOptions& options) {
-  // Without a policy the DDPG source is the caller's: its sources are then
-  // not all here, and the MPC's settings are loaded as the rig would.
-  const bool caller_flies_ddpg = options.policy_file.empty();
-  RigSetup setup = make_rig_setup(options, !caller_flies_ddpg);
-  if (caller_flies_ddpg && !setup.mpc && needed_sources(setup).count(kMpcSource))
-    setup.mpc = load_mpc_config(or_shipped(options.mpc_file, "mpc.yaml"));
-  return setup;
+  // Without a policy the DDPG source is the caller's; every other source is
+  // made as the rig would.
+  const auto policy = options.settings_files.find(kDdpgSource);
+  const bool caller_flies_ddpg = policy == options.settings_files.end() || policy->second.empty();
+  return make_rig_setup(
+      options, caller_flies_ddpg ? std::set<std::string>{kDdpgSource} : std::set<std::string>{});
 }
 
 }  // namespace hydestoc
