@@ -10,11 +10,16 @@ namespace hydestoc {
 namespace {
 
 constexpr const char* kHydestoc = "hydestoc";
+// The wire's bounds (idl/lander.idl: a source is a string<24>, a rule a
+// string<32>): a longer name would arrive cut short.
+constexpr std::size_t kMaxSourceName = 24;
+constexpr std::size_t kMaxRuleName = 32;
 
 bool source_name(const std::string& name) {
-  return !name.empty() && name != kHydestoc && std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
-  });
+  return !name.empty() && name.size() <= kMaxSourceName && name != kHydestoc &&
+         std::all_of(name.begin(), name.end(), [](char c) {
+           return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+         });
 }
 
 }  // namespace
@@ -33,14 +38,15 @@ GuidanceRule parse_rule(const std::string& name, const std::string& what) {
   const auto slash = name.find('/');
   GuidanceRule rule{name.substr(0, slash),
                     slash == std::string::npos ? "" : name.substr(slash + 1)};
-  const bool ok = source_name(rule.upper) &&
+  const bool ok = name.size() <= kMaxRuleName && source_name(rule.upper) &&
                   (slash == std::string::npos || source_name(rule.lower)) &&
                   rule.upper != rule.lower;
   if (!ok) {
     throw InputError(
         fmt::format("{}: expected a source (e.g. pid), hydestoc (ddpg/pid) or UPPER/LOWER of two "
-                    "sources (e.g. ddpg/mpc), got '{}'",
-                    what, name));
+                    "sources (e.g. ddpg/mpc; a source name is at most {} of a-z, 0-9, - and _, "
+                    "a rule at most {} characters), got '{}'",
+                    what, kMaxSourceName, kMaxRuleName, name));
   }
   return rule;
 }

@@ -27,8 +27,9 @@ struct GuidanceRule {
 
 /// "pid", "mpc", "hydestoc", "ddpg/mpc", ...
 std::string rule_name(const GuidanceRule& rule);
-/// Parses a rule name; a malformed one (a source name is lower-case letters,
-/// digits, '-' and '_'; two sources must differ) is refused naming `what`.
+/// Parses a rule name; a malformed one (a source name is at most 24
+/// lower-case letters, digits, '-' and '_', a rule at most 32 characters, as
+/// the wire holds them; two sources must differ) is refused naming `what`.
 GuidanceRule parse_rule(const std::string& name, const std::string& what);
 /// The sources the rule flies (upper, then lower).
 std::vector<std::string> rule_sources(const GuidanceRule& rule);

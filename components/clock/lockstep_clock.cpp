@@ -320,7 +320,8 @@ int LockstepClock::run() {
   }
 
   publish_roster();
-  CampaignRecord record(options_, flown_columns(setup_.arbiter, wind_name_));
+  CampaignRecord record(options_, flown_columns(setup_.arbiter, wind_name_),
+                        setup_.source_settings);
   Progress progress("episodes", options_.episodes);
   int status = 0;
   const Clock::time_point campaign_start = Clock::now();

@@ -98,7 +98,8 @@ int main(int argc, char** argv) {
   app.add_option("--rig", rig, "rig id, 0..230")->check(CLI::Range(0, 230))->capture_default_str();
   app.add_option(
       "--change", change_text,
-      "mode=RULE (pid, ddpg, mpc, hydestoc, UPPER/LOWER), h_switch=M, tvc=on|off, joined by '+'");
+      "mode=RULE (a source, e.g. pid; hydestoc; UPPER/LOWER), h_switch=M, tvc=on|off, joined by "
+      "'+' (the clock refuses a source its rig lacks)");
   app.add_option("--at-step", at_step, "apply at this step of every episode")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--from-episode", from_episode, "apply from this episode on")

@@ -34,8 +34,9 @@ void add_arbiter_options(CLI::App& app, CampaignOptions& o) {
 
 void add_guidance_options(CLI::App& app, CampaignOptions& o) {
   app.add_option("--controller", o.controller,
-                 "guidance rule: a source (pid, ddpg, mpc), hydestoc (ddpg over pid) or "
-                 "UPPER/LOWER (e.g. ddpg/mpc: ddpg above --h-switch, mpc below)")
+                 fmt::format("guidance rule: a source ({}), hydestoc (ddpg over pid) or "
+                             "UPPER/LOWER (e.g. ddpg/mpc: ddpg above --h-switch, mpc below)",
+                             fmt::join(guidance_source_names(), ", ")))
       ->capture_default_str();
   app.add_option("--h-switch", o.h_switch_m,
                  "switching altitude of an UPPER/LOWER rule, m (lower foot)")
@@ -43,7 +44,8 @@ void add_guidance_options(CLI::App& app, CampaignOptions& o) {
   app.add_option("--tvc", o.tvc, "thrust vector control: on or off")->capture_default_str();
   add_arbiter_options(app, o);
   for (const SourceKind& kind : guidance_source_kinds())
-    app.add_option(kind.settings_flag, o.settings_files[kind.name], kind.settings_help);
+    app.add_option(kind.settings_flag, o.settings_files[kind.name],
+                   fmt::format("{} (for rules with {})", kind.settings_help, kind.name));
 }
 
 void add_campaign_options(CLI::App& app, CampaignOptions& o) {
@@ -87,13 +89,6 @@ void check_sources_known(const GuidanceRule& rule, const std::string& what) {
 
 }  // namespace
 
-std::set<std::string> all_source_names() {
-  std::set<std::string> names{kPidSource};
-  for (const SourceKind& kind : guidance_source_kinds())
-    names.insert(kind.name);
-  return names;
-}
-
 RigSetup make_rig_setup(const CampaignOptions& o, const std::set<std::string>& flown_elsewhere) {
   RigSetup setup;
   setup.vehicle = load_vehicle_config(or_shipped(o.vehicle_file, "vehicle.yaml"));
@@ -126,8 +121,7 @@ RigSetup make_rig_setup(const CampaignOptions& o, const std::set<std::string>& f
   }
   const std::set<std::string> needed = needed_sources(setup);
   for (const SourceKind& kind : guidance_source_kinds()) {
-    const auto given = o.settings_files.find(kind.name);
-    const fs::path file = given == o.settings_files.end() ? fs::path{} : given->second;
+    const fs::path file = settings_file(o, kind.name);
     const bool flown_here = needed.count(kind.name) && !flown_elsewhere.count(kind.name);
     if (flown_here && file.empty() && kind.shipped_file.empty()) {
       // Refuse rather than silently fly PID where this source was asked for.
@@ -135,13 +129,21 @@ RigSetup make_rig_setup(const CampaignOptions& o, const std::set<std::string>& f
           fmt::format("--controller/--switch-at: a rule with {} needs {}: give {} FILE", kind.name,
                       kind.settings_what, kind.settings_flag));
     }
-    if (!file.empty() || flown_here)
-      setup.sources.emplace(kind.name,
-                            kind.load(or_shipped(file, kind.shipped_file.c_str()), setup.vehicle));
+    if (file.empty() && !flown_here)
+      continue;
+    const fs::path path = or_shipped(file, kind.shipped_file.c_str());
+    setup.sources.emplace(kind.name, kind.load(path, setup.vehicle));
+    setup.source_settings[kind.name] = {file.empty() ? kind.shipped_file : file.string(),
+                                        file.empty(), fnv1a64(read_file(path))};
   }
   if (o.episodes == 0)
     throw InputError("--episodes: expected at least 1, got 0");
   return setup;
+}
+
+fs::path settings_file(const CampaignOptions& o, const std::string& source) {
+  const auto given = o.settings_files.find(source);
+  return given == o.settings_files.end() ? fs::path{} : given->second;
 }
 
 std::set<std::string> needed_sources(const RigSetup& setup) {
@@ -161,38 +163,13 @@ CampaignColumns flown_columns(const ArbiterSettings& s, const std::string& wind)
   return CampaignColumns{rule_name(s.rule), s.h_switch_m, s.tvc, wind};
 }
 
-namespace {
-
-// Per source the rules fly (and per settings file given): the file and the
-// FNV-1a 64 of its bytes, so that a campaign names what each law was.
-nlohmann::ordered_json source_settings_json(const CampaignOptions& o) {
-  std::set<std::string> flown;
-  for (const std::string& source : rule_sources(parse_rule(o.controller, "--controller")))
-    flown.insert(source);
-  for (const std::string& text : o.switch_at) {
-    const ScheduledChange c = parse_scheduled_change(text, "--switch-at");
-    if (c.change.rule) {
-      for (const std::string& source : rule_sources(*c.change.rule))
-        flown.insert(source);
-    }
+std::string campaign_json(const CampaignOptions& o, const std::string& wind,
+                          const std::map<std::string, SourceSettingsRecord>& source_settings) {
+  nlohmann::ordered_json sources = nlohmann::ordered_json::object();
+  for (const auto& [name, r] : source_settings) {
+    sources[name] = {
+        {"file", r.file}, {"shipped", r.shipped}, {"digest", fmt::format("{:016x}", r.digest)}};
   }
-  nlohmann::ordered_json out = nlohmann::ordered_json::object();
-  for (const SourceKind& kind : guidance_source_kinds()) {
-    const auto given = o.settings_files.find(kind.name);
-    const fs::path file = given == o.settings_files.end() ? fs::path{} : given->second;
-    if (file.empty() && (kind.shipped_file.empty() || !flown.count(kind.name)))
-      continue;
-    const fs::path path = or_shipped(file, kind.shipped_file.c_str());
-    out[kind.name] = {{"file", file.empty() ? kind.shipped_file : file.string()},
-                      {"shipped", file.empty()},
-                      {"digest", fmt::format("{:016x}", fnv1a64(read_file(path)))}};
-  }
-  return out;
-}
-
-}  // namespace
-
-std::string campaign_json(const CampaignOptions& o, const std::string& wind) {
   const nlohmann::ordered_json campaign{
       {"controller", o.controller},
       {"scenario", o.scenario},
@@ -209,7 +186,7 @@ std::string campaign_json(const CampaignOptions& o, const std::string& wind) {
       {"command", o.command},
       {"config_digest",
        fmt::format("{:016x}", config_digest(o.vehicle_file, o.scenarios_file, o.gains_file))},
-      {"source_settings", source_settings_json(o)},
+      {"source_settings", sources},
       {"version", hydestoc_version()}};
   return campaign.dump(2) + "\n";
 }
@@ -267,7 +244,7 @@ CampaignOutcome run_local_campaign(const CampaignOptions& o) {
     progress.update(++done, fmt::format("{} landed", landed));
   });
 
-  CampaignRecord record(o, columns);
+  CampaignRecord record(o, columns, setup.source_settings);
   for (std::optional<EpisodeRow>& slot : slots)
     record.add(std::move(*slot));
   const Summary summary = record.write(out.path());

@@ -67,12 +67,12 @@ void add_campaign_options(CLI::App& app, CampaignOptions& options);
 /// caller may fly ddpg itself): their files are loaded only when given.
 RigSetup make_rig_setup(const CampaignOptions& options,
                         const std::set<std::string>& flown_elsewhere = {});
-/// Every source name: the flown_elsewhere of a rig whose sources are all
-/// other processes.
-std::set<std::string> all_source_names();
+
 /// The guidance sources the campaign's rules (its controller, its scheduled
 /// changes) fly.
 std::set<std::string> needed_sources(const RigSetup& setup);
+/// The settings file given for `source` (its kind's flag); empty: none.
+std::filesystem::path settings_file(const CampaignOptions& options, const std::string& source);
 /// The configuration columns of a campaign or of an episode flown with
 /// `settings` (live changes applied).
 CampaignColumns flown_columns(const ArbiterSettings& settings, const std::string& wind);
@@ -84,8 +84,10 @@ struct CampaignOutcome {
 
 /// campaign.json: the configuration asked for (the rule, set, seed,
 /// switches, `wind` the one flown), the command, the digest of the vehicle,
-/// scenarios and gains files (config_digest) and the version and build.
-std::string campaign_json(const CampaignOptions& options, const std::string& wind);
+/// scenarios and gains files (config_digest), the settings file each source
+/// made here was made from, and the version and build.
+std::string campaign_json(const CampaignOptions& options, const std::string& wind,
+                          const std::map<std::string, SourceSettingsRecord>& source_settings);
 
 /// Adds --jobs (the local rig's worker threads).
 void add_jobs_option(CLI::App& app, CampaignOptions& options);

@@ -6,8 +6,11 @@
 
 namespace hydestoc {
 
-CampaignRecord::CampaignRecord(const CampaignOptions& options, CampaignColumns columns)
-    : options_(options), columns_(std::move(columns)) {}
+CampaignRecord::CampaignRecord(const CampaignOptions& options, CampaignColumns columns,
+                               std::map<std::string, SourceSettingsRecord> source_settings)
+    : options_(options),
+      columns_(std::move(columns)),
+      source_settings_(std::move(source_settings)) {}
 
 void CampaignRecord::add(EpisodeRow row) {
   if (row.result.outcome == Outcome::kLanded)
@@ -24,7 +27,8 @@ Summary CampaignRecord::write(const std::filesystem::path& dir) const {
   write_file_atomically(dir / "summary.json",
                         summary_json(columns_, options_.scenario, options_.seed, summary));
   write_file_atomically(dir / "summary.txt", summary_table(summary));
-  write_file_atomically(dir / "campaign.json", campaign_json(options_, columns_.wind));
+  write_file_atomically(dir / "campaign.json",
+                        campaign_json(options_, columns_.wind, source_settings_));
   return summary;
 }
 

@@ -7,6 +7,8 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "components/rig/campaign.h"
@@ -16,8 +18,10 @@ namespace hydestoc {
 
 class CampaignRecord {
  public:
-  /// `columns`: the campaign's configuration (flown_columns).
-  CampaignRecord(const CampaignOptions& options, CampaignColumns columns);
+  /// `columns`: the campaign's configuration (flown_columns);
+  /// `source_settings`: the rig setup's.
+  CampaignRecord(const CampaignOptions& options, CampaignColumns columns,
+                 std::map<std::string, SourceSettingsRecord> source_settings);
 
   /// The next episode's row.
   void add(EpisodeRow row);
@@ -30,6 +34,7 @@ class CampaignRecord {
  private:
   const CampaignOptions& options_;
   CampaignColumns columns_;
+  std::map<std::string, SourceSettingsRecord> source_settings_;
   std::vector<EpisodeRow> rows_;
   std::size_t landed_ = 0;
 };

@@ -25,14 +25,13 @@ SourceMaker mpc_source_maker(const MpcConfig& config, const VehicleConfig& vehic
 
 const std::vector<SourceKind>& guidance_source_kinds() {
   static const std::vector<SourceKind> kinds{
-      {kDdpgSource, "--policy", "DDPG policy file (for rules with ddpg)", "", "the DDPG policy",
+      {kDdpgSource, "--policy", "DDPG policy file", "", "the DDPG policy",
        "DDPG guidance from a trained policy, each lockstep step.",
        [](const std::filesystem::path& file, const VehicleConfig&) {
          return policy_source_maker(load_policy(file));
        }},
-      {"mpc", "--mpc", "MPC settings file (for rules with mpc; default: the shipped mpc.yaml)",
-       "mpc.yaml", "the MPC settings",
-       "MPC guidance (Ceres, receding horizon), each lockstep step.",
+      {"mpc", "--mpc", "MPC settings file (default: the shipped mpc.yaml)", "mpc.yaml",
+       "the MPC settings", "MPC guidance (Ceres, receding horizon), each lockstep step.",
        [](const std::filesystem::path& file, const VehicleConfig& vehicle) {
          return mpc_source_maker(load_mpc_config(file), vehicle);
        }},
@@ -40,15 +39,25 @@ const std::vector<SourceKind>& guidance_source_kinds() {
   return kinds;
 }
 
-const SourceKind& guidance_source_kind(const std::string& name, const std::string& what) {
+std::vector<std::string> guidance_source_names() {
   std::vector<std::string> names{kPidSource};
+  for (const SourceKind& kind : guidance_source_kinds())
+    names.push_back(kind.name);
+  return names;
+}
+
+std::set<std::string> all_source_names() {
+  const std::vector<std::string> names = guidance_source_names();
+  return {names.begin(), names.end()};
+}
+
+const SourceKind& guidance_source_kind(const std::string& name, const std::string& what) {
   for (const SourceKind& kind : guidance_source_kinds()) {
     if (kind.name == name)
       return kind;
-    names.push_back(kind.name);
   }
   throw InputError(fmt::format("{}: unknown guidance source '{}' (expected one of {})", what, name,
-                               fmt::join(names, ", ")));
+                               fmt::join(guidance_source_names(), ", ")));
 }
 
 GuidanceSource pid_source(const PidGains& gains, const VehicleConfig& vehicle) {

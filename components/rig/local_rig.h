@@ -51,8 +51,10 @@ struct RigSetup {
   /// Commands held from the start to the end instead of guidance (the
   /// study's open-loop validation); the arbiter is bypassed.
   std::optional<ActuatorCommand> open_loop;
-  /// The guidance sources besides the PID, by name (guidance_source.h).
+  /// The guidance sources besides the PID, by name (guidance_source.h), and
+  /// the settings file each was made from.
   std::map<std::string, SourceMaker> sources;
+  std::map<std::string, SourceSettingsRecord> source_settings;
 };
 
 /// One step as the rig saw it, for trajectory files.

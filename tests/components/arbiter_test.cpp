@@ -145,8 +145,10 @@ TEST(Arbiter, LiveChangesParseAndApplyAndBadOnesAreRefused) {
   EXPECT_EQ(rule_name(arbiter.settings().rule), "pid");
   arbiter.apply(parse_change("mode=ddpg/mpc", "test"));
   EXPECT_EQ(arbiter.settings().rule, (GuidanceRule{kDdpgSource, "mpc"}));
-  for (const char* bad : {"mode=LQR", "mode=l q", "mode=pid/pid", "mode=ddpg/", "mode=/pid",
-                          "mode=a/b/c", "h_switch=-1", "h_switch=abc", "tvc=maybe", "gain=3", ""}) {
+  for (const char* bad :
+       {"mode=LQR", "mode=l q", "mode=a-source-name-longer-than-24",
+        "mode=abcdefghijklmnop/qrstuvwxyz123456", "mode=pid/pid", "mode=ddpg/", "mode=/pid",
+        "mode=a/b/c", "h_switch=-1", "h_switch=abc", "tvc=maybe", "gain=3", ""}) {
     EXPECT_THROW(parse_change(bad, "test"), InputError) << bad;
   }
 }

@@ -3,7 +3,7 @@
 # (rmw_fastrtps's library, standing in for a ROS 2 node) that asks for
 # rt/hydestoc/vehicle_state of the keyless type
 # hydestoc::msg::dds_::VehicleState_ receives the campaign's states, byte
-# for byte as recorded, the last one included; the campaign equals the
+# for byte as recorded, the last 16 included; the campaign equals the
 # local rig's;
 # a reader by the plain names hears nothing; a rig id beyond ROS's domains
 # is refused.
@@ -42,29 +42,32 @@ for _ in $(seq 100); do  # the last states may still be on their way
   n=$(wc -l < "$work/fast/samples")
   [ "$n" -ge "$rows" ] && break
   if [ "$n" -eq "$seen" ]; then still=$((still + 1)); else still=0; seen=$n; fi
-  [ "$still" -ge 10 ] && break  # a second without a new sample: all that will come
+  [ "$still" -ge 30 ] && break  # 3 s without a new sample: all that will come
   sleep 0.1
 done
 kill -0 "$(awk '{print $1}' "$work/plain/pids")" 2> /dev/null ||
   fail "the plain-names reader died: $(cat "$work/plain/log")"
 stop_pids "$work/rec/pids"; stop_pids "$work/fast/pids"; stop_pids "$work/plain/pids"
 [ -s "$work/bag/metadata.yaml" ] || fail "no bag recorded"
-last=$(sqlite3 "$work/bag/bag_0.db3" "SELECT hex(m.data) FROM messages m JOIN topics t
-  ON t.id = m.topic_id WHERE t.name = '/hydestoc/vehicle_state' ORDER BY m.id DESC LIMIT 1")
+# The writer's history: the last 16 states, which a reliable reader always gets.
+sqlite3 "$work/bag/bag_0.db3" "SELECT hex(m.data) FROM messages m JOIN topics t
+  ON t.id = m.topic_id WHERE t.name = '/hydestoc/vehicle_state' ORDER BY m.id DESC LIMIT 16" |
+  LC_ALL=C sort > "$work/history"
 sqlite3 "$work/bag/bag_0.db3" "SELECT hex(data) FROM messages m JOIN topics t ON t.id = m.topic_id
   WHERE t.name = '/hydestoc/vehicle_state'" | LC_ALL=C sort > "$work/recorded"
-LC_ALL=C sort "$work/fast/samples" > "$work/received"
+LC_ALL=C sort -u "$work/fast/samples" > "$work/received"
 [ "$(wc -l < "$work/recorded")" -eq "$rows" ] ||
   fail "the bag holds $(wc -l < "$work/recorded") states; the campaign flew $rows"
 # A reader that is no member is not waited for, and a writer keeps its last
 # 16 samples: one that falls behind on a loaded machine (it received 405 of
-# 996 once) misses some, never the last ones, and never gets other bytes.
+# 996 once) misses some, never those 16, and never gets other bytes.
 received=$(wc -l < "$work/received")
 [ "$received" -gt 0 ] || fail "Fast DDS received no state"
 [ -z "$(LC_ALL=C comm -23 "$work/received" "$work/recorded")" ] ||
   fail "Fast DDS received states that differ from the recorded ones"
-grep -qx "$last" "$work/received" || fail "Fast DDS missed the campaign's last state"
+[ -z "$(LC_ALL=C comm -23 "$work/history" "$work/received")" ] ||
+  fail "Fast DDS missed some of the campaign's last 16 states"
 [ ! -s "$work/plain/samples" ] || fail "a reader by the plain names heard the ROS-named rig"
 out=$("$bin/hydestoc-sensor" --rig 150 2>&1); rc=$?
 [ $rc -eq 2 ] && grep -q "no ROS 2 domain" <<< "$out" || fail "rig 150 under ROS names: exit $rc: $out"
-echo "ok: ROS 2 names: a Fast DDS reader received $received of $rows states, bit for bit, the last included; the plain names hear nothing"
+echo "ok: ROS 2 names: a Fast DDS reader received $received of $rows states, bit for bit, the last 16 included; the plain names hear nothing"

@@ -281,8 +281,8 @@ PYBIND11_MODULE(_hydestoc, m) {
             GuidanceCommands external;
             for (const auto& [key, value] : commands) {
               const std::string name = key.cast<std::string>();
-              const std::set<std::string> known = all_source_names();
-              if (!known.count(name)) {
+              const std::vector<std::string> known = guidance_source_names();
+              if (std::find(known.begin(), known.end(), name) == known.end()) {
                 throw InputError(fmt::format("Rig.step: '{}' is no guidance source (expected {})",
                                              name, fmt::join(known, ", ")));
               }

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <functional>
 #include <map>
+#include <stdexcept>
 
 #include "components/arbiter/arbiter.h"
 #include "components/rig/guidance_source.h"
@@ -51,10 +53,14 @@ std::map<std::string, Setter> make_setters() {
   };
   // Each source's settings file, named as its flag: policy=, mpc=, ...
   for (const SourceKind& kind : guidance_source_kinds()) {
-    table.emplace(kind.settings_flag.substr(2),
-                  [name = kind.name](CampaignOptions& o, const py::handle& value) {
-                    o.settings_files[name] = py_str(value);
-                  });
+    std::string keyword = kind.settings_flag.substr(2);
+    std::replace(keyword.begin(), keyword.end(), '-', '_');
+    const auto setter = [name = kind.name](CampaignOptions& o, const py::handle& value) {
+      o.settings_files[name] = py_str(value);
+    };
+    if (!table.emplace(keyword, setter).second)
+      throw std::logic_error("the source registry's " + kind.settings_flag +
+                             " is another option's keyword");
   }
   return table;
 }
@@ -92,8 +98,7 @@ CampaignOptions options_from(const py::kwargs& kwargs, const std::string& what) 
 RigSetup rig_setup_from(const CampaignOptions& options) {
   // Without a policy the DDPG source is the caller's; every other source is
   // made as the rig would.
-  const auto policy = options.settings_files.find(kDdpgSource);
-  const bool caller_flies_ddpg = policy == options.settings_files.end() || policy->second.empty();
+  const bool caller_flies_ddpg = settings_file(options, kDdpgSource).empty();
   return make_rig_setup(
       options, caller_flies_ddpg ? std::set<std::string>{kDdpgSource} : std::set<std::string>{});
 }
