@@ -128,6 +128,13 @@ done
 expect_refused "usage: reproduce_policy.sh POLICY.json" "$launch/reproduce_policy.sh"
 expect_refused "cut.json: not a usable policy file" "$launch/reproduce_policy.sh" "$work/cut.json"
 expect_refused "unknown argument '--vehicle' (hydestoc-train's flags go after --)" "$launch/reproduce_policy.sh" "$launch/../config/policies/ddpg-reference.json" --vehicle x.yaml
+# The guidance nodes of the registry's one main take their source's flag:
+# one missing where the source has no shipped default, or a bad file, is
+# refused by name.
+expect_refused "--policy is required" "$bin/hydestoc-ddpg" --rig 229
+expect_refused "/no/such.json: cannot open the file" "$bin/hydestoc-ddpg" --rig 229 --policy /no/such.json
+expect_refused "bad_mpc.yaml: weights.x: expected a number in [0, 1000000], got '-4.0'" \
+  "$bin/hydestoc-mpc" --rig 229 --mpc "$work/bad_mpc.yaml"
 up="$(dirname "$0")/../../launch/up.sh"
 expect_refused "set 'hydestoc' has a ddpg member: give --policy FILE" "$up" hydestoc --rig 229 --run-dir "$work/run"
 if pgrep -f -- "--rig 229 " > /dev/null; then
