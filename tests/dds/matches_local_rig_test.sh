@@ -46,5 +46,11 @@ cmp "$work/dds5/episodes.csv" "$work/local5/episodes.csv" || fail "mpc over DDS 
 grep -q "30:mode=mpc" "$work/dds5/episodes.csv" || fail "the swap to mpc is not recorded"
 local_twin "$work/local6" "${mpc[@]}"
 cmp -s "$work/local5/episodes.csv" "$work/local6/episodes.csv" && fail "the --mpc file changed nothing"
+# Both rigs' campaign.json name the MPC's settings by the digest of their bytes.
+mpc_digest() { grep -A3 '"mpc": {' "$1" | grep -o '"digest": "[0-9a-f]*"'; }
+[ -n "$(mpc_digest "$work/dds5/campaign.json")" ] &&
+  [ "$(mpc_digest "$work/dds5/campaign.json")" = "$(mpc_digest "$work/local5/campaign.json")" ] &&
+  [ "$(mpc_digest "$work/local5/campaign.json")" != "$(mpc_digest "$work/local6/campaign.json")" ] ||
+  fail "campaign.json does not record the MPC settings file flown"
 echo "ok: DDS == local rig: pid, with a scheduled change, modulated, hydestoc with a DDPG source," \
   "and a swap from pid to an mpc with its own settings file"
