@@ -221,6 +221,26 @@ TEST(Campaign, RecordsTheSettingsFileOfEachSourceItFlies) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(GuidanceSourceRegistry, AgreesWithTheLaunchScriptsSourceLines) {
+  // launch/sets.conf's "source NAME [FLAG [required]]" lines are what the
+  // shell scripts know of the registry: the same sources, flags and needs.
+  std::ifstream conf(shipped_config_dir().parent_path() / "launch" / "sets.conf");
+  ASSERT_TRUE(conf) << "no launch/sets.conf beside the shipped config";
+  std::vector<std::string> listed;
+  for (std::string line; std::getline(conf, line);) {
+    std::stringstream words(line);
+    std::string first, name, flag, need;
+    words >> first >> name >> flag >> need;
+    if (first == "source")
+      listed.push_back(name + " " + flag + " " + need);
+  }
+  std::vector<std::string> registry{std::string(kPidSource) + "  "};
+  for (const SourceKind& kind : guidance_source_kinds())
+    registry.push_back(kind.name + " " + kind.settings_flag + " " +
+                       (kind.shipped_file.empty() ? "required" : ""));
+  EXPECT_EQ(listed, registry);
+}
+
 TEST(Campaign, RefusedInputLeavesNoFolderAndAnExistingOneIsKept) {
   const std::filesystem::path dir = testing::temp_dir("refused");
   CampaignOptions bad = small_campaign(dir / "run", 2);
