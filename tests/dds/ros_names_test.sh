@@ -37,22 +37,22 @@ local_twin "$work/local" "${flags[@]}" --trajectories 0,1
 cmp "$work/dds/episodes.csv" "$work/local/episodes.csv" || fail "under ROS names: differs from the local rig"
 rows=$(($(wc -l < "$work/local/trajectories/episode_000000.csv") +
   $(wc -l < "$work/local/trajectories/episode_000001.csv") - 2))
-still=0; seen=0
+# The recorder is a member of no rig either, but keeps all history and has
+# every state by the time the clock ends; stopped, its bag names the
+# writer's last 16 states, which a reliable reader always gets.
+stop_pids "$work/rec/pids"
+[ -s "$work/bag/metadata.yaml" ] || fail "no bag recorded"
+sqlite3 "$work/bag/bag_0.db3" "SELECT hex(m.data) FROM messages m JOIN topics t
+  ON t.id = m.topic_id WHERE t.name = '/hydestoc/vehicle_state' ORDER BY m.id DESC LIMIT 16" |
+  LC_ALL=C sort > "$work/history"
 for _ in $(seq 100); do  # the last states may still be on their way
-  n=$(wc -l < "$work/fast/samples")
-  [ "$n" -ge "$rows" ] && break
-  if [ "$n" -eq "$seen" ]; then still=$((still + 1)); else still=0; seen=$n; fi
-  [ "$still" -ge 30 ] && break  # 3 s without a new sample: all that will come
+  LC_ALL=C sort -u "$work/fast/samples" > "$work/received"
+  [ -z "$(LC_ALL=C comm -23 "$work/history" "$work/received")" ] && break
   sleep 0.1
 done
 kill -0 "$(awk '{print $1}' "$work/plain/pids")" 2> /dev/null ||
   fail "the plain-names reader died: $(cat "$work/plain/log")"
-stop_pids "$work/rec/pids"; stop_pids "$work/fast/pids"; stop_pids "$work/plain/pids"
-[ -s "$work/bag/metadata.yaml" ] || fail "no bag recorded"
-# The writer's history: the last 16 states, which a reliable reader always gets.
-sqlite3 "$work/bag/bag_0.db3" "SELECT hex(m.data) FROM messages m JOIN topics t
-  ON t.id = m.topic_id WHERE t.name = '/hydestoc/vehicle_state' ORDER BY m.id DESC LIMIT 16" |
-  LC_ALL=C sort > "$work/history"
+stop_pids "$work/fast/pids"; stop_pids "$work/plain/pids"
 sqlite3 "$work/bag/bag_0.db3" "SELECT hex(data) FROM messages m JOIN topics t ON t.id = m.topic_id
   WHERE t.name = '/hydestoc/vehicle_state'" | LC_ALL=C sort > "$work/recorded"
 LC_ALL=C sort -u "$work/fast/samples" > "$work/received"
