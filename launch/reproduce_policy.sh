@@ -31,7 +31,8 @@ args=()
 for ((i = 1; i < ${#words[@]}; i++)); do
   case "${words[i]}" in
     --out) i=$((i + 1)) ;;  # a version-1 file recorded where it was written
-    --out=*|--resume) ;;
+    --log-level) i=$((i + 1)) ;;  # set below; it does not bear on the bits
+    --out=*|--log-level=*|--resume) ;;
     *) args+=("${words[i]}") ;;
   esac
 done
@@ -40,11 +41,12 @@ work=$(mktemp -d /tmp/hydestoc-reproduce-XXXXXX)
 trap 'rm -rf "$work"' EXIT
 echo "reproduce: hydestoc-train ${args[*]}" >&2
 "$tuning/hydestoc-train" "${args[@]}" --log-level warn --out "$work/run" > /dev/null
-# The fields in order, one per line, the recorded command set aside; the
-# configuration digest and the build are compared first, by name.
+# The fields in order, one per line, the recorded command set aside, and
+# the defaults that earlier versions do not write (no clip, every step's
+# action); the configuration digest and the build are compared first, by name.
 fields() {
   tr -d ' \n' < "$1" | sed 's/,"/\n"/g' |
-    grep -Ev '^"(trained_by|checksum_fnv1a64|version|config_digest|build)"|^"state_clip":0(\.0)?$'
+    grep -Ev '^"(trained_by|checksum_fnv1a64|version|config_digest|build)"|^"state_clip":0(\.0)?$|^"action_repeat":1$'
 }
 field() { tr -d '\n' < "$1" | grep -o "\"$2\": *\"[^\"]*\"" | sed 's/.*: *"//; s/"$//'; }
 fresh="$work/run/policy.json"

@@ -37,8 +37,10 @@ int main(int argc, char** argv) {
       for (const auto& l : p.actor.layers()) {
         layers += fmt::format(" -> {} {}", l.w.rows(), activation_name(l.activation));
       }
-      fmt::print("{}: actor {}; rsf {}; seed {}; trained by: {}\n", show_file, layers, p.rsf,
-                 p.seed, p.trained_by);
+      fmt::print(
+          "{}: actor {}; a new action every {} control step(s); rsf {}; seed {}; "
+          "trained by: {}\n",
+          show_file, layers, p.action_repeat, p.rsf, p.seed, p.trained_by);
       return 0;
     }
     if (hidden.size() != activations.size()) {

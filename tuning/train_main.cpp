@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
   app.add_option("--side-modulation", campaign.side_modulation,
                  "side thrusters inside the dead band: off or sigma-delta")
       ->capture_default_str();
-  app.add_option("--max-steps", max_steps, "steps per training episode")->capture_default_str();
+  app.add_option("--max-steps", max_steps, "control steps per training episode")
+      ->capture_default_str();
   app.add_option("--validate-every", validate_every,
                  "episodes between validations (and checkpoints)")
       ->capture_default_str();

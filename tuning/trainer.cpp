@@ -13,6 +13,7 @@
 #include "sim/base/gnuplot.h"
 #include "sim/base/input_error.h"
 #include "sim/base/staged_dir.h"
+#include "tuning/action_repeat.h"
 #include "tuning/checkpoint.h"
 #include "tuning/landing_env.h"
 
@@ -27,7 +28,8 @@ constexpr std::uint64_t kStandardisationSeedSalt = 77;
 constexpr std::size_t kSuccessWindow = 100;
 
 /// Mean and spread of the features under uniformly random actions.
-void fit_standardisation(TrainingEnvironment& env, const TrainerSettings& s, Policy& policy) {
+void fit_standardisation(TrainingEnvironment& env, const TrainerSettings& s, std::int64_t steps,
+                         Policy& policy) {
   Rng rng(stream_seed(s.seed, "standardisation"));
   Eigen::VectorXd sum = Eigen::VectorXd::Zero(kPolicyStateSize);
   Eigen::VectorXd sq = Eigen::VectorXd::Zero(kPolicyStateSize);
@@ -36,7 +38,7 @@ void fit_standardisation(TrainingEnvironment& env, const TrainerSettings& s, Pol
   for (int e = 0; e < s.standardisation_episodes; ++e) {
     Eigen::VectorXf f =
         env.reset(mix_seed(s.seed, kStandardisationSeedSalt), static_cast<std::uint64_t>(e));
-    for (std::int64_t k = 0; k < s.max_steps; ++k) {
+    for (std::int64_t k = 0; k < steps; ++k) {
       const Eigen::VectorXd d = f.cast<double>();
       sum += d;
       sq += d.cwiseProduct(d);
@@ -263,9 +265,15 @@ void validate_settings(const TrainerSettings& s) {
     throw InputError(
         fmt::format("--noise-sigma: expected a value in [0, 10], got {}", s.noise.sigma));
   }
-  if (s.n_step < 1 || s.n_step > 100 || s.n_step > s.max_steps) {
+  if (s.action_repeat < 1 || s.action_repeat > Policy::kMaxActionRepeat) {
+    throw InputError(fmt::format("--action-repeat: expected 1 to {}, got {}",
+                                 Policy::kMaxActionRepeat, s.action_repeat));
+  }
+  if (s.n_step < 1 || s.n_step > 100 || s.n_step > agent_steps(s)) {
     throw InputError(
-        fmt::format("--n-step: expected 1 to 100 and at most --max-steps, got {}", s.n_step));
+        fmt::format("--n-step: expected 1 to 100 and at most the agent's {} steps "
+                    "per episode (--max-steps / --action-repeat), got {}",
+                    agent_steps(s), s.n_step));
   }
   if (s.agent.batch < 1)
     throw InputError(fmt::format("--batch: expected at least 1, got {}", s.agent.batch));
@@ -301,6 +309,8 @@ std::uint64_t training_fingerprint(const TrainingJob& job) {
     text += fmt::format(" side {}", side_modulation_name(job.setup.arbiter.side_modulation));
   if (s.n_step != 1)
     text += fmt::format(" nstep {}", s.n_step);
+  if (s.action_repeat != 1)
+    text += fmt::format(" repeat {}", s.action_repeat);
   if (job.rsf.landing_bonus != LandingBonus::kFlat)
     text += fmt::format(" bonus {}", landing_bonus_name(job.rsf.landing_bonus));
   if (job.rsf.touchdown_impact != 0.0)
@@ -317,9 +327,16 @@ TrainingOutcome train(const TrainingJob& job) {
   return train(job, env);
 }
 
-TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
+std::int64_t agent_steps(const TrainerSettings& s) {
+  return (s.max_steps + s.action_repeat - 1) / s.action_repeat;
+}
+
+TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& control_env) {
   const TrainerSettings& s = job.settings;
   validate_settings(s);
+  ActionRepeat held(control_env, s.action_repeat);
+  TrainingEnvironment& env = s.action_repeat == 1 ? control_env : held;
+  const std::int64_t max_steps = agent_steps(s);
   StagedDir out(job.dir, false, StagedDir::Staging::kResumable);
   const std::filesystem::path checkpoint = out.path() / "checkpoint.bin";
   if (out.resumed() && !job.resume) {
@@ -334,6 +351,7 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
   run.policy.seed = s.seed;
   run.policy.trained_by = job.trained_by;
   run.policy.state_clip = static_cast<float>(s.state_clip);
+  run.policy.action_repeat = s.action_repeat;
   run.policy.config_digest = job.config_digest;
   run.policy.build = HYDESTOC_BUILD;
   if (job.resume && std::filesystem::exists(checkpoint)) {
@@ -341,7 +359,7 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
     spdlog::info("{}: resuming after episode {} of {}", checkpoint.string(), run.next_episode,
                  s.episodes);
   } else {
-    fit_standardisation(env, s, run.policy);
+    fit_standardisation(env, s, max_steps, run.policy);
   }
 
   ReplayBuffer::Batch batch(kPolicyStateSize, kPolicyActionSize, s.agent.batch);
@@ -355,7 +373,7 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
     DdpgUpdate last;
     std::int64_t k = 0;
     bool finished = false;
-    for (; k < s.max_steps && !finished; ++k) {
+    for (; k < max_steps && !finished; ++k) {
       z.col(0) = run.policy.standardised(f);
       Eigen::VectorXf a = run.agent.act(z).col(0);
       if (s.exploration == TrainerSettings::Exploration::kShrink)
@@ -366,7 +384,7 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& env) {
       const EnvStep step = env.step(a);
       const Eigen::VectorXf next = run.policy.standardised(step.features);
       window.add(z.col(0), a, step.reward * s.reward_scale, next, step.terminal,
-                 step.done ? !step.terminal : k + 1 == s.max_steps, run.replay);
+                 step.done ? !step.terminal : k + 1 == max_steps, run.replay);
       ret += step.reward;
       if (run.replay.size() >= s.agent.batch) {
         run.replay.sample(run.sampling, batch);

@@ -2,13 +2,13 @@
 
 // DDPG training on the local rig (hydestoc-train). The state
 // standardisation is fitted first from random-action episodes; then each
-// training episode acts with the actor plus Ornstein-Uhlenbeck noise, stores
-// every transition and, once the replay holds a batch, updates once per
-// step. Every `validate_every` episodes the noise-free actor flies a fixed
-// set of validation episodes (their own seed), the policy with the best
-// mean fitness is kept, and a checkpoint is written. Every random draw comes
-// from a stream of the training seed, so the same seed gives the same
-// policy, bit for bit, whether or not the run was killed and resumed.
+// training episode acts with the actor plus Ornstein-Uhlenbeck noise (each
+// action flown for action_repeat control steps), stores every transition
+// and, once the replay holds a batch, updates once per action. Every `validate_every` episodes the
+// noise-free actor flies a fixed set of validation episodes (their own seed), the policy with the
+// best mean fitness is kept, and a checkpoint is written. Every random draw comes from a stream of
+// the training seed, so the same seed gives the same policy, bit for bit, whether or not the run
+// was killed and resumed.
 
 #include <cstdint>
 #include <filesystem>
@@ -29,7 +29,7 @@ struct TrainerSettings {
   OuSettings noise{0.15, 0.2, 1.0, 0.0};
   ShrinkNoiseSettings shrink;  ///< the original's a' = 0.8 a + N(0, 0.4^2), if chosen
   std::uint64_t episodes = 500;
-  std::int64_t max_steps = 500;  ///< per training episode (a truncation)
+  std::int64_t max_steps = 500;  ///< control steps per training episode (a truncation)
   std::uint64_t seed = 1;
   std::uint64_t replay_capacity = 1000000;
   int standardisation_episodes = 20;
@@ -38,6 +38,9 @@ struct TrainerSettings {
   /// Transitions span this many steps (components/ddpg/n_step_window.h);
   /// the critic then bootstraps with gamma^n_step.
   int n_step = 1;
+  /// Each agent action is flown for this many control steps, their rewards
+  /// summed (tuning/action_repeat.h); the policy records it and is flown so.
+  int action_repeat = 1;
   /// The policy's standardised state is clipped to +-state_clip (0: none):
   /// a run-away state then cannot saturate the actor for good.
   double state_clip = 5.0;
@@ -46,11 +49,14 @@ struct TrainerSettings {
   bool tvc = true;
 };
 
+/// The agent's decisions per training episode: max_steps control steps in
+/// holds of action_repeat, the last one perhaps cut short.
+std::int64_t agent_steps(const TrainerSettings& settings);
 /// The two profiles: "paper" (vehicle.md's original settings) and "small"
 /// (the default); an unknown name is refused.
 TrainerSettings trainer_profile(const std::string& name);
 /// Refuses (InputError, naming the option) a learning rate, tau or sigma out
-/// of range, a batch below 1, or zero episodes.
+/// of range, an action repeat outside 1..60, a batch below 1, or zero episodes.
 void validate_settings(const TrainerSettings& settings);
 
 struct TrainingJob {

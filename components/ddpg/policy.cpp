@@ -41,6 +41,7 @@ Json body_of(const Policy& p) {
               {"state_mean", p.state_mean},
               {"state_std", p.state_std},
               {"state_clip", p.state_clip},
+              {"action_repeat", p.action_repeat},
               {"action_scale", p.action_scale},
               {"rsf", p.rsf},
               {"seed", p.seed},
@@ -139,6 +140,15 @@ Policy parse_policy(const std::string& text, const std::filesystem::path& file) 
       if (error != std::errc() || end != digest.data() + digest.size() || digest.size() != 16)
         refuse(file, "config_digest must be 16 hexadecimal digits");
       p.build = j.at("build").get<std::string>();
+    }
+    if (version >= 3) {
+      const Json& repeat = j.at("action_repeat");
+      if (!repeat.is_number_integer() || repeat.get<std::int64_t>() < 1 ||
+          repeat.get<std::int64_t>() > Policy::kMaxActionRepeat) {
+        refuse(file, fmt::format("action_repeat must be a whole number from 1 to {}, got {}",
+                                 Policy::kMaxActionRepeat, repeat.dump()));
+      }
+      p.action_repeat = repeat.get<int>();
     }
     for (float s : p.state_std) {
       if (!(s > 0.0f))

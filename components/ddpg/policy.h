@@ -13,6 +13,9 @@
 // the two foot contacts, standardised: z = (s - mean) / std, clipped to
 // +-state_clip (version 2; a version-1 file has no clip), so a state far
 // outside what training saw cannot drive the actor's units to extremes.
+// A policy trained with each action flown for several control steps says so
+// (action_repeat, version 3; earlier files act every step) and is flown the
+// same way (HeldPolicy).
 
 #include <array>
 #include <cstdint>
@@ -28,12 +31,15 @@ inline constexpr int kPolicyStateSize = 8;   ///< dx, dy, vx, vy, theta, omega, 
 inline constexpr int kPolicyActionSize = 3;  ///< fe, fs, psi
 
 struct Policy {
-  static constexpr int kVersion = 2;
+  static constexpr int kVersion = 3;
+  static constexpr int kMaxActionRepeat = 60;  ///< one second at 60 Hz
 
   Mlp<float> actor;
   std::array<float, kPolicyStateSize> state_mean{};
   std::array<float, kPolicyStateSize> state_std{};
   float state_clip = 0.0f;  ///< |z| at most this; 0: no clip
+  /// A new action every this many control steps (version 3; 1 before).
+  int action_repeat = 1;
   /// tanh outputs times these: fe, fs, psi (rad).
   std::array<float, kPolicyActionSize> action_scale{1.0f, 1.0f, 0.2617994f};
   std::string rsf;         ///< name of the reward-shaping individual
@@ -56,7 +62,7 @@ struct Policy {
 };
 
 void save_policy(const Policy& policy, const std::filesystem::path& file);
-/// Reads versions 1 and 2; refuses (InputError) a missing, truncated,
+/// Reads versions 1 to 3; refuses (InputError) a missing, truncated,
 /// corrupted or mismatched file.
 Policy load_policy(const std::filesystem::path& file);
 /// The same for a file's text; `file` names it in a refusal.

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "components/arbiter/guidance_rule.h"
+#include "components/ddpg/held_policy.h"
 #include "components/mpc/mpc_guidance.h"
 #include "components/rig/local_rig.h"
 #include "sim/base/input_error.h"
@@ -69,9 +70,9 @@ GuidanceSource pid_source(const PidGains& gains, const VehicleConfig& vehicle) {
 
 SourceMaker policy_source_maker(const Policy& policy) {
   return [policy] {
-    auto p = std::make_shared<Policy>(policy);
+    auto p = std::make_shared<HeldPolicy>(policy);
     return GuidanceSource{
-        [] {},
+        [p] { p->reset(); },
         [p](const Measurement& m) -> std::optional<ActuatorCommand> { return p->command(m); }};
   };
 }

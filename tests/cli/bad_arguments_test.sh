@@ -82,8 +82,11 @@ expect_refused "rsf.yaml: weights.x: expected a number" "$train" --rsf "$work/rs
 expect_refused "--gamma: expected a value in [0, 1), got 1" "$train" --gamma 1
 expect_refused "--huber: expected 0 (squared loss) or a positive value" "$train" --huber -1
 expect_refused "--state-clip: expected 0 (none) or a positive value" "$train" --state-clip -2
-expect_refused "--n-step: expected 1 to 100 and at most --max-steps, got 0" "$train" --n-step 0
-expect_refused "--n-step: expected 1 to 100 and at most --max-steps, got 20" "$train" --n-step 20 --max-steps 10
+expect_refused "--n-step: expected 1 to 100 and at most the agent's 500 steps per episode (--max-steps / --action-repeat), got 0" "$train" --n-step 0
+expect_refused "--n-step: expected 1 to 100 and at most the agent's 10 steps per episode (--max-steps / --action-repeat), got 20" "$train" --n-step 20 --max-steps 10
+expect_refused "--n-step: expected 1 to 100 and at most the agent's 3 steps per episode (--max-steps / --action-repeat), got 4" "$train" --n-step 4 --max-steps 10 --action-repeat 4
+expect_refused "--action-repeat: expected 1 to 60, got 0" "$train" --action-repeat 0
+expect_refused "--action-repeat: expected 1 to 60, got 61" "$train" --action-repeat 61
 learncheck="$1/tuning/hydestoc-learncheck"
 expect_refused "--seeds: expected at least 1, got 0" "$learncheck" --seeds 0
 expect_refused "--jobs: expected at least 1, got 0" "$learncheck" --jobs 0

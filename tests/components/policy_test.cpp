@@ -1,14 +1,19 @@
-// The policy file: a round trip keeps every bit; version 1 (no state clip)
-// is still read; a truncated, corrupted or mismatched file is refused with
-// its name and the fault.
+// The policy file: a round trip keeps every bit; versions 1 (no state clip)
+// and 2 (no action repeat) are still read; a truncated, corrupted or
+// mismatched file, or an action repeat out of range, is refused with its name
+// and the fault. A held policy acts at the multiples of its action repeat.
 
 #include "components/ddpg/policy.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "components/ddpg/held_policy.h"
+#include "sim/base/fnv.h"
 #include "sim/base/input_error.h"
 #include "tests/test_support.h"
 
@@ -30,6 +35,7 @@ Policy random_policy(int inputs = kPolicyStateSize) {
   p.state_clip = 2.5f;
   p.config_digest = 0xfedcba9876543210ULL;
   p.build = "g++ test";
+  p.action_repeat = 4;
   return p;
 }
 
@@ -42,6 +48,17 @@ std::string read(const std::filesystem::path& f) {
 
 void write(const std::filesystem::path& f, const std::string& text) {
   std::ofstream(f) << text;
+}
+
+/// `text` (a policy file) with `edit` applied to its content and the
+/// checksum taken again: a well-formed file of other content.
+template <typename Edit>
+std::string edited(const std::string& text, Edit edit) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+  j.erase("checksum_fnv1a64");
+  edit(j);
+  j["checksum_fnv1a64"] = fmt::format("{:016x}", fnv1a64(j.dump()));
+  return j.dump(1);
 }
 
 std::string refusal(const std::filesystem::path& f) {
@@ -88,6 +105,7 @@ TEST(PolicyFile, RoundTripKeepsEveryBit) {
   EXPECT_EQ(q.state_clip, 2.5f);
   EXPECT_EQ(q.config_digest, 0xfedcba9876543210ULL);
   EXPECT_EQ(q.build, "g++ test");
+  EXPECT_EQ(q.action_repeat, 4);
   expect_same_commands(p, q, 4, 50);
   std::filesystem::remove_all(dir);
 }
@@ -110,6 +128,57 @@ TEST(PolicyFile, VersionOneFileIsReadWithoutAStateClip) {
   const Policy p = load_policy(shipped_config_dir() / "policies" / "ddpg-reference.json");
   EXPECT_EQ(p.state_clip, 0.0f);
   EXPECT_EQ(p.actor.input_size(), kPolicyStateSize);
+}
+
+TEST(PolicyFile, VersionTwoFileActsEveryStep) {
+  const auto dir = testing::temp_dir("policy-v2");
+  save_policy(random_policy(), dir / "p.json");
+  write(dir / "v2.json", edited(read(dir / "p.json"), [](nlohmann::ordered_json& j) {
+          j["version"] = 2;
+          j.erase("action_repeat");
+        }));
+  EXPECT_EQ(load_policy(dir / "v2.json").action_repeat, 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(PolicyFile, AnActionRepeatOutOfRangeIsRefused) {
+  const auto dir = testing::temp_dir("policy-repeat");
+  save_policy(random_policy(), dir / "p.json");
+  const std::string good = read(dir / "p.json");
+  for (const nlohmann::ordered_json& bad :
+       {nlohmann::ordered_json(0), nlohmann::ordered_json(61), nlohmann::ordered_json(2.5)}) {
+    write(dir / "bad.json",
+          edited(good, [&bad](nlohmann::ordered_json& j) { j["action_repeat"] = bad; }));
+    EXPECT_NE(refusal(dir / "bad.json")
+                  .find("bad.json: not a usable policy: action_repeat must be a whole number "
+                        "from 1 to 60, got " +
+                        bad.dump()),
+              std::string::npos)
+        << bad.dump();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(HeldPolicy, ActsAtTheMultiplesOfItsActionRepeatAndHoldsInBetween) {
+  Policy p = random_policy();  // action_repeat 4
+  HeldPolicy held(p);
+  Rng rng(8);
+  ActuatorCommand decided{};
+  for (std::int64_t step = 0; step < 12; ++step) {
+    Measurement m = random_measurement(rng);
+    m.step = step;
+    const ActuatorCommand c = held.command(m);
+    if (step % 4 == 0)
+      decided = p.command(m);
+    EXPECT_EQ(c.fe, decided.fe) << step;
+    EXPECT_EQ(c.fs, decided.fs) << step;
+    EXPECT_EQ(c.psi_rad, decided.psi_rad) << step;
+  }
+  // After a reset nothing is held: a source that starts mid-hold acts at once.
+  held.reset();
+  Measurement m = random_measurement(rng);
+  m.step = 13;
+  EXPECT_EQ(held.command(m).fe, p.command(m).fe);
 }
 
 // The checksum is over the content (the values as parsed), not the bytes: a
@@ -156,7 +225,7 @@ TEST(PolicyFile, TruncatedCorruptedAndMismatchedFilesAreRefused) {
             std::string::npos);
 
   std::string versioned = good;
-  versioned.replace(versioned.find("\"version\": 2"), 12, "\"version\": 9");
+  versioned.replace(versioned.find("\"version\": 3"), 12, "\"version\": 9");
   write(dir / "versioned.json", versioned);
   EXPECT_NE(refusal(dir / "versioned.json").find("version 9"), std::string::npos);
 

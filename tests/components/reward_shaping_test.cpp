@@ -86,6 +86,15 @@ TEST(RewardShaping, TouchdownImpactTakesBackTheLegsBraking) {
   EXPECT_NEAR(rsf.touchdown_reward(falling), -100.0 * 0.5 / 10.0, 1e-12);
 }
 
+TEST(RewardShaping, LandingTermsIsTheReferenceWithBothLandingTerms) {
+  const RewardShaping reference = shipped("reference");
+  const RewardShaping terms = shipped("landing-terms");
+  EXPECT_EQ(terms.weights, reference.weights);
+  EXPECT_EQ(terms.forms, reference.forms);
+  EXPECT_EQ(terms.landing_bonus, LandingBonus::kFitness);
+  EXPECT_EQ(terms.touchdown_impact, 1.0);
+}
+
 TEST(RewardShaping, BadIndividualsAreRefused) {
   const std::string good =
       "name: t\nweights: {pos: 1, x: 1, y: 1, vel: 1, vx: 1, vy: 1, theta: 1, omega: 1, "

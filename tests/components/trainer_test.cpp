@@ -8,10 +8,13 @@
 
 #include <algorithm>
 #include <limits>
+#include <vector>
 
 #include "components/ddpg/policy.h"
 #include "components/ddpg/reward_shaping.h"
+#include "sim/base/input_error.h"
 #include "tests/test_support.h"
+#include "tuning/action_repeat.h"
 #include "tuning/landing_env.h"
 #include "tuning/learning_check.h"
 
@@ -68,8 +71,8 @@ TEST(Trainer, AgentWithAFrozenCriticFailsTheLearningCheck) {
   EXPECT_LT(passes(frozen, "frozen"), kPass);
 }
 
-TEST(Trainer, SameSeedGivesTheSamePolicyBitForBit) {
-  const auto dir = testing::temp_dir("train");
+/// A tiny landing training of the reference reward into `dir`.
+TrainingJob tiny_job(const std::filesystem::path& dir) {
   CampaignOptions o;
   o.out = "unused";
   TrainingJob job;
@@ -77,7 +80,13 @@ TEST(Trainer, SameSeedGivesTheSamePolicyBitForBit) {
   job.rsf = load_reward_shaping(shipped_config_dir() / "rsf" / "reference.yaml");
   job.settings = tiny();
   job.trained_by = "test";
-  job.dir = dir / "a";
+  job.dir = dir;
+  return job;
+}
+
+TEST(Trainer, SameSeedGivesTheSamePolicyBitForBit) {
+  const auto dir = testing::temp_dir("train");
+  TrainingJob job = tiny_job(dir / "a");
   train(job);
   job.dir = dir / "b";
   train(job);
@@ -135,6 +144,60 @@ TEST(Trainer, TheTrainingEnvironmentFliesTheArbitersSideModulation) {
   const std::uint64_t off = training_fingerprint(job);
   job.setup.arbiter.side_modulation = SideModulation::kSigmaDelta;
   EXPECT_NE(training_fingerprint(job), off);
+}
+
+/// Ten steps of reward 1, 2, ..., 10 whatever the action; records the actions.
+class CountingEnv final : public TrainingEnvironment {
+ public:
+  Eigen::VectorXf reset(std::uint64_t, std::uint64_t) override {
+    steps_ = 0;
+    return Eigen::VectorXf::Zero(kPolicyStateSize);
+  }
+  EnvStep step(const Eigen::VectorXf& action) override {
+    actions.push_back(action[0]);
+    ++steps_;
+    EnvStep s;
+    s.features = Eigen::VectorXf::Constant(kPolicyStateSize, float(steps_));
+    s.reward = steps_;
+    s.done = s.terminal = steps_ == 10;
+    return s;
+  }
+  Score score() const override { return {}; }
+  std::vector<float> actions;
+
+ private:
+  int steps_ = 0;
+};
+
+TEST(ActionRepeat, FliesEachActionForItsStepsAndSumsTheirRewards) {
+  CountingEnv inner;
+  ActionRepeat env(inner, 4);
+  env.reset(0, 0);
+  Eigen::VectorXf action = Eigen::VectorXf::Zero(kPolicyActionSize);
+  std::vector<double> rewards;
+  EnvStep s;
+  for (float a = 1.0f; !s.done; a += 1.0f) {
+    action[0] = a;
+    s = env.step(action);
+    rewards.push_back(s.reward);
+  }
+  EXPECT_EQ(rewards, (std::vector<double>{1 + 2 + 3 + 4, 5 + 6 + 7 + 8, 9 + 10}));
+  EXPECT_EQ(inner.actions, (std::vector<float>{1, 1, 1, 1, 2, 2, 2, 2, 3, 3}));
+  EXPECT_TRUE(s.terminal);
+  EXPECT_EQ(s.features[0], 10.0f);  // the last step's
+}
+
+TEST(Trainer, APolicyTrainedWithAnActionRepeatRecordsIt) {
+  const auto dir = testing::temp_dir("train-repeat");
+  TrainingJob job = tiny_job(dir / "a");
+  const std::uint64_t every_step = training_fingerprint(job);
+  job.settings.action_repeat = 4;
+  EXPECT_NE(training_fingerprint(job), every_step);
+  train(job);
+  EXPECT_EQ(load_policy(dir / "a" / "policy.json").action_repeat, 4);
+  job.settings.action_repeat = 61;
+  EXPECT_THROW(validate_settings(job.settings), InputError);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

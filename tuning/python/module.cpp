@@ -250,7 +250,9 @@ PYBIND11_MODULE(_hydestoc, m) {
                   "the 8 features the actor sees, before standardising (float32)")
       .def("act", &Policy::act, py::arg("features"), "the actor's tanh-range actions (float32)")
       .def("command", &Policy::command, py::arg("measurement"),
-           "the command (fe, fs, psi_rad) the DDPG source gives for a measurement")
+           "the actor's command (fe, fs, psi_rad) for a measurement; the DDPG source takes "
+           "a new one every action_repeat steps and holds it in between")
+      .def_readonly("action_repeat", &Policy::action_repeat)
       .def_readonly("rsf", &Policy::rsf)
       .def_readonly("seed", &Policy::seed)
       .def_readonly("trained_by", &Policy::trained_by)
