@@ -1,6 +1,7 @@
 // hydestoc-policy: inspect a policy file, or make an untrained one.
 //   hydestoc-policy show FILE
-//   hydestoc-policy init --seed S [--hidden 64,64] [--activations relu,relu] --out FILE
+//   hydestoc-policy init --seed S [--hidden 64,64] [--activations relu,relu]
+//                        [--action-repeat 1] --out FILE
 // An untrained policy (seeded initial actor, identity standardisation) is
 // what a training starts from, and a stand-in that exercises the DDPG
 // pipeline end to end before any training.
@@ -24,10 +25,14 @@ int main(int argc, char** argv) {
   std::vector<int> hidden{64, 64};
   std::vector<std::string> activations{"relu", "relu"};
   std::filesystem::path out;
+  int action_repeat = 1;
   init->add_option("--seed", seed, "seed of the initial weights")->required();
   init->add_option("--hidden", hidden, "hidden layer sizes")->delimiter(',')->capture_default_str();
   init->add_option("--activations", activations, "hidden activations")
       ->delimiter(',')
+      ->capture_default_str();
+  init->add_option("--action-repeat", action_repeat,
+                   "control steps each action is held for when flown")
       ->capture_default_str();
   init->add_option("--out", out, "policy file to write")->required();
   return run_tool(app, argc, argv, [&] {
@@ -59,8 +64,13 @@ int main(int argc, char** argv) {
     }
     sizes.push_back(kPolicyActionSize);
     acts.push_back(Activation::kTanh);
+    if (action_repeat < 1 || action_repeat > Policy::kMaxActionRepeat) {
+      throw InputError(fmt::format("--action-repeat: expected 1 to {}, got {}",
+                                   Policy::kMaxActionRepeat, action_repeat));
+    }
     Rng rng(stream_seed(seed, "actor-init"));
     Policy p;
+    p.action_repeat = action_repeat;
     p.actor = Mlp<float>(sizes, acts, rng, 3e-3);
     p.state_std.fill(1.0f);
     p.rsf = "none (untrained)";

@@ -87,6 +87,7 @@ expect_refused "--n-step: expected 1 to 100 and at most the agent's 10 steps per
 expect_refused "--n-step: expected 1 to 100 and at most the agent's 3 steps per episode (--max-steps / --action-repeat), got 4" "$train" --n-step 4 --max-steps 10 --action-repeat 4
 expect_refused "--action-repeat: expected 1 to 60, got 0" "$train" --action-repeat 0
 expect_refused "--action-repeat: expected 1 to 60, got 61" "$train" --action-repeat 61
+expect_refused "--action-repeat: expected 1 to 60, got 0" "$1/tuning/hydestoc-policy" init --seed 1 --action-repeat 0 --out "$work/p.json"
 learncheck="$1/tuning/hydestoc-learncheck"
 expect_refused "--seeds: expected at least 1, got 0" "$learncheck" --seeds 0
 expect_refused "--jobs: expected at least 1, got 0" "$learncheck" --jobs 0

@@ -24,10 +24,10 @@ local_twin "$work/local4" "${flags[@]}" "${modulated[@]}"
 cmp "$work/dds4/episodes.csv" "$work/local4/episodes.csv" || fail "with side modulation: differ"
 cmp -s "$work/dds/episodes.csv" "$work/dds4/episodes.csv" && fail "the modulation changed nothing"
 # HYDESTOC with a DDPG source (an untrained policy stands in for a trained
-# one: the pipeline is what is tested), handing over to PID at step 40,
-# blended over 20 steps.
-"$root/build/tuning/hydestoc-policy" init --seed 3 --hidden 16,16 --out "$work/policy.json" ||
-  fail "hydestoc-policy init exited $?"
+# one: the pipeline is what is tested) that holds each action for 3 steps,
+# handing over to PID at step 40, blended over 20 steps.
+"$root/build/tuning/hydestoc-policy" init --seed 3 --hidden 16,16 --action-repeat 3 \
+  --out "$work/policy.json" || fail "hydestoc-policy init exited $?"
 hy=(--controller hydestoc --h-switch 8 --scenario reference --episodes 2 --seed 22
     --policy "$work/policy.json" --switch-at 40:mode=pid --blend-steps 20)
 "$root/launch/montecarlo.sh" hydestoc "${hy[@]}" --out "$work/dds3" --log-level warn > /dev/null ||

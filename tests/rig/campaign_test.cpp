@@ -11,10 +11,12 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "components/ddpg/policy.h"
 #include "sim/base/fnv.h"
 #include "sim/base/input_error.h"
 #include "tests/test_support.h"
@@ -58,35 +60,57 @@ TEST(LocalRig, ReferencePidLandsAtLeast23Of25FixedReferenceEpisodes) {
   EXPECT_GE(landed, 23);
 }
 
-/// Episodes 0..n-1 of `seed` flown with `o`: how many landed on the pad,
-/// and the mean miss.
-std::pair<int, double> landed_and_mean_miss(CampaignOptions o, std::uint64_t seed, int n) {
+struct Flown {
+  int landed = 0;
+  double miss = 0.0;   ///< mean over the episodes
+  double td_vy = 0.0;  ///< mean |td_vy| over the episodes
+};
+
+/// Episodes 0..n-1 of `seed` flown with `o`.
+Flown fly_episodes(CampaignOptions o, std::uint64_t seed, int n) {
   o.out = "unused";
   LocalRig rig(make_rig_setup(o));
-  int landed = 0;
-  double miss = 0.0;
+  Flown f;
   for (int i = 0; i < n; ++i) {
     const EpisodeResult r = rig.run_episode(seed, std::uint64_t(i)).result;
-    landed += r.outcome == Outcome::kLanded ? 1 : 0;
-    miss += r.miss_m / n;
+    f.landed += r.outcome == Outcome::kLanded ? 1 : 0;
+    f.miss += r.miss_m / n;
+    f.td_vy += std::abs(r.td_vy_mps) / n;
   }
-  return {landed, miss};
+  return f;
 }
 
 TEST(LocalRig, ShippedPolicyLandsAndFittedGainsLandCloserThanTheReference) {
   // The shipped files against the model they were made on: DDPG alone and
   // the fitted PID each land all of 25 fixed reference episodes, and the
   // fitted gains miss by less than the reference gains on the same seeds.
-  const auto flown = [](const CampaignOptions& o) { return landed_and_mean_miss(o, 1, 25); };
+  const auto flown = [](const CampaignOptions& o) { return fly_episodes(o, 1, 25); };
   CampaignOptions ddpg;
   ddpg.controller = "ddpg";
   ddpg.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / "ddpg-reference.json";
-  EXPECT_EQ(flown(ddpg).first, 25);
+  EXPECT_EQ(flown(ddpg).landed, 25);
   CampaignOptions fitted;
   fitted.gains_file = shipped_config_dir() / "pid_gains_fitted.yaml";
-  const auto [fitted_landed, fitted_miss] = flown(fitted);
-  EXPECT_EQ(fitted_landed, 25);
-  EXPECT_LT(fitted_miss, flown(CampaignOptions{}).second);
+  const Flown fitted_flown = flown(fitted);
+  EXPECT_EQ(fitted_flown.landed, 25);
+  EXPECT_LT(fitted_flown.miss, flown(CampaignOptions{}).miss);
+}
+
+TEST(LocalRig, ShippedGaPolicyActsEveryFourStepsAndLandsSofterThanTheReferencePolicy) {
+  // config/policies/ddpg-ga15.md: at MC-1000 (seed 13101) its |td_vy| is
+  // 0.875 m/s, 0.191 m/s less than ddpg-reference's on the same episodes;
+  // on these 200 the difference is 0.173 [0.133, 0.214] m/s, some eight
+  // standard errors: wide enough for another build's last bits.
+  const auto flown = [](const std::string& policy) {
+    CampaignOptions o;
+    o.controller = "ddpg";
+    o.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / policy;
+    return fly_episodes(o, 3, 200);
+  };
+  EXPECT_EQ(load_policy(shipped_config_dir() / "policies" / "ddpg-ga15.json").action_repeat, 4);
+  const Flown ga = flown("ddpg-ga15.json");
+  EXPECT_EQ(ga.landed, 200);
+  EXPECT_LT(ga.td_vy, flown("ddpg-reference.json").td_vy);
 }
 
 TEST(LocalRig, TunedHydestocLandsAndMissesLessThanEitherOfItsPartsAlone) {
@@ -101,15 +125,15 @@ TEST(LocalRig, TunedHydestocLandsAndMissesLessThanEitherOfItsPartsAlone) {
     o.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / "ddpg-reference.json";
     o.blend_steps = 60;
     o.side_modulation = "sigma-delta";
-    return landed_and_mean_miss(o, 5, 40);
+    return fly_episodes(o, 5, 40);
   };
   CampaignOptions hydestoc, pid, ddpg;
   hydestoc.controller = "hydestoc";
   ddpg.controller = "ddpg";
-  const auto [landed, miss] = flown(hydestoc);
-  EXPECT_EQ(landed, 40);
-  EXPECT_LT(miss, flown(pid).second);
-  EXPECT_LT(miss, flown(ddpg).second);
+  const Flown hybrid = flown(hydestoc);
+  EXPECT_EQ(hybrid.landed, 40);
+  EXPECT_LT(hybrid.miss, flown(pid).miss);
+  EXPECT_LT(hybrid.miss, flown(ddpg).miss);
 }
 
 TEST(Campaign, TwoRunsOfTheSameCampaignWriteByteIdenticalEpisodes) {
