@@ -96,7 +96,7 @@ TEST(LocalRig, ShippedPolicyLandsAndFittedGainsLandCloserThanTheReference) {
   EXPECT_LT(fitted_flown.miss, flown(CampaignOptions{}).miss);
 }
 
-TEST(LocalRig, ShippedGaPolicyActsEveryFourStepsAndLandsSofterThanTheReferencePolicy) {
+TEST(LocalRig, ShippedGaPoliciesActEveryFourStepsAndOneLandsSofterThanTheReferencePolicy) {
   // config/policies/ddpg-ga15.md: at MC-1000 (seed 13101) its |td_vy| is
   // 0.875 m/s, 0.191 m/s less than ddpg-reference's on the same episodes;
   // on these 200 the difference is 0.173 [0.133, 0.214] m/s, some eight
@@ -107,7 +107,8 @@ TEST(LocalRig, ShippedGaPolicyActsEveryFourStepsAndLandsSofterThanTheReferencePo
     o.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / policy;
     return fly_episodes(o, 3, 200);
   };
-  EXPECT_EQ(load_policy(shipped_config_dir() / "policies" / "ddpg-ga15.json").action_repeat, 4);
+  for (const char* file : {"ddpg-ga15.json", "ddpg-ga15-wind50.json"})
+    EXPECT_EQ(load_policy(shipped_config_dir() / "policies" / file).action_repeat, 4) << file;
   const Flown ga = flown("ddpg-ga15.json");
   EXPECT_EQ(ga.landed, 200);
   EXPECT_LT(ga.td_vy, flown("ddpg-reference.json").td_vy);
