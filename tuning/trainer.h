@@ -4,11 +4,12 @@
 // standardisation is fitted first from random-action episodes; then each
 // training episode acts with the actor plus Ornstein-Uhlenbeck noise (each
 // action flown for action_repeat control steps), stores every transition
-// and, once the replay holds a batch, updates once per action. Every `validate_every` episodes the
-// noise-free actor flies a fixed set of validation episodes (their own seed), the policy with the
-// best mean fitness is kept, and a checkpoint is written. Every random draw comes from a stream of
-// the training seed, so the same seed gives the same policy, bit for bit, whether or not the run
-// was killed and resumed.
+// and, once the replay holds a batch, updates once per action. Every
+// `validate_every` episodes the noise-free actor flies a fixed set of
+// validation episodes (their own seed), the policy with the best mean
+// fitness is kept, and a checkpoint is written. Every random draw comes
+// from a stream of the training seed, so the same seed gives the same
+// policy, bit for bit, whether or not the run was killed and resumed.
 
 #include <cstdint>
 #include <filesystem>
