@@ -175,6 +175,7 @@ expect_refused "needs the DDPG policy: give --policy FILE" "$pidfit" --controlle
 ga="$1/tuning/hydestoc-ga"
 expect_refused "--preset: expected tiny, small or paper, got 'huge'" "$ga" --preset huge
 expect_refused "expected population >= 2" "$ga" --preset tiny --population 1
+expect_refused "--action-repeat: expected 1 to 60, got 0" "$ga" --preset tiny --action-repeat 0
 hswitch="$1/tuning/hydestoc-hswitch"
 policy="$(dirname "$0")/../../config/policies/ddpg-reference.json"
 expect_refused "--h-switch: 2 is given twice" "$hswitch" --policy "$policy" --h-switch 2,2

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 
+#include "components/ddpg/policy.h"
 #include "components/rig/campaign.h"
 #include "sim/base/input_error.h"
 #include "sim/base/staged_dir.h"
@@ -113,6 +114,17 @@ TEST(Ga, SearchesTheHyperparametersOnlyWhenAsked) {
   const std::string mapping = read_file(dir / "with-hyper" / "mapping.csv");
   EXPECT_EQ(std::count(mapping.begin(), mapping.end(), '\n'), 17) << mapping;
   EXPECT_NE(mapping.find(",theta,on,"), std::string::npos) << mapping;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Ga, TrainsWithTheActionRepeatItIsGiven) {
+  // (Its fingerprint holds the training's, which names the repeat: Trainer tests.)
+  const auto dir = testing::temp_dir("ga-repeat");
+  GaJob job = tiny_job(dir / "search", 2);
+  job.settings.training.action_repeat = 4;
+  job.settings.training.n_step = 3;
+  run_ga(job);
+  EXPECT_EQ(load_policy(dir / "search" / "best_policy.json").action_repeat, 4);
   std::filesystem::remove_all(dir);
 }
 
