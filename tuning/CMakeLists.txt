@@ -30,7 +30,7 @@ target_link_libraries(hydestoc-report PRIVATE hydestoc_report hydestoc_tool)
 
 add_executable(hydestoc-ga ga_main.cpp)
 target_sources(hydestoc_training PRIVATE ga.cpp)
-target_link_libraries(hydestoc-ga PRIVATE hydestoc_training hydestoc_tool)
+target_link_libraries(hydestoc-ga PRIVATE hydestoc_training hydestoc_tool hydestoc_trainer_options)
 # mpirun -np N hydestoc-ga: with Open MPI (Debian's libopenmpi-dev) when it
 # is there (HYDESTOC_MPI=OFF builds without it).
 option(HYDESTOC_MPI "Build hydestoc-ga with MPI when MPI is found" ON)

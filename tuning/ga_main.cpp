@@ -1,6 +1,7 @@
 // hydestoc-ga: the PbGA reward-shaping search on the local rig.
 //   hydestoc-ga --preset tiny|small|paper --seed 1 --jobs 2 --out DIR [--resume]
-//               [--search-hyperparameters true|false] [--action-repeat K] [--n-step N]
+//               [--search-hyperparameters true|false] [the trainer's overrides:
+//               --action-repeat K, --n-step N, --tau T, ... (trainer_options.h)]
 //   mpirun -np N hydestoc-ga ... (built with MPI): the evaluations farmed to
 //               N ranks (mpi_farm.h), the same search as --jobs.
 
@@ -10,6 +11,7 @@
 #include "sim/base/input_error.h"
 #include "sim/base/tool_main.h"
 #include "tuning/ga.h"
+#include "tuning/trainer_options.h"
 #ifdef HYDESTOC_WITH_MPI
 #include "tuning/mpi_farm.h"
 #endif
@@ -39,10 +41,8 @@ int main(int argc, char** argv) {
   app.add_option("--test-landings", test_landings,
                  "test landings per training (default: preset's)");
   app.add_option("--episodes", episodes, "episodes per training (default: the preset's)");
-  std::optional<int> action_repeat, n_step;
-  app.add_option("--action-repeat", action_repeat,
-                 "control steps each training's actions are flown for (default: the preset's, 1)");
-  app.add_option("--n-step", n_step, "each training's transitions of n steps (default: 1)");
+  TrainerOverrides overrides;  // every training's, over the preset's profile
+  add_trainer_overrides(app, overrides);
   app.add_option("--scenario", campaign.scenario, "scenario set")->capture_default_str();
   app.add_option("--vehicle", campaign.vehicle_file, "vehicle file (default: the shipped one)");
   app.add_option("--scenarios", campaign.scenarios_file, "scenarios file (default: shipped)");
@@ -62,8 +62,7 @@ int main(int argc, char** argv) {
     s.trainings = trainings.value_or(s.trainings);
     s.test_landings = test_landings.value_or(s.test_landings);
     s.training.episodes = episodes.value_or(s.training.episodes);
-    s.training.action_repeat = action_repeat.value_or(s.training.action_repeat);
-    s.training.n_step = n_step.value_or(s.training.n_step);
+    apply_trainer_overrides(overrides, s.training);
     s.search_hyperparameters = hyper.value_or(s.search_hyperparameters);
     job.setup = make_rig_setup(campaign);
     job.config_digest = config_digest(campaign.vehicle_file, campaign.scenarios_file, {});

@@ -64,10 +64,7 @@ int main(int argc, char** argv) {
     }
     sizes.push_back(kPolicyActionSize);
     acts.push_back(Activation::kTanh);
-    if (action_repeat < 1 || action_repeat > Policy::kMaxActionRepeat) {
-      throw InputError(fmt::format("--action-repeat: expected 1 to {}, got {}",
-                                   Policy::kMaxActionRepeat, action_repeat));
-    }
+    check_action_repeat(action_repeat, "--action-repeat");
     Rng rng(stream_seed(seed, "actor-init"));
     Policy p;
     p.action_repeat = action_repeat;

@@ -265,10 +265,7 @@ void validate_settings(const TrainerSettings& s) {
     throw InputError(
         fmt::format("--noise-sigma: expected a value in [0, 10], got {}", s.noise.sigma));
   }
-  if (s.action_repeat < 1 || s.action_repeat > Policy::kMaxActionRepeat) {
-    throw InputError(fmt::format("--action-repeat: expected 1 to {}, got {}",
-                                 Policy::kMaxActionRepeat, s.action_repeat));
-  }
+  check_action_repeat(s.action_repeat, "--action-repeat");
   if (s.n_step < 1 || s.n_step > 100 || s.n_step > agent_steps(s)) {
     throw InputError(
         fmt::format("--n-step: expected 1 to 100 and at most the agent's {} steps "

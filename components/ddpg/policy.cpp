@@ -96,6 +96,13 @@ ActuatorCommand Policy::command(const Measurement& m) {
   return ActuatorCommand{a[0] * action_scale[0], a[1] * action_scale[1], a[2] * action_scale[2]};
 }
 
+void check_action_repeat(std::int64_t repeat, const std::string& what) {
+  if (repeat < 1 || repeat > Policy::kMaxActionRepeat) {
+    throw InputError(
+        fmt::format("{}: expected 1 to {}, got {}", what, Policy::kMaxActionRepeat, repeat));
+  }
+}
+
 void save_policy(const Policy& policy, const std::filesystem::path& file) {
   Json j = body_of(policy);
   const std::string body = j.dump();
@@ -143,11 +150,10 @@ Policy parse_policy(const std::string& text, const std::filesystem::path& file) 
     }
     if (version >= 3) {
       const Json& repeat = j.at("action_repeat");
-      if (!repeat.is_number_integer() || repeat.get<std::int64_t>() < 1 ||
-          repeat.get<std::int64_t>() > Policy::kMaxActionRepeat) {
-        refuse(file, fmt::format("action_repeat must be a whole number from 1 to {}, got {}",
-                                 Policy::kMaxActionRepeat, repeat.dump()));
-      }
+      if (!repeat.is_number_integer())
+        refuse(file, fmt::format("action_repeat must be a whole number, got {}", repeat.dump()));
+      check_action_repeat(repeat.get<std::int64_t>(),
+                          file.string() + ": not a usable policy: action_repeat");
       p.action_repeat = repeat.get<int>();
     }
     for (float s : p.state_std) {

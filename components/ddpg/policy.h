@@ -61,6 +61,9 @@ struct Policy {
   ActuatorCommand command(const Measurement& m);
 };
 
+/// Refuses (InputError, naming `what`) an action repeat outside 1..kMaxActionRepeat.
+void check_action_repeat(std::int64_t repeat, const std::string& what);
+
 void save_policy(const Policy& policy, const std::filesystem::path& file);
 /// Reads versions 1 to 3; refuses (InputError) a missing, truncated,
 /// corrupted or mismatched file.

@@ -149,12 +149,12 @@ TEST(PolicyFile, AnActionRepeatOutOfRangeIsRefused) {
        {nlohmann::ordered_json(0), nlohmann::ordered_json(61), nlohmann::ordered_json(2.5)}) {
     write(dir / "bad.json",
           edited(good, [&bad](nlohmann::ordered_json& j) { j["action_repeat"] = bad; }));
-    EXPECT_NE(refusal(dir / "bad.json")
-                  .find("bad.json: not a usable policy: action_repeat must be a whole number "
-                        "from 1 to 60, got " +
-                        bad.dump()),
+    const std::string why = bad.is_number_integer()
+                                ? "action_repeat: expected 1 to 60, got " + bad.dump()
+                                : "action_repeat must be a whole number, got " + bad.dump();
+    EXPECT_NE(refusal(dir / "bad.json").find("bad.json: not a usable policy: " + why),
               std::string::npos)
-        << bad.dump();
+        << refusal(dir / "bad.json");
   }
   std::filesystem::remove_all(dir);
 }
