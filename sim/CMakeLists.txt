@@ -23,6 +23,7 @@ target_compile_definitions(hydestoc_tool PRIVATE HYDESTOC_VERSION="${PROJECT_VER
 
 add_library(hydestoc_vehicle STATIC
   actuators.cpp
+  engine_pulses.cpp
   mass_properties.cpp
   vehicle_config.cpp)
 target_link_libraries(hydestoc_vehicle PUBLIC hydestoc_base)

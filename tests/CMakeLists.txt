@@ -9,6 +9,7 @@ endfunction()
 
 hydestoc_test(sim_tests
   sim/config_test.cpp
+  sim/engine_pulses_test.cpp
   sim/vehicle_physics_test.cpp
   sim/staged_dir_test.cpp)
 hydestoc_test(component_tests

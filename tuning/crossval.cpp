@@ -11,6 +11,7 @@
 #include "sim/base/input_error.h"
 #include "sim/base/plain_name.h"
 #include "sim/base/staged_dir.h"
+#include "tuning/action_repeat.h"
 #include "tuning/landing_env.h"
 
 namespace hydestoc {
@@ -87,7 +88,9 @@ CrossvalResult run_crossval(const RigSetup& setup, const CrossvalOptions& o) {
   r.landed.assign(policies.size(), 0);
   for (std::size_t i = 0; i < policies.size(); ++i) {
     for (std::size_t j = 0; j < rsfs.size(); ++j) {
-      LandingEnv env(setup, rsfs[j], o.tvc);
+      // Each policy flies as it was trained: its hold and its engine pulses.
+      LandingEnv control_env(setup, rsfs[j], o.tvc, policies[i].engine_pulses);
+      ActionRepeat env(control_env, policies[i].action_repeat);
       double fitness = 0.0;
       int landed = 0;
       for (int e = 0; e < o.landings; ++e) {

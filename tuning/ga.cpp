@@ -236,7 +236,7 @@ struct PolicyTest {
 /// uses each actuator while airborne.
 PolicyTest test_policy(const GaJob& job, const fs::path& policy, std::uint64_t seed, int n) {
   RigSetup setup = job.setup;
-  setup.sources[kDdpgSource] = policy_source_maker(load_policy(policy));
+  setup.sources[kDdpgSource] = policy_source_maker(load_policy(policy), setup.vehicle);
   setup.arbiter.rule = GuidanceRule{kDdpgSource, ""};
   LocalRig rig(setup);
   const VehicleConfig& v = setup.vehicle;

@@ -25,8 +25,12 @@ RigSetup agent_only(const RigSetup& setup, bool tvc) {
 
 }  // namespace
 
-LandingEnv::LandingEnv(const RigSetup& setup, const RewardShaping& rsf, bool tvc)
-    : rsf_(rsf), rig_(agent_only(setup, tvc)) {}
+LandingEnv::LandingEnv(const RigSetup& setup, const RewardShaping& rsf, bool tvc,
+                       bool engine_pulses)
+    : rsf_(rsf), rig_(agent_only(setup, tvc)) {
+  if (engine_pulses)
+    engine_.emplace(setup.vehicle);
+}
 
 double LandingEnv::potential() const {
   const VehicleState& s = rig_.state();
@@ -35,6 +39,8 @@ double LandingEnv::potential() const {
 
 Eigen::VectorXf LandingEnv::reset(std::uint64_t base_seed, std::uint64_t index) {
   touched_down_ = false;
+  if (engine_)
+    engine_->reset();
   return Policy::features(rig_.begin_episode(base_seed, index));
 }
 
@@ -48,8 +54,10 @@ EnvStep LandingEnv::step(const Eigen::VectorXf& action) {
   // A non-finite action (a diverged network) flies nothing, rather than
   // falling back to the rig's PID.
   const bool finite = action.allFinite();
+  const double fe = static_cast<double>(action[0]);
   const ActuatorCommand wanted =
-      finite ? ActuatorCommand{static_cast<double>(action[0]), static_cast<double>(action[1]),
+      finite ? ActuatorCommand{engine_ ? engine_->extended_command(fe) : fe,
+                               static_cast<double>(action[1]),
                                std::clamp(static_cast<double>(action[2]), -1.0, 1.0) *
                                    v.nozzle_max_angle_rad}
              : ActuatorCommand{};

@@ -9,10 +9,12 @@
 
 #include <Eigen/Dense>
 #include <cstdint>
+#include <optional>
 #include <string_view>
 
 #include "components/ddpg/reward_shaping.h"
 #include "components/rig/local_rig.h"
+#include "sim/engine_pulses.h"
 
 namespace hydestoc {
 
@@ -44,7 +46,9 @@ class TrainingEnvironment {
 /// episode's five-term fitness, success a landing on the pad.
 class LandingEnv final : public TrainingEnvironment {
  public:
-  LandingEnv(const RigSetup& setup, const RewardShaping& rsf, bool tvc);
+  /// `engine_pulses`: the agent's fe <= 0 flies as pulses of the minimum
+  /// throttle (sim/engine_pulses.h), as HeldPolicy flies such a policy.
+  LandingEnv(const RigSetup& setup, const RewardShaping& rsf, bool tvc, bool engine_pulses = false);
   Eigen::VectorXf reset(std::uint64_t base_seed, std::uint64_t index) override;
   /// One control step with tanh-range actions (fe, fs, psi / psi_max).
   EnvStep step(const Eigen::VectorXf& action) override;
@@ -55,6 +59,7 @@ class LandingEnv final : public TrainingEnvironment {
 
   RewardShaping rsf_;
   LocalRig rig_;
+  std::optional<EnginePulseTrain> engine_;  ///< with engine_pulses
   bool touched_down_ = false;
 };
 

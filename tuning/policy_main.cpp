@@ -34,6 +34,11 @@ int main(int argc, char** argv) {
   init->add_option("--action-repeat", action_repeat,
                    "control steps each action is held for when flown")
       ->capture_default_str();
+  std::string below_minimum = "off";
+  init->add_option("--below-minimum", below_minimum,
+                   "fe <= 0 when flown: off (the engine off) or pulses of the minimum throttle")
+      ->check(CLI::IsMember({"off", "pulses"}))
+      ->capture_default_str();
   init->add_option("--out", out, "policy file to write")->required();
   return run_tool(app, argc, argv, [&] {
     if (*show) {
@@ -43,9 +48,10 @@ int main(int argc, char** argv) {
         layers += fmt::format(" -> {} {}", l.w.rows(), activation_name(l.activation));
       }
       fmt::print(
-          "{}: actor {}; a new action every {} control step(s); rsf {}; seed {}; "
-          "trained by: {}\n",
-          show_file, layers, p.action_repeat, p.rsf, p.seed, p.trained_by);
+          "{}: actor {}; a new action every {} control step(s); below the engine's minimum: "
+          "{}; rsf {}; seed {}; trained by: {}\n",
+          show_file, layers, p.action_repeat, p.engine_pulses ? "pulses" : "off", p.rsf, p.seed,
+          p.trained_by);
       return 0;
     }
     if (hidden.size() != activations.size()) {
@@ -68,6 +74,7 @@ int main(int argc, char** argv) {
     Rng rng(stream_seed(seed, "actor-init"));
     Policy p;
     p.action_repeat = action_repeat;
+    p.engine_pulses = below_minimum == "pulses";
     p.actor = Mlp<float>(sizes, acts, rng, 3e-3);
     p.state_std.fill(1.0f);
     p.rsf = "none (untrained)";

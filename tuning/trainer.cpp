@@ -308,6 +308,8 @@ std::uint64_t training_fingerprint(const TrainingJob& job) {
     text += fmt::format(" nstep {}", s.n_step);
   if (s.action_repeat != 1)
     text += fmt::format(" repeat {}", s.action_repeat);
+  if (s.engine_pulses)
+    text += " pulses";
   if (job.rsf.landing_bonus != LandingBonus::kFlat)
     text += fmt::format(" bonus {}", landing_bonus_name(job.rsf.landing_bonus));
   if (job.rsf.touchdown_impact != 0.0)
@@ -320,7 +322,7 @@ std::uint64_t training_fingerprint(const TrainingJob& job) {
 }
 
 TrainingOutcome train(const TrainingJob& job) {
-  LandingEnv env(job.setup, job.rsf, job.settings.tvc);
+  LandingEnv env(job.setup, job.rsf, job.settings.tvc, job.settings.engine_pulses);
   return train(job, env);
 }
 
@@ -349,6 +351,7 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& control_env) 
   run.policy.trained_by = job.trained_by;
   run.policy.state_clip = static_cast<float>(s.state_clip);
   run.policy.action_repeat = s.action_repeat;
+  run.policy.engine_pulses = s.engine_pulses;
   run.policy.config_digest = job.config_digest;
   run.policy.build = HYDESTOC_BUILD;
   if (job.resume && std::filesystem::exists(checkpoint)) {

@@ -42,6 +42,9 @@ struct TrainerSettings {
   /// Each agent action is flown for this many control steps, their rewards
   /// summed (tuning/action_repeat.h); the policy records it and is flown so.
   int action_repeat = 1;
+  /// The agent's fe <= 0 flies as pulses of the engine's minimum throttle
+  /// (sim/engine_pulses.h) instead of the engine off; the policy records it.
+  bool engine_pulses = false;
   /// The policy's standardised state is clipped to +-state_clip (0: none):
   /// a run-away state then cannot saturate the actor for good.
   double state_clip = 5.0;

@@ -21,6 +21,11 @@ void add_trainer_overrides(CLI::App& app, TrainerOverrides& o) {
                  "transitions of n steps (critic bootstraps with gamma^n; default: 1)");
   app.add_option("--action-repeat", o.action_repeat,
                  "control steps each agent action is flown for (default: 1)");
+  app.add_option("--below-minimum", o.below_minimum,
+                 "the agent's fe <= 0: off (the engine off) or pulses (of the minimum throttle, "
+                 "mean throttle offset + gain*fe)")
+      ->check(CLI::IsMember({"off", "pulses"}))
+      ->capture_default_str();
   app.add_option("--noise-sigma", o.noise_sigma, "OU exploration sigma (default: the profile's)");
   app.add_option("--noise-theta", o.noise_theta, "OU exploration theta (default: the profile's)");
 }
@@ -36,6 +41,8 @@ void apply_trainer_overrides(const TrainerOverrides& o, TrainerSettings& s) {
   s.agent.batch = o.batch.value_or(s.agent.batch);
   s.n_step = o.n_step.value_or(s.n_step);
   s.action_repeat = o.action_repeat.value_or(s.action_repeat);
+  if (o.below_minimum == "pulses")
+    s.engine_pulses = true;
   s.reward_scale = o.reward_scale.value_or(s.reward_scale);
   s.state_clip = o.state_clip.value_or(s.state_clip);
   s.noise.sigma = o.noise_sigma.value_or(s.noise.sigma);

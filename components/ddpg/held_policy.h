@@ -4,30 +4,41 @@
 // is a multiple of its action_repeat (counted from the episode's start, the
 // step the measurement carries), held in between. The trainer acts at the
 // same steps (tuning/action_repeat.h), so a policy meets in flight the
-// timing it learned; action_repeat 1 acts every step.
+// timing it learned; action_repeat 1 acts every step. A policy trained with
+// the engine's pulses below its minimum flies its fe through the same pulse
+// train as the trainer's environment, one pulse decision per control step.
 
 #include <optional>
 
 #include "components/ddpg/policy.h"
+#include "sim/engine_pulses.h"
 
 namespace hydestoc {
 
 class HeldPolicy {
  public:
-  explicit HeldPolicy(Policy policy) : policy_(std::move(policy)) {}
+  HeldPolicy(Policy policy, const VehicleConfig& vehicle)
+      : policy_(std::move(policy)), engine_(vehicle) {}
 
-  /// Forgets the held action (an episode start).
-  void reset() { held_.reset(); }
+  /// Forgets the held action and the pulse train (an episode start).
+  void reset() {
+    held_.reset();
+    engine_.reset();
+  }
   /// The held action, or a new one at a multiple of action_repeat (or when
   /// none is held: a source that joins mid-episode).
   ActuatorCommand command(const Measurement& m) {
     if (!held_ || m.step % policy_.action_repeat == 0)
       held_ = policy_.command(m);
-    return *held_;
+    ActuatorCommand out = *held_;
+    if (policy_.engine_pulses)
+      out.fe = engine_.extended_command(out.fe);
+    return out;
   }
 
  private:
   Policy policy_;
+  EnginePulseTrain engine_;
   std::optional<ActuatorCommand> held_;
 };
 

@@ -42,6 +42,7 @@ Json body_of(const Policy& p) {
               {"state_std", p.state_std},
               {"state_clip", p.state_clip},
               {"action_repeat", p.action_repeat},
+              {"below_minimum", p.engine_pulses ? "pulses" : "off"},
               {"action_scale", p.action_scale},
               {"rsf", p.rsf},
               {"seed", p.seed},
@@ -155,6 +156,12 @@ Policy parse_policy(const std::string& text, const std::filesystem::path& file) 
       check_action_repeat(repeat.get<std::int64_t>(),
                           file.string() + ": not a usable policy: action_repeat");
       p.action_repeat = repeat.get<int>();
+    }
+    if (version >= 4) {
+      const Json& below = j.at("below_minimum");
+      if (below != "off" && below != "pulses")
+        refuse(file, fmt::format("below_minimum must be off or pulses, got {}", below.dump()));
+      p.engine_pulses = below == "pulses";
     }
     for (float s : p.state_std) {
       if (!(s > 0.0f))

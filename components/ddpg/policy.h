@@ -15,7 +15,9 @@
 // outside what training saw cannot drive the actor's units to extremes.
 // A policy trained with each action flown for several control steps says so
 // (action_repeat, version 3; earlier files act every step) and is flown the
-// same way (HeldPolicy).
+// same way (HeldPolicy). One trained with the main engine's range extended
+// below its minimum as pulses (below_minimum, version 4; earlier files
+// `off`: fe <= 0 is the engine off) is flown so too.
 
 #include <array>
 #include <cstdint>
@@ -31,7 +33,7 @@ inline constexpr int kPolicyStateSize = 8;   ///< dx, dy, vx, vy, theta, omega, 
 inline constexpr int kPolicyActionSize = 3;  ///< fe, fs, psi
 
 struct Policy {
-  static constexpr int kVersion = 3;
+  static constexpr int kVersion = 4;
   static constexpr int kMaxActionRepeat = 60;  ///< one second at 60 Hz
 
   Mlp<float> actor;
@@ -40,6 +42,9 @@ struct Policy {
   float state_clip = 0.0f;  ///< |z| at most this; 0: no clip
   /// A new action every this many control steps (version 3; 1 before).
   int action_repeat = 1;
+  /// fe <= 0 flies as pulses of the minimum throttle whose mean is
+  /// offset + gain*fe (sim/engine_pulses.h), not as the engine off (version 4).
+  bool engine_pulses = false;
   /// tanh outputs times these: fe, fs, psi (rad).
   std::array<float, kPolicyActionSize> action_scale{1.0f, 1.0f, 0.2617994f};
   std::string rsf;         ///< name of the reward-shaping individual
@@ -65,7 +70,7 @@ struct Policy {
 void check_action_repeat(std::int64_t repeat, const std::string& what);
 
 void save_policy(const Policy& policy, const std::filesystem::path& file);
-/// Reads versions 1 to 3; refuses (InputError) a missing, truncated,
+/// Reads versions 1 to 4; refuses (InputError) a missing, truncated,
 /// corrupted or mismatched file.
 Policy load_policy(const std::filesystem::path& file);
 /// The same for a file's text; `file` names it in a refusal.

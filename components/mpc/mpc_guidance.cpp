@@ -25,11 +25,12 @@ MpcGuidance::MpcGuidance(const MpcConfig& config, const VehicleConfig& vehicle)
       vehicle_(vehicle),
       plan_(static_cast<std::size_t>(LandingPlanCost::parameter_count(config))),
       last_flown_(kControls, 0.0),
+      engine_(vehicle),
       disturbance_(config.disturbance_memory_s, vehicle.step_s) {}
 
 void MpcGuidance::reset() {
   warm_ = false;
-  engine_sum_ = 0.0;
+  engine_.reset();
   disturbance_.reset();
   last_sent_.reset();
   stats_ = {};
@@ -64,20 +65,6 @@ void MpcGuidance::cold_start(const Measurement& m, double mass_kg) {
   plan_.back() = horizon;
   for (int c = 0; c < kControls; ++c)
     last_flown_[static_cast<std::size_t>(c)] = plan_[static_cast<std::size_t>(c)];
-}
-
-// The engine burns off or between its minimum and top: a plan below the
-// minimum flies as minimum-throttle pulses of the same mean.
-double MpcGuidance::pulse_throttle(double p) {
-  const double minimum = vehicle_.main_throttle_offset;
-  if (p >= minimum) {
-    engine_sum_ = 0.0;
-    return p;
-  }
-  engine_sum_ += p;
-  const double flown = engine_sum_ >= 0.5 * minimum ? minimum : 0.0;
-  engine_sum_ -= flown;
-  return flown;
 }
 
 void MpcGuidance::observe_last_command(const Measurement& m, const PlanState<double>& start) {
@@ -172,13 +159,9 @@ std::optional<ActuatorCommand> MpcGuidance::command(const Measurement& m) {
   warm_ = true;
   for (int c = 0; c < kControls; ++c)
     last_flown_[static_cast<std::size_t>(c)] = plan_[static_cast<std::size_t>(c)];
-  const double throttle = pulse_throttle(config_.throttle_max * plan_[kThrottle]);
+  const double throttle = engine_.throttle(config_.throttle_max * plan_[kThrottle]);
   ActuatorCommand out;
-  // fe > 0 is the engine on; fe = 0+ its minimum.
-  out.fe =
-      throttle > 0.0
-          ? std::max((throttle - vehicle_.main_throttle_offset) / vehicle_.main_throttle_gain, 1e-9)
-          : 0.0;
+  out.fe = engine_.command_for(throttle);
   out.fs = plan_[kSide];
   out.psi_rad = config_.nozzle_max_rad * plan_[kNozzle];
   last_sent_ = Sent{m.step, model, start, {throttle, out.fs, out.psi_rad}};

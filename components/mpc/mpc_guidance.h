@@ -31,6 +31,7 @@
 #include "components/mpc/disturbance_estimate.h"
 #include "components/mpc/mpc_config.h"
 #include "components/mpc/plan_model.h"
+#include "sim/engine_pulses.h"
 #include "sim/signals.h"
 #include "sim/vehicle_config.h"
 
@@ -62,8 +63,6 @@ class MpcGuidance {
   /// result is usable (the validity bounds, finite, no solver failure).
   bool solve(const Measurement& m, const MpcConfig& config, const PlanModel& model,
              const PlanState<double>& start, int max_iterations);
-  /// The throttle the engine flies for a planned p (the pulse train).
-  double pulse_throttle(double p);
   /// Compares the motion since the last step with what the command sent
   /// then should have done, and feeds the difference to disturbance_.
   void observe_last_command(const Measurement& m, const PlanState<double>& start);
@@ -83,7 +82,7 @@ class MpcGuidance {
   std::vector<double> plan_;        ///< the normalised plan (landing_plan_cost.h)
   std::vector<double> last_flown_;  ///< the first knot flown last step, normalised
   bool warm_ = false;
-  double engine_sum_ = 0.0;  ///< the throttle pulse train's running error
+  EnginePulseTrain engine_;  ///< a planned throttle below the minimum as pulses
   DisturbanceEstimate disturbance_;
   std::optional<Sent> last_sent_;
   MpcSolveStats stats_;

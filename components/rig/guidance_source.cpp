@@ -28,8 +28,8 @@ const std::vector<SourceKind>& guidance_source_kinds() {
   static const std::vector<SourceKind> kinds{
       {kDdpgSource, "--policy", "DDPG policy file", "", "the DDPG policy",
        "DDPG guidance from a trained policy, each lockstep step.",
-       [](const std::filesystem::path& file, const VehicleConfig&) {
-         return policy_source_maker(load_policy(file));
+       [](const std::filesystem::path& file, const VehicleConfig& vehicle) {
+         return policy_source_maker(load_policy(file), vehicle);
        }},
       {"mpc", "--mpc", "MPC settings file (default: the shipped mpc.yaml)", "mpc.yaml",
        "the MPC settings", "MPC guidance (Ceres, receding horizon), each lockstep step.",
@@ -68,9 +68,9 @@ GuidanceSource pid_source(const PidGains& gains, const VehicleConfig& vehicle) {
       [pid](const Measurement& m) -> std::optional<ActuatorCommand> { return pid->command(m); }};
 }
 
-SourceMaker policy_source_maker(const Policy& policy) {
-  return [policy] {
-    auto p = std::make_shared<HeldPolicy>(policy);
+SourceMaker policy_source_maker(const Policy& policy, const VehicleConfig& vehicle) {
+  return [policy, vehicle] {
+    auto p = std::make_shared<HeldPolicy>(policy, vehicle);
     return GuidanceSource{
         [p] { p->reset(); },
         [p](const Measurement& m) -> std::optional<ActuatorCommand> { return p->command(m); }};

@@ -59,7 +59,7 @@ const SourceKind& guidance_source_kind(const std::string& name, const std::strin
 
 GuidanceSource pid_source(const PidGains& gains, const VehicleConfig& vehicle);
 /// The DDPG source of a policy held in memory (the trainer's, the GA's).
-SourceMaker policy_source_maker(const Policy& policy);
+SourceMaker policy_source_maker(const Policy& policy, const VehicleConfig& vehicle);
 
 struct RigSetup;
 /// The sources `setup` has, by name: pid always, and one of each maker.

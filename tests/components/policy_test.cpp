@@ -1,7 +1,8 @@
-// The policy file: a round trip keeps every bit; versions 1 (no state clip)
-// and 2 (no action repeat) are still read; a truncated, corrupted or
-// mismatched file, or an action repeat out of range, is refused with its name
-// and the fault. A held policy acts at the multiples of its action repeat.
+// The policy file: a round trip keeps every bit; versions 1 (no state clip),
+// 2 (no action repeat) and 3 (no engine pulses) are still read; a truncated,
+// corrupted or mismatched file, or an action repeat out of range, is refused
+// with its name and the fault. A held policy acts at the multiples of its
+// action repeat, and flies its fe below 0 as the engine's pulses if trained so.
 
 #include "components/ddpg/policy.h"
 
@@ -13,8 +14,10 @@
 #include <sstream>
 
 #include "components/ddpg/held_policy.h"
+#include "sim/actuators.h"
 #include "sim/base/fnv.h"
 #include "sim/base/input_error.h"
+#include "sim/engine_pulses.h"
 #include "tests/test_support.h"
 
 namespace hydestoc {
@@ -106,7 +109,11 @@ TEST(PolicyFile, RoundTripKeepsEveryBit) {
   EXPECT_EQ(q.config_digest, 0xfedcba9876543210ULL);
   EXPECT_EQ(q.build, "g++ test");
   EXPECT_EQ(q.action_repeat, 4);
+  EXPECT_FALSE(q.engine_pulses);
   expect_same_commands(p, q, 4, 50);
+  p.engine_pulses = true;
+  save_policy(p, dir / "pulses.json");
+  EXPECT_TRUE(load_policy(dir / "pulses.json").engine_pulses);
   std::filesystem::remove_all(dir);
 }
 
@@ -141,6 +148,32 @@ TEST(PolicyFile, VersionTwoFileActsEveryStep) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(PolicyFile, VersionThreeFileFliesTheEngineOffBelowItsMinimum) {
+  // The shipped GA policies were written as version 3.
+  EXPECT_FALSE(load_policy(shipped_config_dir() / "policies" / "ddpg-ga15.json").engine_pulses);
+  const auto dir = testing::temp_dir("policy-v3");
+  Policy p = random_policy();
+  p.engine_pulses = true;
+  save_policy(p, dir / "p.json");
+  write(dir / "v3.json", edited(read(dir / "p.json"), [](nlohmann::ordered_json& j) {
+          j["version"] = 3;
+          j.erase("below_minimum");
+        }));
+  EXPECT_FALSE(load_policy(dir / "v3.json").engine_pulses);
+  for (const nlohmann::ordered_json& bad :
+       {nlohmann::ordered_json("on"), nlohmann::ordered_json(1)}) {
+    write(dir / "bad.json", edited(read(dir / "p.json"), [&bad](nlohmann::ordered_json& j) {
+            j["below_minimum"] = bad;
+          }));
+    EXPECT_NE(refusal(dir / "bad.json")
+                  .find("bad.json: not a usable policy: below_minimum must be off or pulses, got " +
+                        bad.dump()),
+              std::string::npos)
+        << refusal(dir / "bad.json");
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(PolicyFile, AnActionRepeatOutOfRangeIsRefused) {
   const auto dir = testing::temp_dir("policy-repeat");
   save_policy(random_policy(), dir / "p.json");
@@ -161,7 +194,7 @@ TEST(PolicyFile, AnActionRepeatOutOfRangeIsRefused) {
 
 TEST(HeldPolicy, ActsAtTheMultiplesOfItsActionRepeatAndHoldsInBetween) {
   Policy p = random_policy();  // action_repeat 4
-  HeldPolicy held(p);
+  HeldPolicy held(p, testing::shipped_vehicle());
   Rng rng(8);
   ActuatorCommand decided{};
   for (std::int64_t step = 0; step < 12; ++step) {
@@ -179,6 +212,40 @@ TEST(HeldPolicy, ActsAtTheMultiplesOfItsActionRepeatAndHoldsInBetween) {
   Measurement m = random_measurement(rng);
   m.step = 13;
   EXPECT_EQ(held.command(m).fe, p.command(m).fe);
+}
+
+// A policy trained with the engine's pulses flies its held fe through the
+// pulse train, one decision per control step, from off at fe -1 to the
+// minimum at 0: the held action's other commands are unchanged.
+TEST(HeldPolicy, FliesItsFeBelowZeroAsTheEnginesPulsesWhenTrainedSo) {
+  Policy p = random_policy();  // action_repeat 4
+  p.engine_pulses = true;
+  p.actor.layers().back().b[0] = -40.0f;  // tanh saturates: fe -1, the engine off
+  const VehicleConfig v = testing::shipped_vehicle();
+  HeldPolicy held(p, v);
+  Rng rng(9);
+  Measurement m = random_measurement(rng);
+  for (std::int64_t step = 0; step < 8; ++step) {
+    m.step = step;
+    EXPECT_EQ(main_throttle(v, held.command(m).fe), 0.0) << step;
+  }
+  p.actor.layers().back().b[0] = -0.3f;  // fe in (-1, 0): pulses
+  HeldPolicy pulsed(p, v);
+  EnginePulseTrain engine(v);
+  ActuatorCommand decided{};
+  int on = 0;
+  for (std::int64_t step = 0; step < 40; ++step) {
+    m = random_measurement(rng);
+    m.step = step;
+    if (step % 4 == 0)
+      decided = p.command(m);
+    const ActuatorCommand c = pulsed.command(m);
+    EXPECT_EQ(c.fe, decided.fe > 0.0 ? decided.fe : engine.extended_command(decided.fe)) << step;
+    EXPECT_EQ(c.fs, decided.fs) << step;
+    on += main_throttle(v, c.fe) > 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(on, 0);  // the train fires, and not at every step
+  EXPECT_LT(on, 40);
 }
 
 // The checksum is over the content (the values as parsed), not the bytes: a
@@ -225,7 +292,7 @@ TEST(PolicyFile, TruncatedCorruptedAndMismatchedFilesAreRefused) {
             std::string::npos);
 
   std::string versioned = good;
-  versioned.replace(versioned.find("\"version\": 3"), 12, "\"version\": 9");
+  versioned.replace(versioned.find("\"version\": 4"), 12, "\"version\": 9");
   write(dir / "versioned.json", versioned);
   EXPECT_NE(refusal(dir / "versioned.json").find("version 9"), std::string::npos);
 

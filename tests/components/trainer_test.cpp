@@ -109,12 +109,14 @@ TEST(Trainer, SameSeedGivesTheSamePolicyBitForBit) {
 }
 
 /// The features after 40 steps of one held action, from episode 0 of seed 3.
-Eigen::VectorXf after_held_action(const std::string& modulation, float fs, float fe = 0.6f) {
+Eigen::VectorXf after_held_action(const std::string& modulation, float fs, float fe = 0.6f,
+                                  bool engine_pulses = false) {
   CampaignOptions o;
   o.out = "unused";
   o.side_modulation = modulation;
   const RigSetup setup = make_rig_setup(o);
-  LandingEnv env(setup, load_reward_shaping(shipped_config_dir() / "rsf" / "reference.yaml"), true);
+  LandingEnv env(setup, load_reward_shaping(shipped_config_dir() / "rsf" / "reference.yaml"), true,
+                 engine_pulses);
   Eigen::VectorXf features = env.reset(3, 0);
   Eigen::VectorXf action(3);
   action << fe, fs, 0.0f;
@@ -187,6 +189,20 @@ TEST(ActionRepeat, FliesEachActionForItsStepsAndSumsTheirRewards) {
   EXPECT_EQ(s.features[0], 10.0f);  // the last step's
 }
 
+TEST(Trainer, TheTrainingEnvironmentFliesFeBelowZeroAsTheEnginesPulsesWhenAskedTo) {
+  constexpr int kVy = 3;  // the features' vertical speed
+  // Without the pulses fe <= 0 is the engine off: -0.5 falls as freely as -1.
+  EXPECT_EQ(after_held_action("off", 0.0f, -0.5f), after_held_action("off", 0.0f, -1.0f));
+  // With them -1 is still off, 0 the minimum throttle, and -0.5 half the
+  // minimum on average: slower than a free fall, faster than the minimum.
+  EXPECT_EQ(after_held_action("off", 0.0f, -1.0f, true), after_held_action("off", 0.0f, -1.0f));
+  const float free_fall = after_held_action("off", 0.0f, -1.0f)[kVy];
+  const float pulsed = after_held_action("off", 0.0f, -0.5f, true)[kVy];
+  const float minimum = after_held_action("off", 0.0f, 0.0f, true)[kVy];
+  EXPECT_GT(pulsed, free_fall);
+  EXPECT_LT(pulsed, minimum);
+}
+
 TEST(Trainer, APolicyTrainedWithAnActionRepeatRecordsIt) {
   const auto dir = testing::temp_dir("train-repeat");
   TrainingJob job = tiny_job(dir / "a");
@@ -195,6 +211,11 @@ TEST(Trainer, APolicyTrainedWithAnActionRepeatRecordsIt) {
   EXPECT_NE(training_fingerprint(job), every_step);
   train(job);
   EXPECT_EQ(load_policy(dir / "a" / "policy.json").action_repeat, 4);
+  job.settings.engine_pulses = true;
+  EXPECT_NE(training_fingerprint(job), every_step);
+  job.dir = dir / "b";
+  train(job);
+  EXPECT_TRUE(load_policy(dir / "b" / "policy.json").engine_pulses);
   job.settings.action_repeat = 61;
   EXPECT_THROW(validate_settings(job.settings), InputError);
   std::filesystem::remove_all(dir);

@@ -114,6 +114,28 @@ TEST(LocalRig, ShippedGaPoliciesActEveryFourStepsAndOneLandsSofterThanTheReferen
   EXPECT_LT(ga.td_vy, flown("ddpg-reference.json").td_vy);
 }
 
+TEST(LocalRig, ShippedPulsesPolicyTouchesDownBelowHalfAMetrePerSecondAndSofterThanTheGaPolicy) {
+  // config/policies/ddpg-pulses.md: trained with the engine's pulses below
+  // its minimum and the side modulation, flown so. At MC-1000 (seed 14001)
+  // 0.375 m/s against ddpg-ga15's 0.875; on these 200 episodes 0.383 against
+  // 0.895, paired -0.512 [-0.559, -0.464] m/s: both bars are wide for
+  // another build's last bits.
+  const Policy pulses = load_policy(shipped_config_dir() / "policies" / "ddpg-pulses.json");
+  EXPECT_TRUE(pulses.engine_pulses);
+  EXPECT_EQ(pulses.action_repeat, 4);
+  CampaignOptions o;
+  o.controller = "ddpg";
+  o.side_modulation = "sigma-delta";
+  o.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / "ddpg-pulses.json";
+  const Flown soft = fly_episodes(o, 3, 200);
+  EXPECT_EQ(soft.landed, 200);
+  EXPECT_LT(soft.td_vy, 0.5);
+  CampaignOptions ga;
+  ga.controller = "ddpg";
+  ga.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / "ddpg-ga15.json";
+  EXPECT_LT(soft.td_vy, fly_episodes(ga, 3, 200).td_vy - 0.3);
+}
+
 TEST(LocalRig, TunedHydestocLandsAndMissesLessThanEitherOfItsPartsAlone) {
   // The shipped best configuration (README, "The tuned HYDESTOC"): DDPG
   // above 8 m, the HYDESTOC gains below, a blended handover and modulated

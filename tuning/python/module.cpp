@@ -253,6 +253,8 @@ PYBIND11_MODULE(_hydestoc, m) {
            "the actor's command (fe, fs, psi_rad) for a measurement; the DDPG source takes "
            "a new one every action_repeat steps and holds it in between")
       .def_readonly("action_repeat", &Policy::action_repeat)
+      .def_readonly("engine_pulses", &Policy::engine_pulses,
+                    "fe <= 0 flies as pulses of the engine's minimum throttle, not as off")
       .def_readonly("rsf", &Policy::rsf)
       .def_readonly("seed", &Policy::seed)
       .def_readonly("trained_by", &Policy::trained_by)
@@ -302,12 +304,13 @@ PYBIND11_MODULE(_hydestoc, m) {
   py::class_<LandingEnv>(m, "TrainingEnv",
                          "the trainer's environment: tanh-range actions, the reward-shaping "
                          "function's rewards")
-      .def(py::init([](const std::string& rsf, bool tvc, const py::kwargs& kwargs) {
-             CampaignOptions o = options_from(kwargs, "hydestoc.TrainingEnv");
-             return LandingEnv(make_rig_setup(o, all_source_names()), reward_shaping_named(rsf),
-                               tvc);
-           }),
-           py::arg("rsf") = "reference", py::arg("tvc") = true)
+      .def(py::init(
+               [](const std::string& rsf, bool tvc, bool engine_pulses, const py::kwargs& kwargs) {
+                 CampaignOptions o = options_from(kwargs, "hydestoc.TrainingEnv");
+                 return LandingEnv(make_rig_setup(o, all_source_names()), reward_shaping_named(rsf),
+                                   tvc, engine_pulses);
+               }),
+           py::arg("rsf") = "reference", py::arg("tvc") = true, py::arg("engine_pulses") = false)
       .def("reset", &LandingEnv::reset, py::arg("seed"), py::arg("episode"))
       .def(
           "step",
