@@ -12,7 +12,7 @@ namespace hydestoc {
 namespace {
 
 constexpr std::string_view kMagic = "hydestoc-checkpoint";
-constexpr std::uint64_t kVersion = 1;
+constexpr std::uint64_t kVersion = 2;  // 2: the best validation's precision error
 
 }  // namespace
 

@@ -46,7 +46,8 @@ Eigen::VectorXf LandingEnv::reset(std::uint64_t base_seed, std::uint64_t index) 
 
 TrainingEnvironment::Score LandingEnv::score() const {
   const EpisodeResult r = rig_.record().result;
-  return {r.fitness, r.outcome == Outcome::kLanded, outcome_name(r.outcome)};
+  return {r.fitness, r.outcome == Outcome::kLanded, outcome_name(r.outcome),
+          r.miss_m + std::abs(r.td_vy_mps)};
 }
 
 EnvStep LandingEnv::step(const Eigen::VectorXf& action) {

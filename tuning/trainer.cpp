@@ -62,7 +62,19 @@ void fit_standardisation(TrainingEnvironment& env, const TrainerSettings& s, std
 struct Validation {
   double fitness = 0.0;
   int landed = 0;
+  double error = 0.0;  ///< mean precision error
 };
+
+/// Whether validation `v` is better than the kept one by `keep`'s rule.
+bool better(const Validation& v, const TrainingOutcome& kept, TrainerSettings::Keep keep) {
+  // Fitness means of 20 episodes are multiples of 0.05, summed in floating point.
+  constexpr double kTie = 1e-9;
+  if (keep == TrainerSettings::Keep::kFitness)
+    return v.fitness > kept.best_validation_fitness;
+  if (v.fitness > kept.best_validation_fitness + kTie)
+    return true;
+  return v.fitness > kept.best_validation_fitness - kTie && v.error < kept.best_validation_error;
+}
 
 Validation validate(TrainingEnvironment& env, DdpgAgent& agent, const Policy& policy,
                     const TrainerSettings& s) {
@@ -78,10 +90,12 @@ Validation validate(TrainingEnvironment& env, DdpgAgent& agent, const Policy& po
       f = step.features;
     }
     v.fitness += env.score().fitness;
+    v.error += env.score().precision_error;
     if (env.score().success)
       ++v.landed;
   }
   v.fitness /= s.validation_episodes;
+  v.error /= s.validation_episodes;
   return v;
 }
 
@@ -112,7 +126,7 @@ struct TrainingRun {
   std::string recent;  ///< '1' landed / '0' not, the last kSuccessWindow episodes
   std::string train_csv =
       "episode,return,steps,outcome,fitness,landed_last_100,critic_loss,actor_loss,mean_q\n";
-  std::string validation_csv = "episode,mean_fitness,landed\n";
+  std::string validation_csv = "episode,mean_fitness,landed,precision_error,kept\n";
 };
 
 void write_rng(CheckpointWriter& w, const Rng& rng) {
@@ -133,6 +147,7 @@ void save_checkpoint(TrainingRun& run, const std::filesystem::path& file,
   w.u64(run.next_episode);
   w.f64(run.best.best_validation_fitness);
   w.u64(static_cast<std::uint64_t>(run.best.best_validation_landed));
+  w.f64(run.best.best_validation_error);
   w.u64(run.best.best_episode);
   w.text(run.recent);
   w.text(run.train_csv);
@@ -163,6 +178,7 @@ void load_checkpoint(TrainingRun& run, const std::filesystem::path& file,
   run.next_episode = r.u64();
   run.best.best_validation_fitness = r.f64();
   run.best.best_validation_landed = static_cast<int>(r.u64());
+  run.best.best_validation_error = r.f64();
   run.best.best_episode = r.u64();
   run.recent = r.text();
   run.train_csv = r.text();
@@ -310,6 +326,8 @@ std::uint64_t training_fingerprint(const TrainingJob& job) {
     text += fmt::format(" repeat {}", s.action_repeat);
   if (s.engine_pulses)
     text += " pulses";
+  if (s.keep == TrainerSettings::Keep::kPrecise)
+    text += " keep-precise";
   if (job.rsf.landing_bonus != LandingBonus::kFlat)
     text += fmt::format(" bonus {}", landing_bonus_name(job.rsf.landing_bonus));
   if (job.rsf.touchdown_impact != 0.0)
@@ -408,15 +426,19 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& control_env) 
     run.next_episode = e + 1;
     if (run.next_episode % s.validate_every == 0 || run.next_episode == s.episodes) {
       const Validation v = validate(env, run.agent, run.policy, s);
-      run.validation_csv += fmt::format("{},{},{}\n", run.next_episode, v.fitness, v.landed);
-      if (v.fitness > run.best.best_validation_fitness) {
-        run.best = {v.fitness, v.landed, run.next_episode};
+      const bool kept = better(v, run.best, s.keep);
+      run.validation_csv += fmt::format("{},{},{},{},{}\n", run.next_episode, v.fitness, v.landed,
+                                        v.error, kept ? 1 : 0);
+      if (kept) {
+        run.best = {v.fitness, v.landed, v.error, run.next_episode};
         run.policy.actor = run.agent.actor();
         save_policy(run.policy, out.path() / "policy.json");
       }
-      spdlog::info("validation after {} episodes: mean fitness {:.2f}, {}/{} landed (best {:.2f})",
-                   run.next_episode, v.fitness, v.landed, s.validation_episodes,
-                   run.best.best_validation_fitness);
+      spdlog::info(
+          "validation after {} episodes: mean fitness {:.2f}, {}/{} landed, precision error "
+          "{:.3f} (kept: {:.2f}, {:.3f})",
+          run.next_episode, v.fitness, v.landed, s.validation_episodes, v.error,
+          run.best.best_validation_fitness, run.best.best_validation_error);
       write_file_atomically(out.path() / "train.csv", run.train_csv);
       write_file_atomically(out.path() / "validation.csv", run.validation_csv);
       if (run.next_episode < s.episodes)

@@ -50,6 +50,13 @@ struct TrainerSettings {
   double state_clip = 5.0;
   std::uint64_t validate_every = 20;
   int validation_episodes = 20;
+  /// Which validation's policy is kept: the best mean fitness (the first
+  /// if tied), or with kPrecise, of those tied on it the lowest mean
+  /// precision error (miss + |td_vy|): the fitness saturates once its
+  /// terms are met (1 m, 2 m/s), and the first to reach it is not the
+  /// most precise.
+  enum class Keep { kFitness, kPrecise };
+  Keep keep = Keep::kFitness;
   bool tvc = true;
 };
 
@@ -79,6 +86,7 @@ struct TrainingJob {
 struct TrainingOutcome {
   double best_validation_fitness = -1.0;
   int best_validation_landed = 0;
+  double best_validation_error = 0.0;  ///< its mean precision error
   std::uint64_t best_episode = 0;
 };
 

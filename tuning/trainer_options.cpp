@@ -26,6 +26,11 @@ void add_trainer_overrides(CLI::App& app, TrainerOverrides& o) {
                  "mean throttle offset + gain*fe)")
       ->check(CLI::IsMember({"off", "pulses"}))
       ->capture_default_str();
+  app.add_option("--keep", o.keep,
+                 "the validation whose policy is kept: fitness (the best mean fitness, the first "
+                 "if tied) or precise (of those tied, the lowest mean miss + |td_vy|)")
+      ->check(CLI::IsMember({"fitness", "precise"}))
+      ->capture_default_str();
   app.add_option("--noise-sigma", o.noise_sigma, "OU exploration sigma (default: the profile's)");
   app.add_option("--noise-theta", o.noise_theta, "OU exploration theta (default: the profile's)");
 }
@@ -43,6 +48,8 @@ void apply_trainer_overrides(const TrainerOverrides& o, TrainerSettings& s) {
   s.action_repeat = o.action_repeat.value_or(s.action_repeat);
   if (o.below_minimum == "pulses")
     s.engine_pulses = true;
+  if (o.keep == "precise")
+    s.keep = TrainerSettings::Keep::kPrecise;
   s.reward_scale = o.reward_scale.value_or(s.reward_scale);
   s.state_clip = o.state_clip.value_or(s.state_clip);
   s.noise.sigma = o.noise_sigma.value_or(s.noise.sigma);

@@ -18,11 +18,12 @@ struct TrainerOverrides {
   std::optional<int> batch, n_step, action_repeat;
   std::string algorithm = "ddpg";     ///< or td3
   std::string below_minimum = "off";  ///< or pulses
+  std::string keep = "fitness";       ///< or precise
 };
 
 /// --algorithm, --actor-lr, --critic-lr, --tau, --gamma, --huber,
 /// --reward-scale, --state-clip, --batch, --n-step, --action-repeat,
-/// --below-minimum, --noise-sigma, --noise-theta.
+/// --below-minimum, --keep, --noise-sigma, --noise-theta.
 void add_trainer_overrides(CLI::App& app, TrainerOverrides& overrides);
 /// The given overrides into `settings` (validate_settings checks them).
 void apply_trainer_overrides(const TrainerOverrides& overrides, TrainerSettings& settings);

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
 #include <limits>
 #include <vector>
 
@@ -170,6 +171,58 @@ class CountingEnv final : public TrainingEnvironment {
  private:
   int steps_ = 0;
 };
+
+/// Episodes of five steps that all land with the full fitness, each more
+/// precisely than the one before (the error 1 / episodes begun).
+class EverMorePreciseEnv final : public TrainingEnvironment {
+ public:
+  Eigen::VectorXf reset(std::uint64_t, std::uint64_t) override {
+    steps_ = 0;
+    ++episodes_;
+    return Eigen::VectorXf::Zero(kPolicyStateSize);
+  }
+  EnvStep step(const Eigen::VectorXf&) override {
+    EnvStep s;
+    s.features = Eigen::VectorXf::Zero(kPolicyStateSize);
+    s.done = s.terminal = ++steps_ == 5;
+    return s;
+  }
+  Score score() const override { return {5.0, true, "landed", 1.0 / episodes_}; }
+
+ private:
+  int steps_ = 0;
+  int episodes_ = 0;
+};
+
+TEST(Trainer, KeepPreciseKeepsTheMostPreciseOfTheValidationsTiedOnFitness) {
+  // Every validation (after episodes 3 and 6) has the full fitness: the
+  // default keeps the first, --keep precise the later, more precise one.
+  const auto dir = testing::temp_dir("train-keep");
+  TrainingJob job = tiny_job(dir / "a");
+  EverMorePreciseEnv first_env;
+  EXPECT_EQ(train(job, first_env).best_episode, 3u);
+  const std::uint64_t by_fitness = training_fingerprint(job);
+  job.settings.keep = TrainerSettings::Keep::kPrecise;
+  EXPECT_NE(training_fingerprint(job), by_fitness);
+  job.dir = dir / "b";
+  EverMorePreciseEnv precise_env;
+  const TrainingOutcome precise = train(job, precise_env);
+  EXPECT_EQ(precise.best_episode, 6u);
+  EXPECT_EQ(precise.best_validation_fitness, 5.0);
+  // validation.csv says which validation's policy each run kept.
+  const auto kept_column = [](const std::filesystem::path& csv) {
+    std::ifstream in(csv);
+    std::string line, kept;
+    std::getline(in, line);
+    EXPECT_EQ(line, "episode,mean_fitness,landed,precision_error,kept");
+    while (std::getline(in, line))
+      kept += line.back();
+    return kept;
+  };
+  EXPECT_EQ(kept_column(dir / "a" / "validation.csv"), "10");
+  EXPECT_EQ(kept_column(dir / "b" / "validation.csv"), "11");
+  std::filesystem::remove_all(dir);
+}
 
 TEST(ActionRepeat, FliesEachActionForItsStepsAndSumsTheirRewards) {
   CountingEnv inner;
