@@ -38,7 +38,7 @@ class TrainingEnvironment {
     double fitness = 0.0;  ///< what validation maximises
     bool success = false;
     std::string_view outcome;
-    /// Lower is more precise: a landing's miss plus its |td_vy| (m, m/s;
+    /// Lower is more precise: the episode's miss plus its |td_vy| (m, m/s;
     /// what `--keep precise` breaks a tie of fitness on).
     double precision_error = 0.0;
   };

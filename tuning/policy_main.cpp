@@ -37,7 +37,6 @@ int main(int argc, char** argv) {
   std::string below_minimum = "off";
   init->add_option("--below-minimum", below_minimum,
                    "fe <= 0 when flown: off (the engine off) or pulses of the minimum throttle")
-      ->check(CLI::IsMember({"off", "pulses"}))
       ->capture_default_str();
   init->add_option("--out", out, "policy file to write")->required();
   return run_tool(app, argc, argv, [&] {
@@ -50,7 +49,7 @@ int main(int argc, char** argv) {
       fmt::print(
           "{}: actor {}; a new action every {} control step(s); below the engine's minimum: "
           "{}; rsf {}; seed {}; trained by: {}\n",
-          show_file, layers, p.action_repeat, p.engine_pulses ? "pulses" : "off", p.rsf, p.seed,
+          show_file, layers, p.action_repeat, below_minimum_name(p.engine_pulses), p.rsf, p.seed,
           p.trained_by);
       return 0;
     }
@@ -74,7 +73,7 @@ int main(int argc, char** argv) {
     Rng rng(stream_seed(seed, "actor-init"));
     Policy p;
     p.action_repeat = action_repeat;
-    p.engine_pulses = below_minimum == "pulses";
+    p.engine_pulses = parse_below_minimum(below_minimum, "--below-minimum");
     p.actor = Mlp<float>(sizes, acts, rng, 3e-3);
     p.state_std.fill(1.0f);
     p.rsf = "none (untrained)";

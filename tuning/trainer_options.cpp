@@ -24,7 +24,6 @@ void add_trainer_overrides(CLI::App& app, TrainerOverrides& o) {
   app.add_option("--below-minimum", o.below_minimum,
                  "the agent's fe <= 0: off (the engine off) or pulses (of the minimum throttle, "
                  "mean throttle offset + gain*fe)")
-      ->check(CLI::IsMember({"off", "pulses"}))
       ->capture_default_str();
   app.add_option("--keep", o.keep,
                  "the validation whose policy is kept: fitness (the best mean fitness, the first "
@@ -46,8 +45,7 @@ void apply_trainer_overrides(const TrainerOverrides& o, TrainerSettings& s) {
   s.agent.batch = o.batch.value_or(s.agent.batch);
   s.n_step = o.n_step.value_or(s.n_step);
   s.action_repeat = o.action_repeat.value_or(s.action_repeat);
-  if (o.below_minimum == "pulses")
-    s.engine_pulses = true;
+  s.engine_pulses = parse_below_minimum(o.below_minimum, "--below-minimum");
   if (o.keep == "precise")
     s.keep = TrainerSettings::Keep::kPrecise;
   s.reward_scale = o.reward_scale.value_or(s.reward_scale);

@@ -42,7 +42,7 @@ Json body_of(const Policy& p) {
               {"state_std", p.state_std},
               {"state_clip", p.state_clip},
               {"action_repeat", p.action_repeat},
-              {"below_minimum", p.engine_pulses ? "pulses" : "off"},
+              {"below_minimum", below_minimum_name(p.engine_pulses)},
               {"action_scale", p.action_scale},
               {"rsf", p.rsf},
               {"seed", p.seed},
@@ -95,6 +95,16 @@ Eigen::VectorXf Policy::act(const Eigen::VectorXf& f) {
 ActuatorCommand Policy::command(const Measurement& m) {
   const Eigen::VectorXf a = act(features(m));
   return ActuatorCommand{a[0] * action_scale[0], a[1] * action_scale[1], a[2] * action_scale[2]};
+}
+
+std::string_view below_minimum_name(bool engine_pulses) {
+  return engine_pulses ? "pulses" : "off";
+}
+
+bool parse_below_minimum(const std::string& name, const std::string& what) {
+  if (name != "off" && name != "pulses")
+    throw InputError(fmt::format("{}: expected off or pulses, got '{}'", what, name));
+  return name == "pulses";
 }
 
 void check_action_repeat(std::int64_t repeat, const std::string& what) {
@@ -159,9 +169,10 @@ Policy parse_policy(const std::string& text, const std::filesystem::path& file) 
     }
     if (version >= 4) {
       const Json& below = j.at("below_minimum");
-      if (below != "off" && below != "pulses")
+      if (!below.is_string())
         refuse(file, fmt::format("below_minimum must be off or pulses, got {}", below.dump()));
-      p.engine_pulses = below == "pulses";
+      p.engine_pulses = parse_below_minimum(below.get<std::string>(),
+                                            file.string() + ": not a usable policy: below_minimum");
     }
     for (float s : p.state_std) {
       if (!(s > 0.0f))

@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "components/ddpg/mlp.h"
 #include "sim/signals.h"
@@ -66,6 +67,11 @@ struct Policy {
   ActuatorCommand command(const Measurement& m);
 };
 
+/// "off" (fe <= 0 is the engine off) or "pulses" (Policy::engine_pulses).
+std::string_view below_minimum_name(bool engine_pulses);
+/// Whether `name` is "pulses"; anything but "off" or "pulses" is refused
+/// (InputError, naming `what`).
+bool parse_below_minimum(const std::string& name, const std::string& what);
 /// Refuses (InputError, naming `what`) an action repeat outside 1..kMaxActionRepeat.
 void check_action_repeat(std::int64_t repeat, const std::string& what);
 

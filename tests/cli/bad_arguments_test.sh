@@ -88,6 +88,9 @@ expect_refused "--n-step: expected 1 to 100 and at most the agent's 3 steps per 
 expect_refused "--action-repeat: expected 1 to 60, got 0" "$train" --action-repeat 0
 expect_refused "--action-repeat: expected 1 to 60, got 61" "$train" --action-repeat 61
 expect_refused "--action-repeat: expected 1 to 60, got 0" "$1/tuning/hydestoc-policy" init --seed 1 --action-repeat 0 --out "$work/p.json"
+expect_refused "--below-minimum: expected off or pulses, got 'on'" "$train" --below-minimum on
+expect_refused "--below-minimum: expected off or pulses, got 'on'" "$1/tuning/hydestoc-policy" init --seed 1 --below-minimum on --out "$work/p.json"
+expect_refused "--keep: sloppy not in {fitness,precise}" "$train" --keep sloppy
 learncheck="$1/tuning/hydestoc-learncheck"
 expect_refused "--seeds: expected at least 1, got 0" "$learncheck" --seeds 0
 expect_refused "--jobs: expected at least 1, got 0" "$learncheck" --jobs 0

@@ -165,9 +165,9 @@ TEST(PolicyFile, VersionThreeFileFliesTheEngineOffBelowItsMinimum) {
     write(dir / "bad.json", edited(read(dir / "p.json"), [&bad](nlohmann::ordered_json& j) {
             j["below_minimum"] = bad;
           }));
-    EXPECT_NE(refusal(dir / "bad.json")
-                  .find("bad.json: not a usable policy: below_minimum must be off or pulses, got " +
-                        bad.dump()),
+    const std::string why = bad.is_string() ? "below_minimum: expected off or pulses, got 'on'"
+                                            : "below_minimum must be off or pulses, got 1";
+    EXPECT_NE(refusal(dir / "bad.json").find("bad.json: not a usable policy: " + why),
               std::string::npos)
         << refusal(dir / "bad.json");
   }
@@ -240,7 +240,7 @@ TEST(HeldPolicy, FliesItsFeBelowZeroAsTheEnginesPulsesWhenTrainedSo) {
     if (step % 4 == 0)
       decided = p.command(m);
     const ActuatorCommand c = pulsed.command(m);
-    EXPECT_EQ(c.fe, decided.fe > 0.0 ? decided.fe : engine.extended_command(decided.fe)) << step;
+    EXPECT_EQ(c.fe, engine.extended_command(decided.fe)) << step;
     EXPECT_EQ(c.fs, decided.fs) << step;
     on += main_throttle(v, c.fe) > 0.0 ? 1 : 0;
   }
