@@ -136,6 +136,24 @@ TEST(LocalRig, ShippedPulsesPolicyTouchesDownBelowHalfAMetrePerSecondAndSofterTh
   EXPECT_LT(soft.td_vy, fly_episodes(ga, 3, 200).td_vy - 0.3);
 }
 
+TEST(LocalRig, ShippedPrecisePolicyMissesByLessThanThePulsesPolicy) {
+  // config/policies/ddpg-precise.md: at MC-1000 (seed 14101) 0.082 m
+  // against ddpg-pulses' 0.157; on these 200 episodes (199 landed) the
+  // mean over all of them is 0.094 against 0.173 m, and over the landings
+  // paired -0.083 [-0.103, -0.063] m: a 0.04 m bar is wide for another
+  // build's last bits.
+  const auto flown = [](const std::string& policy) {
+    CampaignOptions o;
+    o.controller = "ddpg";
+    o.side_modulation = "sigma-delta";
+    o.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / policy;
+    return fly_episodes(o, 3, 200);
+  };
+  const Flown precise = flown("ddpg-precise.json");
+  EXPECT_GE(precise.landed, 198);
+  EXPECT_LT(precise.miss, flown("ddpg-pulses.json").miss - 0.04);
+}
+
 TEST(LocalRig, TunedHydestocLandsAndMissesLessThanEitherOfItsPartsAlone) {
   // The shipped best configuration (README, "The tuned HYDESTOC"): DDPG
   // above 8 m, the HYDESTOC gains below, a blended handover and modulated
