@@ -67,7 +67,7 @@ struct Validation {
 
 /// Whether validation `v` is better than the kept one by `keep`'s rule.
 bool better(const Validation& v, const TrainingOutcome& kept, TrainerSettings::Keep keep) {
-  // Fitness means of 20 episodes are multiples of 0.05, summed in floating point.
+  // A mean fitness over N validations is a multiple of 1/N, summed in floating point.
   constexpr double kTie = 1e-9;
   if (keep == TrainerSettings::Keep::kFitness)
     return v.fitness > kept.best_validation_fitness;

@@ -117,9 +117,9 @@ TEST(LocalRig, ShippedGaPoliciesActEveryFourStepsAndOneLandsSofterThanTheReferen
 TEST(LocalRig, ShippedPulsesPolicyTouchesDownBelowHalfAMetrePerSecondAndSofterThanTheGaPolicy) {
   // config/policies/ddpg-pulses.md: trained with the engine's pulses below
   // its minimum and the side modulation, flown so. At MC-1000 (seed 14001)
-  // 0.375 m/s against ddpg-ga15's 0.875; on these 200 episodes 0.383 against
-  // 0.895, paired -0.512 [-0.559, -0.464] m/s: both bars are wide for
-  // another build's last bits.
+  // |td_vy| 0.375 m/s against ddpg-ga15's 0.875; on these 200 episodes 0.383
+  // against 0.895 (the touchdown speed, paired: -0.512 [-0.559, -0.464]
+  // m/s): both bars are wide for another build's last bits.
   const Policy pulses = load_policy(shipped_config_dir() / "policies" / "ddpg-pulses.json");
   EXPECT_TRUE(pulses.engine_pulses);
   EXPECT_EQ(pulses.action_repeat, 4);
