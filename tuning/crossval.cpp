@@ -17,9 +17,6 @@
 namespace hydestoc {
 namespace {
 
-/// The test landings draw from a seed of their own, apart from campaigns'.
-constexpr std::uint64_t kCrossvalSeedSalt = 0xc055fa1ULL;
-
 std::string heatmap_script(const CrossvalResult& r) {
   std::string xtics, ytics;
   for (std::size_t j = 0; j < r.rsfs.size(); ++j)
@@ -60,6 +57,11 @@ std::vector<std::vector<double>> column_z(const CrossvalResult& r) {
 
 }  // namespace
 
+std::uint64_t crossval_landing_seed(std::uint64_t seed) {
+  constexpr std::uint64_t kCrossvalSeedSalt = 0xc055fa1ULL;
+  return mix_seed(seed, kCrossvalSeedSalt);
+}
+
 CrossvalResult run_crossval(const RigSetup& setup, const CrossvalOptions& o) {
   if (o.policies.empty())
     throw InputError("--policies: expected at least one policy file");
@@ -86,15 +88,16 @@ CrossvalResult run_crossval(const RigSetup& setup, const CrossvalOptions& o) {
   r.mean_return.assign(policies.size(), std::vector<double>(rsfs.size(), 0.0));
   r.fitness.assign(policies.size(), 0.0);
   r.landed.assign(policies.size(), 0);
+  r.precision_error.assign(policies.size(), 0.0);
   for (std::size_t i = 0; i < policies.size(); ++i) {
     for (std::size_t j = 0; j < rsfs.size(); ++j) {
       // Each policy flies as it was trained: its hold and its engine pulses.
       LandingEnv control_env(setup, rsfs[j], o.tvc, policies[i].engine_pulses);
       ActionRepeat env(control_env, policies[i].action_repeat);
-      double fitness = 0.0;
+      double fitness = 0.0, precision_error = 0.0;
       int landed = 0;
       for (int e = 0; e < o.landings; ++e) {
-        Eigen::VectorXf f = env.reset(mix_seed(o.seed, kCrossvalSeedSalt), std::uint64_t(e));
+        Eigen::VectorXf f = env.reset(crossval_landing_seed(o.seed), std::uint64_t(e));
         double ret = 0.0;
         for (;;) {
           const EnvStep step = env.step(policies[i].act(f));
@@ -106,9 +109,11 @@ CrossvalResult run_crossval(const RigSetup& setup, const CrossvalOptions& o) {
         r.mean_return[i][j] += ret / o.landings;
         fitness += env.score().fitness / o.landings;
         landed += env.score().success ? 1 : 0;
+        precision_error += env.score().precision_error / o.landings;
       }
       r.fitness[i] = fitness;  // the same flights under every RSF
       r.landed[i] = landed;
+      r.precision_error[i] = precision_error;
       spdlog::info("crossval: agent {} under RSF {}: mean return {:.2f}", r.agents[i], r.rsfs[j],
                    r.mean_return[i][j]);
     }
@@ -131,12 +136,13 @@ std::string crossval_text(const CrossvalResult& r) {
   std::string t = fmt::format("{:<28}", "agent \\ RSF (mean return)");
   for (const auto& name : r.rsfs)
     t += fmt::format(" {:>18}", name);
-  t += fmt::format(" {:>9} {:>7}\n", "fitness", "landed");
+  t += fmt::format(" {:>9} {:>7} {:>13}\n", "fitness", "landed", "miss+|td_vy|");
   for (std::size_t i = 0; i < r.agents.size(); ++i) {
     t += fmt::format("{:<28}", r.agents[i]);
     for (double v : r.mean_return[i])
       t += fmt::format(" {:>18.3f}", v);
-    t += fmt::format(" {:>9.3f} {:>7}\n", r.fitness[i], r.landed[i]);
+    t +=
+        fmt::format(" {:>9.3f} {:>7} {:>13.3f}\n", r.fitness[i], r.landed[i], r.precision_error[i]);
   }
   t += fmt::format("best agent: {} (mean fitness {:.3f})\n", r.agents[r.best_agent],
                    r.fitness[r.best_agent]);
@@ -151,13 +157,13 @@ std::string crossval_text(const CrossvalResult& r) {
 
 void write_crossval(const CrossvalResult& r, const std::filesystem::path& dir, bool replace) {
   StagedDir out(dir, replace);
-  std::string csv = "agent,rsf,mean_return,agent_mean_fitness,agent_landed\n";
+  std::string csv = "agent,rsf,mean_return,agent_mean_fitness,agent_landed,agent_precision_error\n";
   std::string values, zdat;
   const auto z = column_z(r);
   for (std::size_t i = 0; i < r.agents.size(); ++i) {
     for (std::size_t j = 0; j < r.rsfs.size(); ++j) {
-      csv += fmt::format("{},{},{},{},{}\n", r.agents[i], r.rsfs[j], r.mean_return[i][j],
-                         r.fitness[i], r.landed[i]);
+      csv += fmt::format("{},{},{},{},{},{}\n", r.agents[i], r.rsfs[j], r.mean_return[i][j],
+                         r.fitness[i], r.landed[i], r.precision_error[i]);
       values += fmt::format("{} {} \"{:.1f}\"\n", j, i, r.mean_return[i][j]);
       zdat += fmt::format("{}{}", j ? " " : "", z[i][j]);
     }

@@ -30,9 +30,16 @@ struct CrossvalResult {
   std::vector<std::vector<double>> mean_return;  ///< [agent][rsf]
   std::vector<double> fitness;                   ///< mean potential-based fitness per agent
   std::vector<int> landed;                       ///< per agent
+  /// Per agent, the mean over its test landings of miss + |td_vy| (m, m/s):
+  /// what tells apart agents whose fitness is saturated.
+  std::vector<double> precision_error;
   std::size_t best_agent = 0;
   std::vector<std::size_t> best_rsf;  ///< per agent
 };
+
+/// The base seed of the test landings of `seed` (landing e is the rig's
+/// episode e of it), apart from campaigns' seeds.
+std::uint64_t crossval_landing_seed(std::uint64_t seed);
 
 /// Refuses an empty list, an unreadable policy or RSF, or landings < 1.
 CrossvalResult run_crossval(const RigSetup& setup, const CrossvalOptions& options);
