@@ -11,14 +11,14 @@ plan:
   touchdown_vy_mps: -0.25 # the planned vertical speed as the feet reach the pad
   glide_slope: 0.5        # the glide cone: |x| <= glide_offset_m + glide_slope * feet height
   glide_offset_m: 0.15
-  descent_slope_per_s: 1.25 # the descent envelope: sink rate <= descent_offset_mps + slope * feet height
+  descent_slope_per_s: 1.0   # the descent envelope: sink rate <= descent_offset_mps + slope * feet height
   descent_offset_mps: 0.3
 weights:                  # residual = weight * error (least squares)
   x: 10.0                 # at touchdown: m
   vx: 20.0                # m/s
   y: 10.0                 # the feet's height, m
   vy: 6.0                 # m/s
-  theta: 20.0             # rad
+  theta: 80.0             # rad: a plan that cannot stop in time brakes upright rather than tilt over
   omega: 5.0              # rad/s
   fuel: 1.0               # on the planned propellant, kg (residual: its square root)
   smooth: 0.05            # on each normalised control's change per knot

@@ -118,8 +118,8 @@ CampaignOptions mpc_campaign() {
 TEST(MpcGuidance, LandsFixedReferenceEpisodesSoftlyAndNearTheTarget) {
   // 20 fixed reference episodes (kick, gusts, actuator and sensor noise).
   // Measured with the shipped settings on 200 episodes of seed 5: 200
-  // landed, miss 0.018 m, touchdown speed 0.27 m/s; the bars are far from
-  // those, so another build's last bits cannot cross them. A warm start
+  // landed, miss 0.017 m, touchdown speed 0.33 m/s (of vx and vy); the bars
+  // are far from those, so another build's last bits cannot cross them. A warm start
   // that leads nowhere is solved again from the cold guess within the step:
   // without that, every episode's second step fell back (the first plan
   // stops at its cap), 200 of 200 on seed 5; with it, none did.
@@ -160,7 +160,7 @@ TEST(MpcGuidance, FliesACalmStartWithin30PercentOfThePropellantOptimum) {
   // From rest 20 m up (the calm set: no noise, no kick, no gust) the
   // optimum, free fall then full thrust, burns 0.94 kg. With the envelope
   // kept whatever the disturbance it brakes early for noise that never
-  // comes. Measured: 1.08 kg, against 1.54 kg with the envelope always on.
+  // comes. Measured: 1.08 kg, against 1.64 kg with the envelope always on.
   CampaignOptions o = mpc_campaign();
   o.scenario = "calm";
   const EpisodeRecord relaxed = LocalRig(make_rig_setup(o)).run_episode(1, 0);
