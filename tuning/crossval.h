@@ -37,8 +37,8 @@ struct CrossvalResult {
   std::vector<std::size_t> best_rsf;  ///< per agent
 };
 
-/// The base seed of the test landings of `seed` (landing e is the rig's
-/// episode e of it), apart from campaigns' seeds.
+/// The base seed of the test landings of `seed`, apart from campaigns'
+/// seeds: landing e is drawn as the rig's episode e of that base seed.
 std::uint64_t crossval_landing_seed(std::uint64_t seed);
 
 /// Refuses an empty list, an unreadable policy or RSF, or landings < 1.

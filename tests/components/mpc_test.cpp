@@ -119,10 +119,10 @@ TEST(MpcGuidance, LandsFixedReferenceEpisodesSoftlyAndNearTheTarget) {
   // 20 fixed reference episodes (kick, gusts, actuator and sensor noise).
   // Measured with the shipped settings on 200 episodes of seed 5: 200
   // landed, miss 0.017 m, touchdown speed 0.33 m/s (of vx and vy); the bars
-  // are far from those, so another build's last bits cannot cross them. A warm start
-  // that leads nowhere is solved again from the cold guess within the step:
-  // without that, every episode's second step fell back (the first plan
-  // stops at its cap), 200 of 200 on seed 5; with it, none did.
+  // are far from those, so another build's last bits cannot cross them. A
+  // warm start that leads nowhere is solved again from the cold guess within
+  // the step: without that, every episode's second step fell back (the
+  // first plan stops at its cap), 200 of 200 on seed 5; with it, none did.
   LocalRig rig(make_rig_setup(mpc_campaign()));
   int landed = 0, fell_back = 0;
   double miss = 0.0, speed = 0.0;
