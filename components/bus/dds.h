@@ -6,11 +6,12 @@
 //
 // QoS, per topic (topic_traits.h says which): every topic is RELIABLE, so a
 // step's sample is never lost; TRANSIENT_LOCAL with KEEP_LAST history where
-// a member that joins late needs the last samples (membership, the roster,
-// the episode start and the stepped data a swapped-in guidance process
-// reads at its first step); history depth 16 per instance, more than the
-// one step in flight the lockstep protocol allows (readers keep all until
-// taken: see Reader's constructor).
+// a member that joins late needs the last sample of each key (membership,
+// the roster, the episode start and the stepped data a swapped-in guidance
+// process reads at its first step; Cyclone keeps durability_service's
+// depth, 1, for a late joiner); history depth 16 per instance, more than
+// the one step in flight the lockstep protocol allows (readers keep all
+// until taken: see Reader's constructor).
 
 #include <dds/dds.h>
 

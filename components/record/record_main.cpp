@@ -4,9 +4,10 @@
 // 5 s) and writes the bag, which appears complete or not at all.
 //   hydestoc-record --rig 3 --out BAG [--ready-file FILE]
 // Start it before the campaign: the transient-local topics (membership, the
-// clock's and the stepped ones) keep their last 16 samples per key (per
-// writer under ROS names) for a late reader, the volatile ones (step
-// reports, results, the operator's) none. With --wait-members N it is
+// clock's and the stepped ones) keep for a late reader only their last
+// sample per key (per writer under ROS names: Cyclone keeps
+// durability_service's depth, 1), the volatile ones (step reports,
+// results, the operator's) none. With --wait-members N it is
 // ready (--ready-file) only once it has matched the announcement and step
 // report writers of N members, so it hears a campaign started then whole.
 

@@ -116,7 +116,11 @@ int main(int argc, char** argv) {
   reader_qos.reliability().kind = fdds::RELIABLE_RELIABILITY_QOS;
   reader_qos.durability().kind = fdds::TRANSIENT_LOCAL_DURABILITY_QOS;
   reader_qos.history().kind = fdds::KEEP_ALL_HISTORY_QOS;
+  // Keyless: one instance, which may hold every sample (Fast DDS's default
+  // of 400 per instance refuses the rest while the reader is behind).
   reader_qos.resource_limits().max_samples = 100000;
+  reader_qos.resource_limits().max_instances = 1;
+  reader_qos.resource_limits().max_samples_per_instance = 100000;
   reader_qos.resource_limits().allocated_samples = 1000;
   Matched matched(argv[5]);
   fdds::DataReader* reader = subscriber->create_datareader(topic, reader_qos, &matched);

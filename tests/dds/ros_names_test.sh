@@ -3,7 +3,7 @@
 # (rmw_fastrtps's library, standing in for a ROS 2 node) that asks for
 # rt/hydestoc/vehicle_state of the keyless type
 # hydestoc::msg::dds_::VehicleState_ receives the campaign's states, byte
-# for byte as recorded, the last 16 included; the campaign equals the
+# for byte as recorded, the last one included; the campaign equals the
 # local rig's;
 # a reader by the plain names hears nothing; a rig id beyond ROS's domains
 # is refused.
@@ -39,15 +39,14 @@ rows=$(($(wc -l < "$work/local/trajectories/episode_000000.csv") +
   $(wc -l < "$work/local/trajectories/episode_000001.csv") - 2))
 # The recorder is a member of no rig either, but keeps all history and has
 # every state by the time the clock ends; stopped, its bag names the
-# writer's last 16 states, which a reliable reader always gets.
+# writer's last state, which a reliable transient-local reader always gets.
 stop_pids "$work/rec/pids"
 [ -s "$work/bag/metadata.yaml" ] || fail "no bag recorded"
 sqlite3 "$work/bag/bag_0.db3" "SELECT hex(m.data) FROM messages m JOIN topics t
-  ON t.id = m.topic_id WHERE t.name = '/hydestoc/vehicle_state' ORDER BY m.id DESC LIMIT 16" |
-  LC_ALL=C sort > "$work/history"
-for _ in $(seq 100); do  # the last states may still be on their way
-  LC_ALL=C sort -u "$work/fast/samples" > "$work/received"
-  [ -z "$(LC_ALL=C comm -23 "$work/history" "$work/received")" ] && break
+  ON t.id = m.topic_id WHERE t.name = '/hydestoc/vehicle_state' ORDER BY m.id DESC LIMIT 1" \
+  > "$work/last"
+for _ in $(seq 100); do  # the last state may still be on its way
+  grep -qxF -f "$work/last" "$work/fast/samples" && break
   sleep 0.1
 done
 kill -0 "$(awk '{print $1}' "$work/plain/pids")" 2> /dev/null ||
@@ -58,16 +57,19 @@ sqlite3 "$work/bag/bag_0.db3" "SELECT hex(data) FROM messages m JOIN topics t ON
 LC_ALL=C sort -u "$work/fast/samples" > "$work/received"
 [ "$(wc -l < "$work/recorded")" -eq "$rows" ] ||
   fail "the bag holds $(wc -l < "$work/recorded") states; the campaign flew $rows"
-# A reader that is no member is not waited for, and a writer keeps its last
-# 16 samples: one that falls behind on a loaded machine (it received 405 of
-# 996 once) misses some, never those 16, and never gets other bytes.
+# A reader that is no member is not waited for, and a writer keeps the
+# last 16 samples a matched reader has not acknowledged, but for a reader
+# it matches late only its transient-local history (Cyclone keeps
+# durability_service's depth, 1). A reader that falls behind on a loaded
+# machine misses some (stopped through the campaign it got 182 of 996);
+# one the writer discovered after the campaign (Fast DDS re-sends its
+# endpoints late; seen in CI) gets the last alone. Never other bytes.
 received=$(wc -l < "$work/received")
 [ "$received" -gt 0 ] || fail "Fast DDS received no state"
 [ -z "$(LC_ALL=C comm -23 "$work/received" "$work/recorded")" ] ||
   fail "Fast DDS received states that differ from the recorded ones"
-[ -z "$(LC_ALL=C comm -23 "$work/history" "$work/received")" ] ||
-  fail "Fast DDS missed some of the campaign's last 16 states"
+grep -qxF -f "$work/last" "$work/received" || fail "Fast DDS missed the campaign's last state"
 [ ! -s "$work/plain/samples" ] || fail "a reader by the plain names heard the ROS-named rig"
 out=$("$bin/hydestoc-sensor" --rig 150 2>&1); rc=$?
 [ $rc -eq 2 ] && grep -q "no ROS 2 domain" <<< "$out" || fail "rig 150 under ROS names: exit $rc: $out"
-echo "ok: ROS 2 names: a Fast DDS reader received $received of $rows states, bit for bit, the last 16 included; the plain names hear nothing"
+echo "ok: ROS 2 names: a Fast DDS reader received $received of $rows states, bit for bit, the last included; the plain names hear nothing"
