@@ -6,12 +6,17 @@
 # permissions, both signed by the CA, and per role a Cyclone configuration
 # (the loopback one plus its Security element).
 #   launch/credentials.sh --out DIR [--roles "dynamics sensor ..."] [--metadata none|sign|encrypt]
+#                         [--data encrypt|sign]
 # --metadata: the protection of the topics' submessages (headers, sequence
 # numbers, heartbeats) besides their encrypted data. none (the default):
 # every payload is still encrypted and authenticated (AES-GCM), and a
 # replayed payload is inert (each sample names its campaign, episode and
 # step); encrypt costs about a sixth of the secured lockstep rate more and
 # guards the headers too (README, "DDS Security").
+# --data: the topics' payloads encrypted and authenticated (encrypt, the
+# default: AES-GCM) or authenticated only (sign: AES-GMAC, readable by
+# whoever sees the packets; a participant without credentials still
+# matches nothing and is sent nothing).
 # Then launch with HYDESTOC_CREDENTIALS=DIR (launch/common.sh gives each
 # process its role's configuration). A new member: rerun with --out of a new
 # folder, or add its role to --roles; every role of a rig must come from one
@@ -23,17 +28,24 @@ out=""
 all_roles="dynamics sensor wind arbiter $(guidance_sources) clock ctl recorder replay"
 roles="$all_roles"
 metadata=NONE
+data=ENCRYPT
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="$2"; shift 2 ;;
     --roles) roles="$2"; shift 2 ;;
     --metadata)
-      case "$2" in
+      case "${2:-}" in
         none | sign | encrypt) metadata="${2^^}" ;;
-        *) die "--metadata: expected none, sign or encrypt, got '$2'" ;;
+        *) die "--metadata: expected none, sign or encrypt, got '${2:-}'" ;;
       esac
       shift 2 ;;
-    *) die "unknown argument '$1' (expected --out DIR [--roles LIST] [--metadata none|sign|encrypt])" ;;
+    --data)
+      case "${2:-}" in
+        sign | encrypt) data="${2^^}" ;;
+        *) die "--data: expected encrypt or sign, got '${2:-}'" ;;
+      esac
+      shift 2 ;;
+    *) die "unknown argument '$1' (expected --out DIR [--roles LIST] [--metadata none|sign|encrypt] [--data encrypt|sign])" ;;
   esac
 done
 need_new_out "$out"
@@ -94,7 +106,7 @@ cat > "$work/governance.xml" <<XML
           <enable_read_access_control>true</enable_read_access_control>
           <enable_write_access_control>true</enable_write_access_control>
           <metadata_protection_kind>$metadata</metadata_protection_kind>
-          <data_protection_kind>ENCRYPT</data_protection_kind>
+          <data_protection_kind>$data</data_protection_kind>
         </topic_rule>
       </topic_access_rules>
     </domain_rule>

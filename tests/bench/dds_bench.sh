@@ -2,8 +2,8 @@
 # Lockstep rate of the DDS rig: the full PID set against a bare chain of the
 # same shape (hydestoc-bench-relay: same topics, QoS and lockstep member, no
 # logic) and against the same set under DDS Security (launch/credentials.sh:
-# its default, and with --metadata encrypt), measured in the same run on the
-# same clock. Prints the rates, the ratios,
+# its default, with --data sign and with --metadata encrypt), measured in the
+# same run on the same clock. Prints the rates, the ratios,
 # the real-time factor and the step latency quantiles.
 #   tests/bench/dds_bench.sh [EPISODES]
 set -euo pipefail
@@ -41,12 +41,17 @@ secured_set() {
 secured_set 223 "$work/cred"
 secured=$(rate 223 "secured   ")
 stop_pids "$work/pids"
+secured_set 226 "$work/signed" --data sign
+signed=$(rate 226 "signed    ")
+stop_pids "$work/pids"
 secured_set 227 "$work/strict" --metadata encrypt
 strict=$(rate 227 "strict    ")
 unset HYDESTOC_CREDENTIALS
-echo "$full"; echo "$bare"; echo "$secured"; echo "$strict"
+echo "$full"; echo "$bare"; echo "$secured"; echo "$signed"; echo "$strict"
 steps_of() { echo "$1" | grep -o '[0-9]* steps/s' | cut -d' ' -f1; }
-f=$(steps_of "$full"); b=$(steps_of "$bare"); s=$(steps_of "$secured"); t=$(steps_of "$strict")
+f=$(steps_of "$full"); b=$(steps_of "$bare"); s=$(steps_of "$secured"); g=$(steps_of "$signed")
+t=$(steps_of "$strict")
 echo "full / bare = $(( 100 * f / b )) %"
 echo "secured / full = $(( 100 * s / f )) % (metadata not protected, data encrypted: the default)"
+echo "signed / full = $(( 100 * g / f )) % (--data sign: data authenticated, not encrypted)"
 echo "strict / full = $(( 100 * t / f )) % (--metadata encrypt)"
