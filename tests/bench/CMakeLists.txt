@@ -19,7 +19,7 @@ add_executable(hydestoc-bench-relay relay_main.cpp)
 target_link_libraries(hydestoc-bench-relay PRIVATE hydestoc_bus)
 
 add_custom_target(bench-dds
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_bench.sh 20
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_bench.sh 20 3
   DEPENDS hydestoc-bench-relay hydestoc-clock hydestoc-dynamics hydestoc-sensor hydestoc-wind
           hydestoc-pid hydestoc-arbiter
   USES_TERMINAL
