@@ -102,6 +102,8 @@ expect_refused "--laws: unknown law 'pdi'" "$launch/tables.sh" --out "$work/run"
 expect_refused "--seeds: expected a positive whole number, got 'x'" "$launch/train_seeds.sh" --out "$work/seeds" --seeds x
 expect_refused "takes no arguments, got '--fast'" "$launch/build.sh" --fast
 expect_refused "takes no arguments, got 'all'" "$launch/deps.sh" all
+expect_refused "--data: expected encrypt or sign, got 'plain'" "$launch/credentials.sh" --out "$work/cred" --data plain
+expect_refused "--metadata: expected none, sign or encrypt, got ''" "$launch/credentials.sh" --out "$work/cred" --metadata
 expect_refused "HYDESTOC_CREDENTIALS: no $work/nocred/clock.xml" env HYDESTOC_CREDENTIALS="$work/nocred" \
   "$launch/montecarlo.sh" pid --controller pid --episodes 1 --out "$work/mc"
 expect_refused "--rigs: expected a whole number of rigs >= 1, got 'two'" \
