@@ -93,7 +93,7 @@ CrossvalResult run_crossval(const RigSetup& setup, const CrossvalOptions& o) {
     for (std::size_t j = 0; j < rsfs.size(); ++j) {
       // Each policy flies as it was trained: its hold and its engine pulses.
       LandingEnv control_env(setup, rsfs[j], o.tvc, policies[i].engine_pulses);
-      ActionRepeat env(control_env, policies[i].action_repeat);
+      ActionRepeat env(control_env, policies[i].schedule());
       double fitness = 0.0, precision_error = 0.0;
       int landed = 0;
       for (int e = 0; e < o.landings; ++e) {

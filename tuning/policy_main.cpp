@@ -47,10 +47,10 @@ int main(int argc, char** argv) {
         layers += fmt::format(" -> {} {}", l.w.rows(), activation_name(l.activation));
       }
       fmt::print(
-          "{}: actor {}; a new action every {} control step(s); below the engine's minimum: "
-          "{}; rsf {}; seed {}; trained by: {}\n",
-          show_file, layers, p.action_repeat, below_minimum_name(p.engine_pulses), p.rsf, p.seed,
-          p.trained_by);
+          "{}: actor {}; a new action every {} control step(s), the first held {}; below the "
+          "engine's minimum: {}; rsf {}; seed {}; trained by: {}\n",
+          show_file, layers, p.action_repeat, p.schedule().first_hold_steps(),
+          below_minimum_name(p.engine_pulses), p.rsf, p.seed, p.trained_by);
       return 0;
     }
     if (hidden.size() != activations.size()) {

@@ -282,6 +282,7 @@ void validate_settings(const TrainerSettings& s) {
         fmt::format("--noise-sigma: expected a value in [0, 10], got {}", s.noise.sigma));
   }
   check_action_repeat(s.action_repeat, "--action-repeat");
+  check_first_hold(s.first_hold, s.action_repeat, "--first-hold");
   if (s.n_step < 1 || s.n_step > 100 || s.n_step > agent_steps(s)) {
     throw InputError(
         fmt::format("--n-step: expected 1 to 100 and at most the agent's {} steps "
@@ -324,6 +325,8 @@ std::uint64_t training_fingerprint(const TrainingJob& job) {
     text += fmt::format(" nstep {}", s.n_step);
   if (s.action_repeat != 1)
     text += fmt::format(" repeat {}", s.action_repeat);
+  if (s.first_hold != 0)
+    text += fmt::format(" first-hold {}", s.first_hold);
   if (s.engine_pulses)
     text += " pulses";
   if (s.keep == TrainerSettings::Keep::kPrecise)
@@ -345,13 +348,13 @@ TrainingOutcome train(const TrainingJob& job) {
 }
 
 std::int64_t agent_steps(const TrainerSettings& s) {
-  return (s.max_steps + s.action_repeat - 1) / s.action_repeat;
+  return ActionSchedule{s.action_repeat, s.first_hold}.decisions(s.max_steps);
 }
 
 TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& control_env) {
   const TrainerSettings& s = job.settings;
   validate_settings(s);
-  ActionRepeat held(control_env, s.action_repeat);
+  ActionRepeat held(control_env, ActionSchedule{s.action_repeat, s.first_hold});
   TrainingEnvironment& env = s.action_repeat == 1 ? control_env : held;
   const std::int64_t max_steps = agent_steps(s);
   StagedDir out(job.dir, false, StagedDir::Staging::kResumable);
@@ -369,6 +372,7 @@ TrainingOutcome train(const TrainingJob& job, TrainingEnvironment& control_env) 
   run.policy.trained_by = job.trained_by;
   run.policy.state_clip = static_cast<float>(s.state_clip);
   run.policy.action_repeat = s.action_repeat;
+  run.policy.first_hold = s.first_hold;
   run.policy.engine_pulses = s.engine_pulses;
   run.policy.config_digest = job.config_digest;
   run.policy.build = HYDESTOC_BUILD;

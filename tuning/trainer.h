@@ -42,6 +42,10 @@ struct TrainerSettings {
   /// Each agent action is flown for this many control steps, their rewards
   /// summed (tuning/action_repeat.h); the policy records it and is flown so.
   int action_repeat = 1;
+  /// The first action is held this many control steps (0: action_repeat);
+  /// 1 decides again on the first state the start's kick has moved
+  /// (components/ddpg/action_schedule.h). The policy records it.
+  int first_hold = 0;
   /// The agent's fe <= 0 flies as pulses of the engine's minimum throttle
   /// (sim/engine_pulses.h) instead of the engine off; the policy records it.
   bool engine_pulses = false;
@@ -61,13 +65,13 @@ struct TrainerSettings {
 };
 
 /// The agent's decisions per training episode: max_steps control steps in
-/// holds of action_repeat, the last one perhaps cut short.
+/// the holds of the schedule, the last one perhaps cut short.
 std::int64_t agent_steps(const TrainerSettings& settings);
 /// The two profiles: "paper" (vehicle.md's original settings) and "small"
 /// (the default); an unknown name is refused.
 TrainerSettings trainer_profile(const std::string& name);
 /// Refuses (InputError, naming the option) a learning rate, tau or sigma out
-/// of range, an action repeat outside 1..60, a batch below 1, or zero episodes.
+/// of range, an action repeat outside 1..60 (a first hold outside 0..it), a batch below 1, or zero episodes.
 void validate_settings(const TrainerSettings& settings);
 
 struct TrainingJob {

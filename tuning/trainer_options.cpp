@@ -21,6 +21,10 @@ void add_trainer_overrides(CLI::App& app, TrainerOverrides& o) {
                  "transitions of n steps (critic bootstraps with gamma^n; default: 1)");
   app.add_option("--action-repeat", o.action_repeat,
                  "control steps each agent action is flown for (default: 1)");
+  app.add_option("--first-hold", o.first_hold,
+                 "control steps the first action is flown for: 1 to the action repeat, or 0 "
+                 "(the default) for the action repeat; 1 takes a new action on the first state "
+                 "the start has moved");
   app.add_option("--below-minimum", o.below_minimum,
                  "the agent's fe <= 0: off (the engine off) or pulses (of the minimum throttle, "
                  "mean throttle offset + gain*fe)")
@@ -45,6 +49,7 @@ void apply_trainer_overrides(const TrainerOverrides& o, TrainerSettings& s) {
   s.agent.batch = o.batch.value_or(s.agent.batch);
   s.n_step = o.n_step.value_or(s.n_step);
   s.action_repeat = o.action_repeat.value_or(s.action_repeat);
+  s.first_hold = o.first_hold.value_or(s.first_hold);
   s.engine_pulses = parse_below_minimum(o.below_minimum, "--below-minimum");
   if (o.keep == "precise")
     s.keep = TrainerSettings::Keep::kPrecise;

@@ -15,7 +15,7 @@ namespace hydestoc {
 struct TrainerOverrides {
   std::optional<double> actor_lr, critic_lr, tau, gamma, huber, reward_scale, state_clip,
       noise_sigma, noise_theta;
-  std::optional<int> batch, n_step, action_repeat;
+  std::optional<int> batch, n_step, action_repeat, first_hold;
   std::string algorithm = "ddpg";     ///< or td3
   std::string below_minimum = "off";  ///< or pulses
   std::string keep = "fitness";       ///< or precise

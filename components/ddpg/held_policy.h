@@ -1,10 +1,11 @@
 #pragma once
 
-// A policy flown as it was trained: a new action at every control step that
-// is a multiple of its action_repeat (counted from the episode's start, the
-// step the measurement carries), held in between. The trainer acts at the
-// same steps (tuning/action_repeat.h), so a policy meets in flight the
-// timing it learned; action_repeat 1 acts every step. A policy trained with
+// A policy flown as it was trained: a new action at the control steps of its
+// schedule (action_schedule.h: the episode's first step, then every
+// action_repeat steps after the first hold; counted from the episode's
+// start, the step the measurement carries), held in between. The trainer
+// acts at the same steps (tuning/action_repeat.h), so a policy meets in
+// flight the timing it learned; action_repeat 1 acts every step. A policy trained with
 // the engine's pulses below its minimum flies its fe through the same pulse
 // train as the trainer's environment, one pulse decision per control step.
 
@@ -25,10 +26,10 @@ class HeldPolicy {
     held_.reset();
     engine_.reset();
   }
-  /// The held action, or a new one at a multiple of action_repeat (or when
-  /// none is held: a source that joins mid-episode).
+  /// The held action, or a new one at a step of the schedule (or when none
+  /// is held: a source that joins mid-episode).
   ActuatorCommand command(const Measurement& m) {
-    if (!held_ || m.step % policy_.action_repeat == 0)
+    if (!held_ || policy_.schedule().acts_at(m.step))
       held_ = policy_.command(m);
     ActuatorCommand out = *held_;
     if (policy_.engine_pulses)

@@ -42,6 +42,7 @@ Json body_of(const Policy& p) {
               {"state_std", p.state_std},
               {"state_clip", p.state_clip},
               {"action_repeat", p.action_repeat},
+              {"first_hold", p.first_hold},
               {"below_minimum", below_minimum_name(p.engine_pulses)},
               {"action_scale", p.action_scale},
               {"rsf", p.rsf},
@@ -114,6 +115,13 @@ void check_action_repeat(std::int64_t repeat, const std::string& what) {
   }
 }
 
+void check_first_hold(std::int64_t first_hold, int repeat, const std::string& what) {
+  if (first_hold < 0 || first_hold > repeat) {
+    throw InputError(fmt::format("{}: expected 0 (the action repeat) to {}, got {}", what, repeat,
+                                 first_hold));
+  }
+}
+
 void save_policy(const Policy& policy, const std::filesystem::path& file) {
   Json j = body_of(policy);
   const std::string body = j.dump();
@@ -173,6 +181,14 @@ Policy parse_policy(const std::string& text, const std::filesystem::path& file) 
         refuse(file, fmt::format("below_minimum must be off or pulses, got {}", below.dump()));
       p.engine_pulses = parse_below_minimum(below.get<std::string>(),
                                             file.string() + ": not a usable policy: below_minimum");
+    }
+    if (version >= 5) {
+      const Json& first = j.at("first_hold");
+      if (!first.is_number_integer())
+        refuse(file, fmt::format("first_hold must be a whole number, got {}", first.dump()));
+      check_first_hold(first.get<std::int64_t>(), p.action_repeat,
+                       file.string() + ": not a usable policy: first_hold");
+      p.first_hold = first.get<int>();
     }
     for (float s : p.state_std) {
       if (!(s > 0.0f))

@@ -17,7 +17,9 @@
 // (action_repeat, version 3; earlier files act every step) and is flown the
 // same way (HeldPolicy). One trained with the main engine's range extended
 // below its minimum as pulses (below_minimum, version 4; earlier files
-// `off`: fe <= 0 is the engine off) is flown so too.
+// `off`: fe <= 0 is the engine off) is flown so too, and one trained
+// deciding again after its first action's first steps (first_hold, version
+// 5; earlier files hold it for action_repeat) likewise (action_schedule.h).
 
 #include <array>
 #include <cstdint>
@@ -25,6 +27,7 @@
 #include <string>
 #include <string_view>
 
+#include "components/ddpg/action_schedule.h"
 #include "components/ddpg/mlp.h"
 #include "sim/signals.h"
 
@@ -34,7 +37,7 @@ inline constexpr int kPolicyStateSize = 8;   ///< dx, dy, vx, vy, theta, omega, 
 inline constexpr int kPolicyActionSize = 3;  ///< fe, fs, psi
 
 struct Policy {
-  static constexpr int kVersion = 4;
+  static constexpr int kVersion = 5;
   static constexpr int kMaxActionRepeat = 60;  ///< one second at 60 Hz
 
   Mlp<float> actor;
@@ -43,6 +46,9 @@ struct Policy {
   float state_clip = 0.0f;  ///< |z| at most this; 0: no clip
   /// A new action every this many control steps (version 3; 1 before).
   int action_repeat = 1;
+  /// The first action held this many steps, 1..action_repeat; 0:
+  /// action_repeat (version 5; 0 before).
+  int first_hold = 0;
   /// fe <= 0 flies as pulses of the minimum throttle whose mean is
   /// offset + gain*fe (sim/engine_pulses.h), not as the engine off (version 4).
   bool engine_pulses = false;
@@ -56,6 +62,7 @@ struct Policy {
   std::uint64_t config_digest = 0;
   std::string build;
 
+  ActionSchedule schedule() const { return ActionSchedule{action_repeat, first_hold}; }
   /// The state vector the actor sees for a measurement (before standardising).
   static Eigen::VectorXf features(const Measurement& m);
   /// z = (features - state_mean) / state_std within +-state_clip: what the
@@ -74,9 +81,11 @@ std::string_view below_minimum_name(bool engine_pulses);
 bool parse_below_minimum(const std::string& name, const std::string& what);
 /// Refuses (InputError, naming `what`) an action repeat outside 1..kMaxActionRepeat.
 void check_action_repeat(std::int64_t repeat, const std::string& what);
+/// Refuses (InputError, naming `what`) a first hold outside 0..repeat.
+void check_first_hold(std::int64_t first_hold, int repeat, const std::string& what);
 
 void save_policy(const Policy& policy, const std::filesystem::path& file);
-/// Reads versions 1 to 4; refuses (InputError) a missing, truncated,
+/// Reads versions 1 to 5; refuses (InputError) a missing, truncated,
 /// corrupted or mismatched file.
 Policy load_policy(const std::filesystem::path& file);
 /// The same for a file's text; `file` names it in a refusal.

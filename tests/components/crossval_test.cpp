@@ -61,7 +61,7 @@ TEST(Crossval, FliesEachPolicyAsItWasTrained) {
   o.seed = 5;
   const CrossvalResult r = run_crossval(setup, o);
   LandingEnv control_env(setup, load_reward_shaping(o.rsfs[0]), o.tvc, true);
-  ActionRepeat env(control_env, 4);
+  ActionRepeat env(control_env, ActionSchedule{4});
   double precision_error = 0.0;
   for (int e = 0; e < o.landings; ++e) {
     Eigen::VectorXf f = env.reset(crossval_landing_seed(o.seed), std::uint64_t(e));

@@ -1,8 +1,10 @@
 // The policy file: a round trip keeps every bit; versions 1 (no state clip),
-// 2 (no action repeat) and 3 (no engine pulses) are still read; a truncated,
-// corrupted or mismatched file, or an action repeat out of range, is refused
-// with its name and the fault. A held policy acts at the multiples of its
-// action repeat, and flies its fe below 0 as the engine's pulses if trained so.
+// 2 (no action repeat), 3 (no engine pulses) and 4 (no first hold) are still
+// read; a truncated, corrupted or mismatched file, or an action repeat or
+// first hold out of range, is refused with its name and the fault. A held
+// policy acts at the multiples of its action repeat (after a shorter first
+// hold if trained so), and flies its fe below 0 as the engine's pulses if
+// trained so.
 
 #include "components/ddpg/policy.h"
 
@@ -192,6 +194,57 @@ TEST(PolicyFile, AnActionRepeatOutOfRangeIsRefused) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(PolicyFile, AFirstHoldIsKeptAndOneOutOfRangeIsRefused) {
+  // The shipped policies before it were written as version 4: held alike.
+  EXPECT_EQ(load_policy(shipped_config_dir() / "policies" / "ddpg-precise.json").first_hold, 0);
+  const auto dir = testing::temp_dir("policy-first-hold");
+  Policy p = random_policy();  // action_repeat 4
+  p.first_hold = 1;
+  save_policy(p, dir / "p.json");
+  EXPECT_EQ(load_policy(dir / "p.json").first_hold, 1);
+  const std::string good = read(dir / "p.json");
+  write(dir / "v4.json", edited(good, [](nlohmann::ordered_json& j) {
+          j["version"] = 4;
+          j.erase("first_hold");
+        }));
+  EXPECT_EQ(load_policy(dir / "v4.json").first_hold, 0);
+  for (const nlohmann::ordered_json& bad :
+       {nlohmann::ordered_json(-1), nlohmann::ordered_json(5), nlohmann::ordered_json(1.5)}) {
+    write(dir / "bad.json",
+          edited(good, [&bad](nlohmann::ordered_json& j) { j["first_hold"] = bad; }));
+    const std::string why = bad.is_number_integer()
+                                ? "first_hold: expected 0 (the action repeat) to 4, got " + bad.dump()
+                                : "first_hold must be a whole number, got " + bad.dump();
+    EXPECT_NE(refusal(dir / "bad.json").find("bad.json: not a usable policy: " + why),
+              std::string::npos)
+        << refusal(dir / "bad.json");
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(ActionSchedule, DecidesAtTheStartThenAfterTheFirstHoldEveryRepeat) {
+  const auto decisions = [](ActionSchedule s) {
+    std::vector<int> steps;
+    for (int k = 0; k < 14; ++k)
+      if (s.acts_at(k))
+        steps.push_back(k);
+    return steps;
+  };
+  EXPECT_EQ(decisions({4}), (std::vector<int>{0, 4, 8, 12}));
+  EXPECT_EQ(decisions({4, 4}), (std::vector<int>{0, 4, 8, 12}));
+  EXPECT_EQ(decisions({4, 1}), (std::vector<int>{0, 1, 5, 9, 13}));
+  EXPECT_EQ(decisions({1}), (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13}));
+  // decisions(n) counts the steps below n that act.
+  for (ActionSchedule s : {ActionSchedule{4}, ActionSchedule{4, 1}, ActionSchedule{3, 2}}) {
+    for (int n : {1, 2, 5, 13, 14}) {
+      int acting = 0;
+      for (int k = 0; k < n; ++k)
+        acting += s.acts_at(k) ? 1 : 0;
+      EXPECT_EQ(s.decisions(n), acting) << s.repeat << " " << s.first_hold << " " << n;
+    }
+  }
+}
+
 TEST(HeldPolicy, ActsAtTheMultiplesOfItsActionRepeatAndHoldsInBetween) {
   Policy p = random_policy();  // action_repeat 4
   HeldPolicy held(p, testing::shipped_vehicle());
@@ -212,6 +265,17 @@ TEST(HeldPolicy, ActsAtTheMultiplesOfItsActionRepeatAndHoldsInBetween) {
   Measurement m = random_measurement(rng);
   m.step = 13;
   EXPECT_EQ(held.command(m).fe, p.command(m).fe);
+  // Trained with a first hold of 1, it decides again at step 1, then at 5.
+  p.first_hold = 1;
+  HeldPolicy early(p, testing::shipped_vehicle());
+  for (std::int64_t step = 0; step < 9; ++step) {
+    m = random_measurement(rng);
+    m.step = step;
+    const ActuatorCommand c = early.command(m);
+    if (step == 0 || step == 1 || step == 5)
+      decided = p.command(m);
+    EXPECT_EQ(c.fe, decided.fe) << step;
+  }
 }
 
 // A policy trained with the engine's pulses flies its held fe through the
@@ -292,7 +356,7 @@ TEST(PolicyFile, TruncatedCorruptedAndMismatchedFilesAreRefused) {
             std::string::npos);
 
   std::string versioned = good;
-  versioned.replace(versioned.find("\"version\": 4"), 12, "\"version\": 9");
+  versioned.replace(versioned.find("\"version\": 5"), 12, "\"version\": 9");
   write(dir / "versioned.json", versioned);
   EXPECT_NE(refusal(dir / "versioned.json").find("version 9"), std::string::npos);
 

@@ -226,7 +226,7 @@ TEST(Trainer, KeepPreciseKeepsTheMostPreciseOfTheValidationsTiedOnFitness) {
 
 TEST(ActionRepeat, FliesEachActionForItsStepsAndSumsTheirRewards) {
   CountingEnv inner;
-  ActionRepeat env(inner, 4);
+  ActionRepeat env(inner, ActionSchedule{4});
   env.reset(0, 0);
   Eigen::VectorXf action = Eigen::VectorXf::Zero(kPolicyActionSize);
   std::vector<double> rewards;
@@ -240,6 +240,25 @@ TEST(ActionRepeat, FliesEachActionForItsStepsAndSumsTheirRewards) {
   EXPECT_EQ(inner.actions, (std::vector<float>{1, 1, 1, 1, 2, 2, 2, 2, 3, 3}));
   EXPECT_TRUE(s.terminal);
   EXPECT_EQ(s.features[0], 10.0f);  // the last step's
+}
+
+TEST(ActionRepeat, AShorterFirstHoldDecidesAgainAfterItAndAfterEveryReset) {
+  CountingEnv inner;
+  ActionRepeat env(inner, ActionSchedule{4, 1});
+  Eigen::VectorXf action = Eigen::VectorXf::Zero(kPolicyActionSize);
+  for (int episode = 0; episode < 2; ++episode) {
+    inner.actions.clear();
+    env.reset(0, 0);
+    std::vector<double> rewards;
+    EnvStep s;
+    for (float a = 1.0f; !s.done; a += 1.0f) {
+      action[0] = a;
+      s = env.step(action);
+      rewards.push_back(s.reward);
+    }
+    EXPECT_EQ(rewards, (std::vector<double>{1, 2 + 3 + 4 + 5, 6 + 7 + 8 + 9, 10}));
+    EXPECT_EQ(inner.actions, (std::vector<float>{1, 2, 2, 2, 2, 3, 3, 3, 3, 4}));
+  }
 }
 
 TEST(Trainer, TheTrainingEnvironmentFliesFeBelowZeroAsTheEnginesPulsesWhenAskedTo) {
@@ -269,6 +288,15 @@ TEST(Trainer, APolicyTrainedWithAnActionRepeatRecordsIt) {
   job.dir = dir / "b";
   train(job);
   EXPECT_TRUE(load_policy(dir / "b" / "policy.json").engine_pulses);
+  const std::uint64_t pulses = training_fingerprint(job);
+  job.settings.first_hold = 1;
+  EXPECT_NE(training_fingerprint(job), pulses);
+  job.dir = dir / "c";
+  train(job);
+  EXPECT_EQ(load_policy(dir / "c" / "policy.json").first_hold, 1);
+  job.settings.first_hold = 5;
+  EXPECT_THROW(validate_settings(job.settings), InputError);
+  job.settings.first_hold = 0;
   job.settings.action_repeat = 61;
   EXPECT_THROW(validate_settings(job.settings), InputError);
   std::filesystem::remove_all(dir);

@@ -253,6 +253,8 @@ PYBIND11_MODULE(_hydestoc, m) {
            "the actor's command (fe, fs, psi_rad) for a measurement; the DDPG source takes "
            "a new one every action_repeat steps and holds it in between")
       .def_readonly("action_repeat", &Policy::action_repeat)
+      .def_readonly("first_hold", &Policy::first_hold,
+                    "steps the first action is held; 0: action_repeat")
       .def_readonly("engine_pulses", &Policy::engine_pulses,
                     "fe <= 0 flies as pulses of the engine's minimum throttle, not as off")
       .def_readonly("rsf", &Policy::rsf)
