@@ -53,6 +53,13 @@ sets:
     actuator_noise: reference
     wind: gusts
     sensor: reference
+  hard_starts:           # training (ddpg-hard-starts.json): the reference start, kicks to 15.3 m/s down
+    start: {feet_height_m: 20.0, x_m: [-0.1, 0.1], vx_mps: [0.0, 0.0], vy_mps: [0.0, 0.0],
+            theta_deg: [0.0, 0.0], omega_dps: [0.0, 0.0]}
+    initial_kick: {fx_n: [-6000.0, 6000.0], fy_n: [-28000.0, -20000.0]}
+    actuator_noise: reference
+    wind: gusts
+    sensor: reference
   dispersed:             # wider starts, all within what full thrust can stop from 20 m
     start: {feet_height_m: 20.0, x_m: [-3.0, 3.0], vx_mps: [-2.0, 2.0], vy_mps: [-12.0, -5.0],
             theta_deg: [-5.0, 5.0], omega_dps: [0.0, 0.0]}

@@ -117,8 +117,8 @@ void check_action_repeat(std::int64_t repeat, const std::string& what) {
 
 void check_first_hold(std::int64_t first_hold, int repeat, const std::string& what) {
   if (first_hold < 0 || first_hold > repeat) {
-    throw InputError(fmt::format("{}: expected 0 (the action repeat) to {}, got {}", what, repeat,
-                                 first_hold));
+    throw InputError(
+        fmt::format("{}: expected 0 (the action repeat) to {}, got {}", what, repeat, first_hold));
   }
 }
 

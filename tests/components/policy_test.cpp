@@ -212,9 +212,10 @@ TEST(PolicyFile, AFirstHoldIsKeptAndOneOutOfRangeIsRefused) {
        {nlohmann::ordered_json(-1), nlohmann::ordered_json(5), nlohmann::ordered_json(1.5)}) {
     write(dir / "bad.json",
           edited(good, [&bad](nlohmann::ordered_json& j) { j["first_hold"] = bad; }));
-    const std::string why = bad.is_number_integer()
-                                ? "first_hold: expected 0 (the action repeat) to 4, got " + bad.dump()
-                                : "first_hold must be a whole number, got " + bad.dump();
+    const std::string why =
+        bad.is_number_integer()
+            ? "first_hold: expected 0 (the action repeat) to 4, got " + bad.dump()
+            : "first_hold must be a whole number, got " + bad.dump();
     EXPECT_NE(refusal(dir / "bad.json").find("bad.json: not a usable policy: " + why),
               std::string::npos)
         << refusal(dir / "bad.json");

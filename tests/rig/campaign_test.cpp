@@ -154,6 +154,37 @@ TEST(LocalRig, ShippedPrecisePolicyMissesByLessThanThePulsesPolicy) {
   EXPECT_LT(precise.miss, flown("ddpg-pulses.json").miss - 0.04);
 }
 
+TEST(LocalRig, ShippedHardStartsPolicyBrakesFromTheFirstStateThatMovesAndLandsAHardStart) {
+  // config/policies/ddpg-hard-starts.md: episode 325 of seed 14501 starts
+  // 14.5 m/s down and meets four downward gusts. Flown as trained (its first
+  // action held one step) the policy lands it at 0.24 m/s; the same actor
+  // holding its first action, taken at rest, for 4 steps touches down at
+  // 5.09 m/s and crashes (the legs take 5). That crash is too near the
+  // legs' limit to assert on any build; a 3 m/s difference is not.
+  const auto policy_file = shipped_config_dir() / "policies" / "ddpg-hard-starts.json";
+  Policy late = load_policy(policy_file);
+  EXPECT_EQ(late.first_hold, 1);
+  EXPECT_EQ(late.action_repeat, 4);
+  late.first_hold = 0;
+  const auto dir = testing::temp_dir("hard-starts");
+  save_policy(late, dir / "late.json");
+  const auto flown = [](const std::filesystem::path& policy) {
+    CampaignOptions o;
+    o.controller = "ddpg";
+    o.side_modulation = "sigma-delta";
+    o.settings_files[kDdpgSource] = policy;
+    o.out = "unused";
+    LocalRig rig(make_rig_setup(o));
+    return rig.run_episode(14501, 325).result;
+  };
+  const EpisodeResult as_trained = flown(policy_file);
+  const EpisodeResult held_late = flown(dir / "late.json");
+  EXPECT_EQ(as_trained.outcome, Outcome::kLanded);
+  EXPECT_LT(std::abs(as_trained.td_vy_mps), 1.0);
+  EXPECT_GT(std::abs(held_late.td_vy_mps), std::abs(as_trained.td_vy_mps) + 3.0);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(LocalRig, TunedHydestocLandsAndMissesLessThanEitherOfItsPartsAlone) {
   // The shipped best configuration (README, "The tuned HYDESTOC"): DDPG
   // above 8 m, the HYDESTOC gains below, a blended handover and modulated
