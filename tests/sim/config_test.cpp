@@ -99,8 +99,8 @@ TEST(Config, WrongTypeIsRefused) {
 TEST(Config, UnknownScenarioSetAndWindAreRefusedListingTheKnown) {
   const ScenarioFile file = testing::shipped_scenarios();
   std::string m = refusal([&] { file.set("windy"); });
-  EXPECT_NE(m.find("--scenario: expected one of calm, dispersed, reference, wind50, wind50_dir, "
-                   "wind50_ground, got 'windy'"),
+  EXPECT_NE(m.find("--scenario: expected one of calm, dispersed, hard_starts, reference, wind50, "
+                   "wind50_dir, wind50_ground, got 'windy'"),
             std::string::npos)
       << m;
   m = refusal([&] { file.wind("hurricane"); });
