@@ -44,8 +44,8 @@ echo "reproduce: hydestoc-train ${args[*]}" >&2
 # The fields in order, one per line, the recorded command set aside, and
 # the defaults that earlier versions do not write (no clip, every step's
 # action, the engine off below its minimum, the first action held like the
-# others); the configuration digest and
-# the build are compared first, by name.
+# others); the configuration digest and the build are compared first, by
+# name.
 fields() {
   tr -d ' \n' < "$1" | sed 's/,"/\n"/g' |
     grep -Ev '^"(trained_by|checksum_fnv1a64|version|config_digest|build)"|^"state_clip":0(\.0)?$|^"action_repeat":1$|^"below_minimum":"off"$|^"first_hold":0$'

@@ -71,8 +71,8 @@ std::int64_t agent_steps(const TrainerSettings& settings);
 /// (the default); an unknown name is refused.
 TrainerSettings trainer_profile(const std::string& name);
 /// Refuses (InputError, naming the option) a learning rate, tau or sigma out
-/// of range, an action repeat outside 1..60 (a first hold outside 0..it), a batch below 1, or zero
-/// episodes.
+/// of range, an action repeat outside 1..60 (a first hold outside 0..it), a
+/// batch below 1, or zero episodes.
 void validate_settings(const TrainerSettings& settings);
 
 struct TrainingJob {

@@ -5,9 +5,10 @@
 // action_repeat steps after the first hold; counted from the episode's
 // start, the step the measurement carries), held in between. The trainer
 // acts at the same steps (tuning/action_repeat.h), so a policy meets in
-// flight the timing it learned; action_repeat 1 acts every step. A policy trained with
-// the engine's pulses below its minimum flies its fe through the same pulse
-// train as the trainer's environment, one pulse decision per control step.
+// flight the timing it learned; action_repeat 1 acts every step. A policy
+// trained with the engine's pulses below its minimum flies its fe through
+// the same pulse train as the trainer's environment, one pulse decision
+// per control step.
 
 #include <optional>
 
