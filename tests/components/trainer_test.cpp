@@ -224,19 +224,27 @@ TEST(Trainer, KeepPreciseKeepsTheMostPreciseOfTheValidationsTiedOnFitness) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(ActionRepeat, FliesEachActionForItsStepsAndSumsTheirRewards) {
-  CountingEnv inner;
-  ActionRepeat env(inner, ActionSchedule{4});
+/// One episode of `env` from its reset, flying the actions 1, 2, 3, ...:
+/// each decision's summed reward; `last` is the final step.
+std::vector<double> rewards_of_an_episode(ActionRepeat& env, EnvStep& last) {
   env.reset(0, 0);
   Eigen::VectorXf action = Eigen::VectorXf::Zero(kPolicyActionSize);
   std::vector<double> rewards;
-  EnvStep s;
-  for (float a = 1.0f; !s.done; a += 1.0f) {
+  last = EnvStep{};
+  for (float a = 1.0f; !last.done; a += 1.0f) {
     action[0] = a;
-    s = env.step(action);
-    rewards.push_back(s.reward);
+    last = env.step(action);
+    rewards.push_back(last.reward);
   }
-  EXPECT_EQ(rewards, (std::vector<double>{1 + 2 + 3 + 4, 5 + 6 + 7 + 8, 9 + 10}));
+  return rewards;
+}
+
+TEST(ActionRepeat, FliesEachActionForItsStepsAndSumsTheirRewards) {
+  CountingEnv inner;
+  ActionRepeat env(inner, ActionSchedule{4});
+  EnvStep s;
+  EXPECT_EQ(rewards_of_an_episode(env, s),
+            (std::vector<double>{1 + 2 + 3 + 4, 5 + 6 + 7 + 8, 9 + 10}));
   EXPECT_EQ(inner.actions, (std::vector<float>{1, 1, 1, 1, 2, 2, 2, 2, 3, 3}));
   EXPECT_TRUE(s.terminal);
   EXPECT_EQ(s.features[0], 10.0f);  // the last step's
@@ -245,18 +253,11 @@ TEST(ActionRepeat, FliesEachActionForItsStepsAndSumsTheirRewards) {
 TEST(ActionRepeat, AShorterFirstHoldDecidesAgainAfterItAndAfterEveryReset) {
   CountingEnv inner;
   ActionRepeat env(inner, ActionSchedule{4, 1});
-  Eigen::VectorXf action = Eigen::VectorXf::Zero(kPolicyActionSize);
   for (int episode = 0; episode < 2; ++episode) {
     inner.actions.clear();
-    env.reset(0, 0);
-    std::vector<double> rewards;
     EnvStep s;
-    for (float a = 1.0f; !s.done; a += 1.0f) {
-      action[0] = a;
-      s = env.step(action);
-      rewards.push_back(s.reward);
-    }
-    EXPECT_EQ(rewards, (std::vector<double>{1, 2 + 3 + 4 + 5, 6 + 7 + 8 + 9, 10}));
+    EXPECT_EQ(rewards_of_an_episode(env, s),
+              (std::vector<double>{1, 2 + 3 + 4 + 5, 6 + 7 + 8 + 9, 10}));
     EXPECT_EQ(inner.actions, (std::vector<float>{1, 2, 2, 2, 2, 3, 3, 3, 3, 4}));
   }
 }
