@@ -11,19 +11,35 @@ endif()
 
 add_compile_options(-Wall -Wextra)
 
-# The small dense matrices of DDPG want the vector units. Off by default so
-# that a build runs on any x86-64; results are deterministic per build
-# configuration, so a policy records the one it was trained with.
-set(HYDESTOC_ISA "" CACHE STRING "Instruction set for the whole build, e.g. x86-64-v3 (empty: the compiler's default)")
-if(HYDESTOC_ISA)
-  if(HYDESTOC_ISA STREQUAL "x86-64-v3")
-    file(READ /proc/cpuinfo cpuinfo)
-    foreach(flag avx2 fma bmi2)
-      if(NOT cpuinfo MATCHES " ${flag}")
-        message(FATAL_ERROR "HYDESTOC_ISA=x86-64-v3, but this processor lacks ${flag}")
-      endif()
-    endforeach()
+# One fixed instruction set for the whole build, recorded in every policy:
+# results are deterministic per build configuration, and a fixed level (never
+# -march=native or detection) keeps them so on every processor of that class.
+# The default, x86-64-v3 (AVX2, FMA), is what DDPG's dense products want;
+# x86-64 is the baseline, the compiler's own default, for any x86-64.
+set(HYDESTOC_ISA "x86-64-v3" CACHE STRING "Instruction set of the whole build: x86-64, x86-64-v2, x86-64-v3 or x86-64-v4")
+set_property(CACHE HYDESTOC_ISA PROPERTY STRINGS x86-64 x86-64-v2 x86-64-v3 x86-64-v4)
+if(HYDESTOC_ISA STREQUAL "")
+  # A build folder configured when the default was the compiler's own.
+  message(STATUS "HYDESTOC_ISA was empty (the baseline, the old default): now x86-64-v3")
+  set(HYDESTOC_ISA "x86-64-v3" CACHE STRING "" FORCE)
+endif()
+set(isa_needs_x86-64 "")
+set(isa_needs_x86-64-v2 ssse3 sse4_1 sse4_2 popcnt)
+set(isa_needs_x86-64-v3 ${isa_needs_x86-64-v2} avx avx2 fma bmi1 bmi2 f16c movbe)
+set(isa_needs_x86-64-v4 ${isa_needs_x86-64-v3} avx512f avx512bw avx512cd avx512dq avx512vl)
+if(NOT DEFINED isa_needs_${HYDESTOC_ISA})
+  message(FATAL_ERROR "HYDESTOC_ISA='${HYDESTOC_ISA}': expected x86-64, x86-64-v2, x86-64-v3 or x86-64-v4")
+endif()
+file(READ /proc/cpuinfo cpuinfo)
+foreach(flag IN LISTS isa_needs_${HYDESTOC_ISA})
+  if(NOT cpuinfo MATCHES " ${flag}[ \n]")
+    message(FATAL_ERROR "HYDESTOC_ISA=${HYDESTOC_ISA}, but this processor lacks ${flag}: "
+      "configure a lower level, e.g. -DHYDESTOC_ISA=x86-64 (the baseline, for any x86-64; "
+      "other bits than the default build)")
   endif()
+endforeach()
+# The baseline adds no flag, so its bits are those of the compiler's default.
+if(NOT HYDESTOC_ISA STREQUAL "x86-64")
   add_compile_options(-march=${HYDESTOC_ISA})
 endif()
 

@@ -7,6 +7,9 @@
 # (and without the --out it recorded). Exit 0: the same bits; 1: they differ
 # (the first differing field is named); 2: refused. Flags after -- are added
 # to the command (e.g. --vehicle FILE: the vehicle file it was trained on).
+# A policy trained on another instruction set (HYDESTOC_ISA, recorded in
+# its build) is re-trained by a hydestoc-train built for that set, in
+# build-ISA/ of the source tree (built once, a few minutes).
 #   launch/reproduce_policy.sh POLICY.json [-- hydestoc-train flags]
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -37,10 +40,35 @@ for ((i = 1; i < ${#words[@]}; i++)); do
   esac
 done
 args+=(${extra[@]+"${extra[@]}"})
+field() { tr -d '\n' < "$1" | grep -o "\"$2\": *\"[^\"]*\"" | sed 's/.*: *"//; s/"$//'; }
+# A build as "COMPILER VERSION TYPE isa=LEVEL"; files written before the
+# default became x86-64-v3 write "isa=" for the baseline, and version 1
+# wrote no build (the baseline's).
+build_of() {
+  local b
+  b=$(field "$1" build)
+  b=${b:-isa=}
+  [ "${b%isa=}" = "$b" ] || b="${b}x86-64"
+  echo "$b"
+}
 work=$(mktemp -d /tmp/hydestoc-reproduce-XXXXXX)
 trap 'rm -rf "$work"' EXIT
+trainer="$tuning/hydestoc-train"
+wanted=$(build_of "$policy")
+here=$("$trainer" --version | sed 's/^[^(]*(//; s/)$//')
+if [ "${wanted##*isa=}" != "${here##*isa=}" ] && in_source_tree; then
+  isa=${wanted##*isa=}
+  read -r _ _ type _ <<< "$wanted"
+  [[ "${type:-isa=}" != isa=* ]] || type=Release
+  [[ "$isa" =~ ^x86-64(-v[234])?$ ]] || die "$policy: build '$wanted': no instruction set this script can build"
+  echo "reproduce: trained on $isa, this build is ${here##*isa=}: building hydestoc-train for $isa in build-$isa/" >&2
+  { cmake -S "$root" -B "$root/build-$isa" -DCMAKE_BUILD_TYPE="$type" -DHYDESTOC_ISA="$isa" \
+      -DHYDESTOC_BUILD_TESTS=OFF && cmake --build "$root/build-$isa" -j2 --target hydestoc-train; } \
+    > "$work/build.log" 2>&1 || { tail -20 "$work/build.log" >&2; die "building build-$isa/ failed"; }
+  trainer="$root/build-$isa/tuning/hydestoc-train"
+fi
 echo "reproduce: hydestoc-train ${args[*]}" >&2
-"$tuning/hydestoc-train" "${args[@]}" --log-level warn --out "$work/run" > /dev/null
+"$trainer" "${args[@]}" --log-level warn --out "$work/run" > /dev/null
 # The fields in order, one per line, the recorded command set aside, and
 # the defaults that earlier versions do not write (no clip, every step's
 # action, the engine off below its minimum, the first action held like the
@@ -50,7 +78,6 @@ fields() {
   tr -d ' \n' < "$1" | sed 's/,"/\n"/g' |
     grep -Ev '^"(trained_by|checksum_fnv1a64|version|config_digest|build)"|^"state_clip":0(\.0)?$|^"action_repeat":1$|^"below_minimum":"off"$|^"first_hold":0$'
 }
-field() { tr -d '\n' < "$1" | grep -o "\"$2\": *\"[^\"]*\"" | sed 's/.*: *"//; s/"$//'; }
 fresh="$work/run/policy.json"
 status=0
 if [ "$version" != 1 ]; then
@@ -59,8 +86,8 @@ if [ "$version" != 1 ]; then
       "(config_digest $(field "$policy" config_digest), here $(field "$fresh" config_digest))"
     status=1
   fi
-  if [ "$(field "$policy" build)" != "$(field "$fresh" build)" ]; then
-    echo "reproduce: another build (trained: $(field "$policy" build); here: $(field "$fresh" build))"
+  if [ "$wanted" != "$(build_of "$fresh")" ]; then
+    echo "reproduce: another build (trained: $wanted; here: $(build_of "$fresh"))"
     status=1
   fi
 fi

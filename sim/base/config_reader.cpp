@@ -25,6 +25,16 @@ std::string describe(const YAML::Node& node) {
   return fmt::format("'{}'", node.Scalar());
 }
 
+/// A map's key as text; YAML allows a map or a list as a key (`? {a: 1}`),
+/// which no file of ours has.
+std::string key_text(const YAML::Node& key, const std::string& origin, const std::string& path) {
+  if (!key.IsScalar()) {
+    throw InputError(fmt::format("{}: {}: expected a name as a key, got {}", origin,
+                                 path.empty() ? "(top level)" : path, describe(key)));
+  }
+  return key.Scalar();
+}
+
 }  // namespace
 
 ConfigNode::ConfigNode(YAML::Node node, std::string origin, std::string path,
@@ -178,7 +188,7 @@ ConfigNode ConfigNode::child(std::string_view key) const {
 std::vector<std::string> ConfigNode::keys() const {
   std::vector<std::string> out;
   for (const auto& item : node_)
-    out.push_back(item.first.as<std::string>());
+    out.push_back(key_text(item.first, origin_, path_));
   return out;
 }
 
@@ -197,7 +207,7 @@ std::string ConfigNode::name(std::string_view key) const {
 
 void ConfigNode::collect_unknown(const YAML::Node& node, const std::string& path) const {
   for (const auto& item : node) {
-    const std::string key = item.first.as<std::string>();
+    const std::string key = key_text(item.first, origin_, path);
     const std::string full = path.empty() ? key : fmt::format("{}.{}", path, key);
     if (read_keys_->count(full) == 0) {
       throw InputError(

@@ -137,6 +137,8 @@ done
 expect_refused "usage: reproduce_policy.sh POLICY.json" "$launch/reproduce_policy.sh"
 expect_refused "cut.json: not a usable policy file" "$launch/reproduce_policy.sh" "$work/cut.json"
 expect_refused "unknown argument '--vehicle' (hydestoc-train's flags go after --)" "$launch/reproduce_policy.sh" "$launch/../config/policies/ddpg-reference.json" --vehicle x.yaml
+expect_refused "--targets: expected some of vehicle,scenarios,gains,mpc,rsf,policy,wire,recording, got 'yaml'" "$launch/../tests/fuzz/run_fuzzers.sh" --targets policy,yaml
+expect_refused "--seconds: expected a whole number of seconds, got '1.5'" "$launch/../tests/fuzz/run_fuzzers.sh" --seconds 1.5
 # The guidance nodes of the registry's one main take their source's flag:
 # one missing where the source has no shipped default, or a bad file, is
 # refused by name.

@@ -6,6 +6,7 @@
 # sample of each stepped type, from a recorded rig).
 #   tests/fuzz/run_fuzzers.sh                 # short and bounded: 10000 inputs each, seed 1 (a test)
 #   tests/fuzz/run_fuzzers.sh --seconds 600   # longer: that long each, a fresh seed
+#   tests/fuzz/run_fuzzers.sh --seconds 600 --targets scenarios,policy   # those alone
 # A finding (a crash, a sanitizer report, an exception other than the
 # suite's InputError) stops it with exit 1 and leaves the input that caused
 # it under build-fuzz/findings/.
@@ -13,11 +14,20 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../../launch/common.sh"
 usage_on_help "$@"
 budget=(-runs=10000 -seed=1)
+all_targets="vehicle scenarios gains mpc rsf policy wire recording"
+targets=$all_targets
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds)
       [[ "${2:-}" =~ ^[1-9][0-9]*$ ]] || die "--seconds: expected a whole number of seconds, got '${2:-}'"
       budget=(-max_total_time="$2"); shift 2 ;;
+    --targets)
+      targets=${2:-}; targets=${targets//,/ }
+      for t in $targets; do
+        [[ " $all_targets " == *" $t "* ]] || die "--targets: expected some of ${all_targets// /,}, got '$t'"
+      done
+      [ -n "$targets" ] || die "--targets: expected some of ${all_targets// /,}, got nothing"
+      shift 2 ;;
     *) die "unknown argument '$1' (--help: usage)" ;;
   esac
 done
@@ -38,7 +48,7 @@ declare -A seeds=(
   [gains]="config/pid_gains*.yaml" [mpc]="config/mpc.yaml" [rsf]="config/rsf/*.yaml"
   [policy]="config/policies/*.json" [wire]="" [recording]="tests/fuzz/seeds/recording/*")
 cd "$root"
-for target in vehicle scenarios gains mpc rsf policy wire recording; do
+for target in $targets; do
   mkdir -p "$corpus/$target"
   for f in ${seeds[$target]}; do cp "$f" "$corpus/$target/"; done
   log="$out/findings/$target.log"

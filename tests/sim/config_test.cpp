@@ -151,6 +151,22 @@ TEST(Config, NamesThatWouldBreakACsvRowAreRefused) {
   EXPECT_FALSE(is_plain_name("a\nb"));
 }
 
+TEST(Config, AKeyThatIsAMapOrAListIsRefusedNamingWhereItIs) {
+  // YAML allows `? {a: 1}` or `? [a]` as a key (found by fuzz-scenarios).
+  std::string m = refusal([] {
+    parse_scenario_file(ConfigNode::load_string(
+        replaced(shipped_text("scenarios.yaml"), "  wind50:  ", "  ? {wind: 50}\n  :  "),
+        "scenarios.yaml"));
+  });
+  EXPECT_NE(m.find("scenarios.yaml: sets: expected a name as a key, got a map"), std::string::npos)
+      << m;
+  m = vehicle_refusal(replaced(shipped_text("vehicle.yaml"), "  width_m: 0.667",
+                               "  width_m: 0.667\n  ? [width_m]\n  : 1"));
+  EXPECT_NE(m.find("vehicle.yaml: body: expected a name as a key, got a list of 1"),
+            std::string::npos)
+      << m;
+}
+
 TEST(Config, InvertedRangeIsRefused) {
   const std::string text =
       replaced(shipped_text("scenarios.yaml"), "vy_mps: [-12.0, -5.0]", "vy_mps: [-5.0, -12.0]");
