@@ -139,6 +139,8 @@ expect_refused "cut.json: not a usable policy file" "$launch/reproduce_policy.sh
 expect_refused "unknown argument '--vehicle' (hydestoc-train's flags go after --)" "$launch/reproduce_policy.sh" "$launch/../config/policies/ddpg-reference.json" --vehicle x.yaml
 expect_refused "--targets: expected some of vehicle,scenarios,gains,mpc,rsf,policy,wire,recording, got 'yaml'" "$launch/../tests/fuzz/run_fuzzers.sh" --targets policy,yaml
 expect_refused "--seconds: expected a whole number of seconds, got '1.5'" "$launch/../tests/fuzz/run_fuzzers.sh" --seconds 1.5
+expect_refused "--rounds: expected a whole number, got '0'" "$launch/../tests/bench/ddpg_vs_libtorch.sh" --rounds 0
+expect_refused "--baseline: expected a build folder with tests/bench/hydestoc-bench-ddpg, got '/nonexistent'" "$launch/../tests/bench/ddpg_vs_libtorch.sh" --baseline /nonexistent
 # The guidance nodes of the registry's one main take their source's flag:
 # one missing where the source has no shipped default, or a bad file, is
 # refused by name.
