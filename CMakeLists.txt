@@ -13,7 +13,8 @@ add_compile_options(-Wall -Wextra)
 
 # One fixed instruction set for the whole build, recorded in every policy:
 # results are deterministic per build configuration, and a fixed level (never
-# -march=native or detection) keeps them so on every processor of that class.
+# -march=native or detection) keeps the code a build runs the same on every
+# processor that has the level.
 # The default, x86-64-v3 (AVX2, FMA), is what DDPG's dense products want;
 # x86-64 is the baseline, the compiler's own default, for any x86-64.
 set(HYDESTOC_ISA "x86-64-v3" CACHE STRING "Instruction set of the whole build: x86-64, x86-64-v2, x86-64-v3 or x86-64-v4")

@@ -233,3 +233,8 @@ stop_pids() {
   while read -r pid _; do kill -KILL "$pid" 2>/dev/null || true; done < "$file"
   rm -f "$file"
 }
+
+# median: the median of the numbers on stdin, one a line (benchmarks' ratios).
+median() {
+  sort -n | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'
+}

@@ -46,25 +46,32 @@ if [ ! -x "$yardstick/ddpg_bench" ]; then
 fi
 pin=(taskset -c "$core")
 # updates/s of one of our builds, by wall time as libtorch's: "SMALL PAPER"
-# for batch 100 (csv: name, iterations, real_time in ns, ...).
+# for batch 100 (csv: name, iterations, real_time, cpu_time, time_unit, ...).
 ours_rate() {
-  "${pin[@]}" "$1" --benchmark_filter='BM_DdpgUpdate/(small|paper)/100$' \
+  local rates
+  rates=$("${pin[@]}" "$1" --benchmark_filter='BM_DdpgUpdate/(small|paper)/100$' \
     --benchmark_min_time=2 --benchmark_format=csv 2> /dev/null |
-    awk -F, '/small/ { s = 1e9 / $3 } /paper/ { p = 1e9 / $3 } END { printf "%.0f %.1f\n", s, p }'
+    awk -F, 'BEGIN { per["ns"] = 1e9; per["us"] = 1e6; per["ms"] = 1e3; per["s"] = 1 }
+      /small/ { s = per[$5] / $3 } /paper/ { p = per[$5] / $3 }
+      END { if (s > 0 && p > 0) printf "%.0f %.1f\n", s, p }') || true
+  [ -n "$rates" ] || die "$1 printed no BM_DdpgUpdate/small/100 and paper/100 timings"
+  echo "$rates"
 }
 torch_rate() {  # hidden sizes and steps: updates/s from its RESULT line
-  local env=(OMP_NUM_THREADS=1)
+  local env=(OMP_NUM_THREADS=1) rate
   [ -z "$blas" ] || env+=(LD_LIBRARY_PATH="$blas")
-  env "${env[@]}" "${pin[@]}" "$yardstick/ddpg_bench" train "$1" "$2" 100 1 "$3" "$4" |
-    grep '^RESULT' | grep -o 'updates_per_s=[0-9.]*' | cut -d= -f2
+  rate=$(env "${env[@]}" "${pin[@]}" "$yardstick/ddpg_bench" train "$1" "$2" 100 1 "$3" "$4" |
+    grep '^RESULT' | grep -o 'updates_per_s=[0-9.]*' | cut -d= -f2) || true
+  [ -n "$rate" ] || die "$yardstick/ddpg_bench train $1 $2 printed no RESULT line"
+  echo "$rate"
 }
 echo "round  ours 64-64  ours 400-300${baseline:+  base 64-64  base 400-300}  torch 64-64  torch 400-300  ours/torch 64-64  400-300"
 ratios_small=() ratios_paper=()
 for ((r = 1; r <= rounds; r++)); do
-  read -r os op < <(ours_rate "$ours")
+  rates=$(ours_rate "$ours"); read -r os op <<< "$rates"
   line="$r  $os  $op"
   if [ -n "$baseline" ]; then
-    read -r bs bp < <(ours_rate "$baseline/tests/bench/hydestoc-bench-ddpg")
+    rates=$(ours_rate "$baseline/tests/bench/hydestoc-bench-ddpg"); read -r bs bp <<< "$rates"
     line+="  $bs  $bp"
   fi
   ts=$(torch_rate 64 64 5000 500)
@@ -74,5 +81,5 @@ for ((r = 1; r <= rounds; r++)); do
   ratios_small+=("$rs") ratios_paper+=("$rp")
   echo "$line  $ts  $tp  ${rs}x  ${rp}x"
 done
-median() { printf '%s\n' "$@" | sort -n | awk '{ v[NR] = $1 } END { print (NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2) }'; }
-echo "median ours/libtorch: 64-64 $(median "${ratios_small[@]}")x, 400-300 $(median "${ratios_paper[@]}")x"
+echo "median ours/libtorch: 64-64 $(printf '%s\n' "${ratios_small[@]}" | median)x," \
+  "400-300 $(printf '%s\n' "${ratios_paper[@]}" | median)x"

@@ -59,8 +59,6 @@ for r in $(seq "$rounds"); do
   for v in "${variants[@]}"; do run "$v" "$r"; done
 done
 
-# median of the numbers on stdin
-median() { sort -n | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 declare -A what=([bare]="the full set / the bare chain"
   [secured]="metadata not protected, data encrypted: the default"
   [signed]="--data sign: data authenticated, not encrypted" [strict]="--metadata encrypt")
