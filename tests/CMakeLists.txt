@@ -34,6 +34,8 @@ hydestoc_test(record_tests components/record_test.cpp)
 target_link_libraries(record_tests PRIVATE hydestoc_record)
 hydestoc_test(study_tests components/statistics_test.cpp components/switching_study_test.cpp)
 target_link_libraries(study_tests PRIVATE hydestoc_study)
+hydestoc_test(bus_tests components/listener_delivery_test.cpp)
+target_link_libraries(bus_tests PRIVATE hydestoc_bus)
 
 add_subdirectory(bench)
 

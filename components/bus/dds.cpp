@@ -128,11 +128,17 @@ std::optional<ParticipantKey> matched_participant(dds_entity_t reader,
 WaitSet::WaitSet(const Participant& participant)
     : waitset_(check(dds_create_waitset(participant.get()), "dds_create_waitset")),
       guard_(check(dds_create_guardcondition(participant.get()), "dds_create_guardcondition")) {
-  attach(guard_.get());
+  check(dds_waitset_attach(waitset_.get(), guard_.get(), guard_.get()), "dds_waitset_attach");
 }
 
 void WaitSet::attach(dds_entity_t condition) {
   check(dds_waitset_attach(waitset_.get(), condition, condition), "dds_waitset_attach");
+  conditions_.push_back(condition);
+}
+
+void WaitSet::detach(dds_entity_t condition) {
+  check(dds_waitset_detach(waitset_.get(), condition), "dds_waitset_detach");
+  std::erase(conditions_, condition);
 }
 
 bool WaitSet::wait(std::chrono::nanoseconds timeout) {

@@ -147,10 +147,15 @@ class WaitSet {
   bool wait(std::chrono::nanoseconds timeout);
   void stop();
   dds_entity_t guard() const { return guard_.get(); }
+  /// The conditions attached (besides the guard), in order.
+  const std::vector<dds_entity_t>& conditions() const { return conditions_; }
+  /// Detaches `condition` (attach() puts it back).
+  void detach(dds_entity_t condition);
 
  private:
   Entity waitset_;
   Entity guard_;
+  std::vector<dds_entity_t> conditions_;
 };
 
 // --- implementation of the templates ---

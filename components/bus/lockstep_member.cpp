@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "components/bus/convert.h"
+#include "components/bus/listener_delivery.h"
 #include "components/bus/roles.h"
 
 namespace hydestoc::bus {
@@ -238,9 +239,22 @@ void LockstepMember::on_wake() {
 int LockstepMember::run(const StopSignal& stop) {
   say_hello(false);
   spdlog::info("{}: joined rig {} as {}", name_, participant_.rig(), identity_.role);
-  while (!stop.requested() && !retired_) {
-    waitset_.wait(std::chrono::seconds(1));  // bounded, so that a stop is never missed
-    on_wake();
+  {
+    // Each sample is handled in the thread that receives it (one wake-up
+    // per hop); this thread waits for a stop or the retirement.
+    ListenerDelivery delivery(waitset_, [this] {
+      on_wake();
+      if (retired_)
+        waitset_.stop();
+    });
+    delivery.deliver();  // what came before the listeners
+    while (!stop.requested() && !retired_) {
+      // Bounded, so that a stop is never missed; on a timeout, what
+      // depends on time alone is looked at again (another clock gone).
+      if (!waitset_.wait(std::chrono::seconds(1)))
+        delivery.deliver();
+      delivery.rethrow_failure();
+    }
   }
   report_foreign();
   if (retired_)

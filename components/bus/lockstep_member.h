@@ -19,8 +19,10 @@
 // EpisodeStart waits until the first clock has gone, and its rosters neither
 // readmit nor retire the member (they only say whether it is on them), so a
 // second clock on a rig never takes members from the first.
-// Waits use the waitset, never sleeps.
+// Samples are handled as they arrive, in the receiving thread
+// (listener_delivery.h); nothing sleeps.
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -126,7 +128,7 @@ class LockstepMember {
     std::optional<ParticipantKey> clock_participant;  ///< its first roster's writer's
   };
   std::map<std::uint32_t, RosterPlace> places_;  ///< by campaign, of live clocks
-  bool retired_ = false;
+  std::atomic<bool> retired_{false};             ///< set where samples are handled, read by run()
   std::int64_t foreign_reported_ = 0;
   std::int64_t foreign_clock_ = 0;  ///< rosters, starts and ticks from another participant
 };
