@@ -104,7 +104,7 @@ void LockstepMember::begin_episode(const hydestoc_msg_EpisodeStart& start,
   clock_ = clock;
   last_done_ = -1;
   last_over_ = false;
-  pending_.reset();
+  ahead_.clear();
   handlers_.reset(start);
   report_done(-1, 0, false);
 }
@@ -215,25 +215,31 @@ void LockstepMember::on_wake() {
     if (t.sample.step <= last_done_) {
       if (reports(t.sample))
         report_done(t.sample.step, t.sample.attempt, last_over_ && t.sample.step == last_done_);
-    } else {
-      // The next step; or, for a member that joined mid-episode (a swap),
-      // the step it was admitted at.
-      pending_ = t.sample;
+    } else if (!last_over_) {
+      // A step to come (a later attempt replaces an earlier one); for a
+      // member that joined mid-episode (a swap), the first is the step it
+      // starts at.
+      ahead_[t.sample.step] = t.sample;
     }
   }
-  if (!pending_)
-    return;
   static const RosterSenders kNone;
-  const auto place = places_.find(pending_->campaign);
-  const StepStatus status =
-      handlers_.step(*pending_, place == places_.end() ? kNone : place->second.senders);
-  if (status == StepStatus::kWaiting)
-    return;
-  last_done_ = pending_->step;
-  last_over_ = status == StepStatus::kEpisodeOver;
-  if (reports(*pending_))
-    report_done(pending_->step, pending_->attempt, last_over_);
-  pending_.reset();
+  // The ticked steps in order, each once its inputs are there.
+  while (!ahead_.empty()) {
+    const hydestoc_msg_Tick& tick = ahead_.begin()->second;
+    const auto place = places_.find(tick.campaign);
+    const StepStatus status =
+        handlers_.step(tick, place == places_.end() ? kNone : place->second.senders);
+    if (status == StepStatus::kWaiting)
+      return;
+    last_done_ = tick.step;
+    last_over_ = status == StepStatus::kEpisodeOver;
+    if (reports(tick))
+      report_done(tick.step, tick.attempt, last_over_);
+    if (last_over_)
+      ahead_.clear();
+    else
+      ahead_.erase(ahead_.begin());
+  }
 }
 
 int LockstepMember::run(const StopSignal& stop) {

@@ -3,10 +3,13 @@
 // The part of the lockstep protocol every member shares, in one place so
 // that no node forgets a piece of it (DESIGN.md "Lockstep"):
 //   announce (Hello) -> for each EpisodeStart: reset, report StepDone(-1)
-//   -> for each Tick(k): once the node's inputs for step k are there, run the
-//   step, publish its outputs, and, for the dynamics or on a roll call,
-//   report StepDone(k) -> goodbye on stop. The dynamics' StepDone(k) stands
-//   for every member's: its input is the end of the step's chain.
+//   -> for each Tick(k), in step order: once the node's inputs for step k
+//   are there, run the step, publish its outputs, and, for the dynamics or
+//   on a roll call, report StepDone(k) -> goodbye on stop. The dynamics'
+//   StepDone(k) stands for every member's: its input is the end of the
+//   step's chain. The clock ticks a step ahead, so a member may hold the
+//   Tick of the step after the one it is doing; nothing past the step in
+//   which a member's episode ended is done.
 // A Tick for a step already done (a re-run of the barrier after the roster
 // changed) only repeats StepDone: no step is computed twice, so random
 // streams stay where the local rig has them. A member that joined
@@ -118,7 +121,8 @@ class LockstepMember {
   std::optional<Taken<hydestoc_msg_EpisodeStart>> waiting_start_;  ///< another clock's
   std::int64_t last_done_ = -1;
   bool last_over_ = false;
-  std::optional<hydestoc_msg_Tick> pending_;
+  /// Ticks of steps not yet done, by step: the clock ticks ahead.
+  std::map<std::int64_t, hydestoc_msg_Tick> ahead_;
   /// This member's place on a campaign's roster.
   struct RosterPlace {
     dds_instance_handle_t clock = 0;                  ///< the roster's writer

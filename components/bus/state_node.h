@@ -39,6 +39,10 @@ int run_state_node(const NodeConfig& config, NodeRuntime& node, const std::strin
     const hydestoc_msg_VehicleState* s = states.find(step_key(t), senders.of_role(kDynamicsRole));
     if (!s)
       return StepStatus::kWaiting;
+    // The state after the last step ends the chain: nothing is made of it
+    // (the clock ticks a step ahead, past the end it cannot foresee).
+    if (s->done)
+      return StepStatus::kEpisodeOver;
     Out out = output(from_msg(*s));
     stamp_step(out, t);
     writer.write(out);

@@ -158,12 +158,46 @@ void LockstepClock::publish_tick(std::int64_t step, std::uint32_t attempt, bool 
   if (const std::optional<ArbiterChange> change = schedule_.at(episode_, step)) {
     t.has_change = true;
     t.change = bus::to_msg(*change);
-    if (attempt == 0 && step == 0)
-      flown_ = changed(flown_, *change);
-    else if (attempt == 0)
-      add_change(changes_, step, change_text(*change));
   }
   tick_writer_.write(t);
+}
+
+void LockstepClock::note_change(std::int64_t step) {
+  // A step ticked ahead may never be flown (the episode ended before it).
+  if (const std::optional<ArbiterChange> change = schedule_.at(episode_, step)) {
+    if (step == 0)
+      flown_ = changed(flown_, *change);
+    else
+      add_change(changes_, step, change_text(*change));
+  }
+}
+
+std::int64_t LockstepClock::tick_through(std::int64_t step, std::int64_t ticked,
+                                         Clock::time_point paced_from) {
+  if (ticked < step) {
+    // Nothing is ticked ahead: the roster may change at this boundary.
+    admit(false);
+    if (timing_.realtime_factor > 0.0) {
+      const auto due =
+          paced_from +
+          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+              static_cast<double>(step) * setup_.vehicle.step_s / timing_.realtime_factor));
+      wait_until([] { return false; }, due);
+    }
+    publish_tick(step, 0, /*roll_call=*/false);
+    ticked = step;
+  }
+  // The next step's Tick goes out now, so that its chain starts on the
+  // dynamics' state rather than on a Tick from here (one hop less per
+  // step). Not while a member waits to join (it joins at a boundary with
+  // nothing ticked ahead, so that no member leaves a ticked step undone),
+  // nor when paced.
+  if (ticked == step && timing_.realtime_factor <= 0.0 && !members_->admission_pending(episode_)) {
+    publish_tick(step + 1, 0, /*roll_call=*/false);
+    ticked = step + 1;
+  }
+  next_step_ = ticked + 1;  // where an operator's change can still go
+  return ticked;
 }
 
 CampaignColumns LockstepClock::flown_row_columns() const {
@@ -216,21 +250,14 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
   start_writer_.write(start);
 
   const Clock::time_point paced_from = Clock::now();
+  std::int64_t ticked = -1;  // the last step ticked
   for (std::int64_t step = -1;; ++step) {
     std::uint32_t attempt = 0;
     if (step >= 0) {
-      admit(false);
-      if (timing_.realtime_factor > 0.0) {
-        const auto due =
-            paced_from +
-            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                static_cast<double>(step) * setup_.vehicle.step_s / timing_.realtime_factor));
-        wait_until([] { return false; }, due);
-      }
-      next_step_ = step + 1;
-      publish_tick(step, attempt, /*roll_call=*/false);
+      ticked = tick_through(step, ticked, paced_from);
+      note_change(step);
     }
-    const Clock::time_point ticked = Clock::now();
+    const Clock::time_point began = Clock::now();
     // Members still in the campaign of a clock that was killed come over
     // when that clock's lease runs out: the first start waits for them.
     const auto deadline = step < 0 && index == options_.first_episode
@@ -251,7 +278,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
       if (all_done) {
         if (step >= 0) {
           step_latency_.add(
-              std::chrono::duration<double, std::micro>(Clock::now() - ticked).count());
+              std::chrono::duration<double, std::micro>(Clock::now() - began).count());
         }
         break;
       }
@@ -271,8 +298,11 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
         spdlog::error("episode {}: rig fault at step {}: {}", index, step, fault);
         return rig_fault_row(index, std::max<std::int64_t>(step, 0), fault);
       }
-      if (step >= 0)
+      if (step >= 0) {
         publish_tick(step, ++attempt, roll_call);
+        for (std::int64_t ahead = step + 1; ahead <= ticked; ++ahead)
+          publish_tick(ahead, attempt, /*roll_call=*/false);  // with the new roster
+      }
     }
     if (step >= 0 && members_->episode_over(episode_))
       break;

@@ -67,6 +67,11 @@ class LockstepClock {
   std::string refusal(const ArbiterChange& change) const;
   /// Tick(step); on a roll call every member reports its StepDone.
   void publish_tick(std::int64_t step, std::uint32_t attempt, bool roll_call);
+  /// Ticks what may be ticked while `step` is awaited (`ticked`: the last
+  /// step ticked so far); returns the last step ticked.
+  std::int64_t tick_through(std::int64_t step, std::int64_t ticked, Clock::time_point paced_from);
+  /// Records the change flown from `step` on, once the step is reached.
+  void note_change(std::int64_t step);
   /// Runs one episode; returns its result, or nullopt if the rig cannot go on.
   std::optional<EpisodeRow> run_episode(std::uint64_t index);
   EpisodeRow rig_fault_row(std::uint64_t index, std::int64_t step, const std::string& why) const;
@@ -100,7 +105,7 @@ class LockstepClock {
   bool wind_lost_ = false;
   std::optional<hydestoc_msg_EpisodeResult> result_;
   std::int64_t next_step_ = 0;
-  LatencyHistogram step_latency_;  ///< tick to barrier, each step
+  LatencyHistogram step_latency_;  ///< the time each step took, to its barrier
 };
 
 }  // namespace hydestoc

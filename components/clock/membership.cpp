@@ -176,40 +176,64 @@ std::vector<std::string> Membership::missing(bool at_startup) const {
   return missing;
 }
 
+Membership::Admission Membership::admission(const std::string& name, const Member& m,
+                                            const std::vector<std::string>& on,
+                                            bool episode_boundary, std::uint32_t episode) const {
+  if (std::find(on.begin(), on.end(), name) != on.end())
+    return Admission::kNone;
+  if (m.role == kGuidance) {
+    // Mid-episode, only a member that has reset for this episode can step.
+    const auto d = done_.find(name);
+    const bool ready = episode_boundary ||
+                       (d != done_.end() && d->second.episode == episode && d->second.step >= -1);
+    return ready ? Admission::kSource : Admission::kNone;
+  }
+  if (roles_.count(m.role))
+    return Admission::kSecond;
+  if ((episode_boundary || m.role == kWind) && (m.role != kWind || wind_needed_))
+    return Admission::kRole;
+  return Admission::kNone;
+}
+
+bool Membership::admission_pending(std::uint32_t episode) const {
+  const std::vector<std::string> on = roster();
+  return std::any_of(known_.begin(), known_.end(), [&](const auto& entry) {
+    const Admission a = admission(entry.first, entry.second, on, false, episode);
+    return a == Admission::kSource || a == Admission::kRole;
+  });
+}
+
 bool Membership::admit(bool episode_boundary, std::uint32_t episode) {
   bool changed = false;
   for (const auto& [name, m] : known_) {
-    const std::vector<std::string> on = roster();
-    if (std::find(on.begin(), on.end(), name) != on.end())
-      continue;
-    if (m.role == kGuidance) {
-      // Mid-episode, only a member that has reset for this episode can step.
-      const auto d = done_.find(name);
-      const bool ready = episode_boundary ||
-                         (d != done_.end() && d->second.episode == episode && d->second.step >= -1);
-      if (!ready)
-        continue;
-      const auto old = sources_.find(m.source);
-      if (old != sources_.end()) {
-        spdlog::info("guidance source '{}' handed over from {} to {}", m.source, old->second, name);
-        retired_.insert(old->second);
-      } else {
-        spdlog::info("guidance source '{}' served by {}", m.source, name);
+    switch (admission(name, m, roster(), episode_boundary, episode)) {
+      case Admission::kNone:
+        break;
+      case Admission::kSource: {
+        const auto old = sources_.find(m.source);
+        if (old != sources_.end()) {
+          spdlog::info("guidance source '{}' handed over from {} to {}", m.source, old->second,
+                       name);
+          retired_.insert(old->second);
+        } else {
+          spdlog::info("guidance source '{}' served by {}", m.source, name);
+        }
+        sources_[m.source] = name;
+        changed = true;
+        break;
       }
-      sources_[m.source] = name;
-      changed = true;
-    } else if (roles_.count(m.role)) {
-      if (second_members_.insert(name).second) {
-        spdlog::warn("{}: a second {} on rig {}, not admitted while {} serves it (one per role)",
-                     name, m.role, node_.rig(), roles_.at(m.role));
-      }
-    } else if (episode_boundary || m.role == kWind) {
-      if (m.role == kWind && !wind_needed_)
-        continue;
-      if (dropped_.erase(name))
-        spdlog::info("{} readmitted as {} (it was lost, and came back)", name, m.role);
-      roles_[m.role] = name;
-      changed = true;
+      case Admission::kSecond:
+        if (second_members_.insert(name).second) {
+          spdlog::warn("{}: a second {} on rig {}, not admitted while {} serves it (one per role)",
+                       name, m.role, node_.rig(), roles_.at(m.role));
+        }
+        break;
+      case Admission::kRole:
+        if (dropped_.erase(name))
+          spdlog::info("{} readmitted as {} (it was lost, and came back)", name, m.role);
+        roles_[m.role] = name;
+        changed = true;
+        break;
     }
   }
   for (const std::string& name : retired_)
@@ -220,7 +244,9 @@ bool Membership::admit(bool episode_boundary, std::uint32_t episode) {
 bool Membership::done_by(const std::string& member, std::uint32_t episode,
                          std::int64_t step) const {
   const auto d = done_.find(member);
-  return d != done_.end() && d->second.episode == episode && d->second.step == step;
+  // A later step done says this one is: a step's chain can start on the
+  // dynamics' state before its barrier has been seen here (ticks ahead).
+  return d != done_.end() && d->second.episode == episode && d->second.step >= step;
 }
 
 std::vector<std::string> Membership::not_done(std::uint32_t episode, std::int64_t step) const {

@@ -36,6 +36,8 @@ class Membership {
   /// an episode boundary; a second member of a role waits. Whether the
   /// roster changed.
   bool admit(bool episode_boundary, std::uint32_t episode);
+  /// Whether admit(false, episode) would change the roster now.
+  bool admission_pending(std::uint32_t episode) const;
   /// Publishes the roster of `campaign` (its clock started at `started_us`).
   void publish_roster(std::uint32_t campaign, std::uint64_t started_us);
 
@@ -48,6 +50,7 @@ class Membership {
   /// Whether an announced member, on the roster or not, has `role`.
   bool announced(const std::string& role) const;
 
+  /// Whether `member` has reported `step` of `episode`, or a later one.
   bool done_by(const std::string& member, std::uint32_t episode, std::int64_t step) const;
   /// The roster's members that have not reported `step` of `episode`.
   std::vector<std::string> not_done(std::uint32_t episode, std::int64_t step) const;
@@ -80,6 +83,10 @@ class Membership {
     bool episode_over = false;
   };
 
+  /// What admit() does with announced member `name` now (`on`: the roster).
+  enum class Admission { kNone, kSource, kRole, kSecond };
+  Admission admission(const std::string& name, const Member& m, const std::vector<std::string>& on,
+                      bool episode_boundary, std::uint32_t episode) const;
   void take_hellos();
   std::vector<std::string> roster() const;
 
