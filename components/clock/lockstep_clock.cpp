@@ -191,8 +191,9 @@ std::int64_t LockstepClock::tick_through(std::int64_t step, std::int64_t ticked,
   // dynamics' state rather than on a Tick from here (one hop less per
   // step). Not while a member waits to join (it joins at a boundary with
   // nothing ticked ahead, so that no member leaves a ticked step undone),
-  // nor when paced.
-  if (ticked == step && timing_.realtime_factor <= 0.0 && !members_->admission_pending(episode_)) {
+  // nor past the end, nor when paced.
+  if (ticked == step && timing_.realtime_factor <= 0.0 && !members_->episode_over(episode_, step) &&
+      !members_->admission_pending(episode_)) {
     publish_tick(step + 1, 0, /*roll_call=*/false);
     ticked = step + 1;
   }
@@ -272,7 +273,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
             const std::optional<std::string> dynamics = members_->member_of(kDynamics);
             const bool done = roll_call ? members_->not_done(episode_, step).empty()
                                         : dynamics && members_->done_by(*dynamics, episode_, step);
-            return done && (!members_->episode_over(episode_) || result_.has_value());
+            return done && (!members_->episode_over(episode_, step) || result_.has_value());
           },
           Clock::now() + deadline);
       if (all_done) {
@@ -304,7 +305,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
           publish_tick(ahead, attempt, /*roll_call=*/false);  // with the new roster
       }
     }
-    if (step >= 0 && members_->episode_over(episode_))
+    if (step >= 0 && members_->episode_over(episode_, step))
       break;
   }
   EpisodeRow row{index,

@@ -147,12 +147,13 @@ bool Membership::announced(const std::string& role) const {
                      [&](const auto& entry) { return entry.second.role == role; });
 }
 
-bool Membership::episode_over(std::uint32_t episode) const {
+bool Membership::episode_over(std::uint32_t episode, std::int64_t step) const {
   const auto dynamics = roles_.find(kDynamics);
   if (dynamics == roles_.end())
     return false;
   const auto done = done_.find(dynamics->second);
-  return done != done_.end() && done->second.episode == episode && done->second.episode_over;
+  return done != done_.end() && done->second.episode == episode && done->second.episode_over &&
+         done->second.step <= step;
 }
 
 std::vector<std::string> Membership::missing(bool at_startup) const {

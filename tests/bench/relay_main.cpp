@@ -127,6 +127,8 @@ int main(int argc, char** argv) {
         const auto* s = state_cache.find(k, senders.of_role(kDynamicsRole));
         if (!s)
           return StepStatus::kWaiting;
+        if (s->done)  // as the real node: the state after the last step ends the chain
+          return StepStatus::kEpisodeOver;
         if (role == "sensor")
           measurement_out->write(stamped<hydestoc_msg_Measurement>(*s));
         if (role == "wind")

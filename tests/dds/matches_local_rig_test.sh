@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Over real processes, the DDS campaign's episodes.csv and summary.json are
-# byte-identical to the local rig's: plain, with a scheduled live change, with
+# byte-identical to the local rig's: plain, with a scheduled live change (and
+# one at an episode's last step), with
 # the side thrusters modulated, HYDESTOC with a blended handover, and the
 # MPC source, with a scheduled live swap from pid to mpc.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -17,6 +18,17 @@ change=(--switch-at 90:tvc=off+h_switch=3)
 local_twin "$work/local2" "${flags[@]}" "${change[@]}"
 cmp "$work/dds2/episodes.csv" "$work/local2/episodes.csv" || fail "with a scheduled change: differ"
 cmp -s "$work/dds/episodes.csv" "$work/dds2/episodes.csv" && fail "the change changed nothing"
+# A change at the last step of an episode is flown and recorded there (the
+# clock ticks a step ahead, and still awaits that step's barrier).
+steps_column=$(head -1 "$work/local/episodes.csv" | tr ',' '\n' | grep -nx steps | cut -d: -f1)
+last=$(($(sed -n 2p "$work/local/episodes.csv" | cut -d, -f"$steps_column") - 1))
+final=(--switch-at "$last:tvc=off")
+"$root/launch/montecarlo.sh" pid "${flags[@]}" "${final[@]}" --out "$work/dds7" --log-level warn \
+  > /dev/null || fail "montecarlo.sh with a change at the last step exited $?"
+local_twin "$work/local7" "${flags[@]}" "${final[@]}"
+cmp "$work/dds7/episodes.csv" "$work/local7/episodes.csv" || fail "with a change at the last step: differ"
+sed -n 2p "$work/dds7/episodes.csv" | grep -q ",$last:tvc=off" ||
+  fail "the change at the last step ($last) of episode 0 is not recorded"
 modulated=(--side-modulation sigma-delta)
 "$root/launch/montecarlo.sh" pid "${flags[@]}" "${modulated[@]}" --out "$work/dds4" \
   --log-level warn > /dev/null || fail "montecarlo.sh with --side-modulation exited $?"
