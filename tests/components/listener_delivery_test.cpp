@@ -33,10 +33,16 @@ bool eventually(F ready) {
   return ready();
 }
 
-TEST(ListenerDelivery, EverySampleFromTwoThreadsReachesOneCallAtATime) {
-  Participant receiver(kRig);
-  Participant sender(kRig);
-  WaitSet waitset(receiver);
+// A receiving participant with its waitset, and a sending one: samples
+// between them are delivered in the writing thread (the same process).
+class ListenerDeliveryTest : public ::testing::Test {
+ protected:
+  Participant receiver{kRig};
+  Participant sender{kRig};
+  WaitSet waitset{receiver};
+};
+
+TEST_F(ListenerDeliveryTest, EverySampleFromTwoThreadsReachesOneCallAtATime) {
   // Two readers: Cyclone runs one reader's listener at a time, but two
   // readers' at once, from the two writing threads.
   Reader<hydestoc_msg_StepDone> first(receiver);
@@ -77,10 +83,7 @@ TEST(ListenerDelivery, EverySampleFromTwoThreadsReachesOneCallAtATime) {
   EXPECT_TRUE(waitset.wait(std::chrono::milliseconds(100)));
 }
 
-TEST(ListenerDelivery, ASampleThatComesDuringACallIsTakenByThatCallGoingRoundAgain) {
-  Participant receiver(kRig);
-  Participant sender(kRig);
-  WaitSet waitset(receiver);
+TEST_F(ListenerDeliveryTest, ASampleThatComesDuringACallIsTakenByThatCallGoingRoundAgain) {
   Reader<hydestoc_msg_StepDone> slow(receiver);
   Reader<hydestoc_msg_Hello> late(receiver);
   waitset.attach(slow.condition());
@@ -97,7 +100,6 @@ TEST(ListenerDelivery, ASampleThatComesDuringACallIsTakenByThatCallGoingRoundAga
       std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the Hello comes now
     }
   });
-  // Written here, each is delivered in its writing thread.
   std::thread writing([&] { done_writer.write(done_at(1)); });
   ASSERT_TRUE(eventually([&] { return in_slow_call.load(); }));
   hydestoc_msg_Hello hello{};
@@ -108,12 +110,10 @@ TEST(ListenerDelivery, ASampleThatComesDuringACallIsTakenByThatCallGoingRoundAga
   EXPECT_EQ(hellos, 1);
 }
 
-TEST(ListenerDelivery, TheHandlersExceptionStopsTheWaitsetAndIsRethrownThere) {
-  Participant participant(kRig);
-  WaitSet waitset(participant);
-  Reader<hydestoc_msg_StepDone> reader(participant);
+TEST_F(ListenerDeliveryTest, TheHandlersExceptionStopsTheWaitsetAndIsRethrownThere) {
+  Reader<hydestoc_msg_StepDone> reader(receiver);
   waitset.attach(reader.condition());
-  Writer<hydestoc_msg_StepDone> writer(participant);
+  Writer<hydestoc_msg_StepDone> writer(sender);
   ListenerDelivery delivery(waitset, [&] {
     if (!reader.take_all().empty())
       throw std::runtime_error("refused step 7");
