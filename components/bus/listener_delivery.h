@@ -4,7 +4,7 @@
 // costs two thread wake-ups per sample: Cyclone's receive thread, which
 // stores it, then the waiter. A data-available listener on each reader runs
 // the handler in the receive thread itself: one wake-up per hop of the
-// lockstep chain (README "DDS rig speed" has the measurement).
+// lockstep chain (README, "DDS lockstep rate", has the measurement).
 
 #include <dds/dds.h>
 
@@ -20,13 +20,13 @@ namespace hydestoc::bus {
 /// While it lives, `on_data` is called whenever a reader whose read
 /// condition is attached to `waitset` has data or a writer matches or
 /// leaves it, in the thread that delivered it, and the waitset wakes only
-/// on stop(). Calls never overlap and none
-/// is lost: one asked for from another thread while a call runs makes the
-/// running one go round again. `on_data` must not write a topic that this
-/// participant reads: Cyclone delivers such a write in the writing thread
-/// and waits there for the call in progress (no node reads what it writes).
-/// An exception from `on_data` stops the waitset; rethrow_failure() throws
-/// it where the waiting is done.
+/// on stop(). Calls never overlap and none is lost: one asked for from
+/// another thread while a call runs makes the running one go round again.
+/// `on_data` must not write a topic that this participant reads: Cyclone
+/// delivers such a write in the writing thread and waits there for the
+/// call in progress (no node reads what it writes). An exception from
+/// `on_data` stops the waitset; rethrow_failure() throws it where the
+/// waiting is done.
 class ListenerDelivery {
  public:
   /// The conditions attached to `waitset` must be read conditions.
