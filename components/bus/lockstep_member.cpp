@@ -117,6 +117,26 @@ bool LockstepMember::misstates_me(const hydestoc_msg_Roster& roster) const {
   return false;
 }
 
+bool LockstepMember::lists_me(const hydestoc_msg_Tick& tick) const {
+  for (std::uint32_t i = 0; i < std::min<std::uint32_t>(tick.source_count, 4); ++i) {
+    if (name_ == tick.source_members[i])
+      return true;
+  }
+  return false;
+}
+
+void LockstepMember::take_tick(const hydestoc_msg_Tick& tick) {
+  if (tick.step <= last_done_) {
+    if (reports(tick))
+      report_done(tick.step, tick.attempt, last_over_ && tick.step == last_done_);
+  } else if (!last_over_) {
+    // A step to come (a later attempt replaces an earlier one); for a
+    // member that joined mid-episode (a swap), the first is the step it
+    // starts at.
+    ahead_[tick.step] = tick;
+  }
+}
+
 void LockstepMember::on_wake() {
   handlers_.drain(may_act());
   for (const auto& r : rosters_.take_all()) {
@@ -212,14 +232,23 @@ void LockstepMember::on_wake() {
       ++foreign_clock_;
       continue;
     }
-    if (t.sample.step <= last_done_) {
-      if (reports(t.sample))
-        report_done(t.sample.step, t.sample.attempt, last_over_ && t.sample.step == last_done_);
-    } else if (!last_over_) {
-      // A step to come (a later attempt replaces an earlier one); for a
-      // member that joined mid-episode (a swap), the first is the step it
-      // starts at.
-      ahead_[t.sample.step] = t.sample;
+    // A late joiner also gets the last Ticks sent (they are kept for it): a
+    // guidance source swapped in starts at the first that lists it, not at
+    // steps of the process it takes over from.
+    if (identity_.role == kGuidanceRole && !lists_me(t.sample))
+      continue;
+    if (t.sample.more_steps > hydestoc_msg_kMaxMoreSteps) {
+      spdlog::warn("{}: refused a Tick for {} more steps (at most {})", name_, t.sample.more_steps,
+                   hydestoc_msg_kMaxMoreSteps);
+      continue;
+    }
+    // One Tick is the go for each of its steps; its change applies before the first.
+    hydestoc_msg_Tick tick = t.sample;
+    tick.more_steps = 0;
+    for (std::int64_t step = t.sample.step; step <= t.sample.step + t.sample.more_steps; ++step) {
+      tick.step = step;
+      tick.has_change = tick.has_change && step == t.sample.step;
+      take_tick(tick);
     }
   }
   static const RosterSenders kNone;

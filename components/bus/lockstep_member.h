@@ -3,17 +3,18 @@
 // The part of the lockstep protocol every member shares, in one place so
 // that no node forgets a piece of it (DESIGN.md "Lockstep"):
 //   announce (Hello) -> for each EpisodeStart: reset, report StepDone(-1)
-//   -> for each Tick(k), in step order: once the node's inputs for step k
-//   are there, run the step, publish its outputs, and, for the dynamics or
-//   on a roll call, report StepDone(k) -> goodbye on stop. The dynamics'
-//   StepDone(k) stands for every member's: its input is the end of the
-//   step's chain. The clock ticks a step ahead, so a member may hold the
-//   Tick of the step after the one it is doing; nothing past the step in
-//   which a member's episode ended is done.
+//   -> for each step k a Tick is the go for, in step order: once the
+//   node's inputs for step k are there, run the step, publish its outputs,
+//   and, for the dynamics or on a roll call, report StepDone(k) -> goodbye
+//   on stop. The dynamics' StepDone(k) stands for every member's: its input
+//   is the end of the step's chain. One Tick is the go for several steps,
+//   and the clock ticks ahead, so a member may hold the go for steps after
+//   the one it is doing; nothing past the step in which a member's episode
+//   ended is done.
 // A Tick for a step already done (a re-run of the barrier after the roster
 // changed) only repeats StepDone: no step is computed twice, so random
-// streams stay where the local rig has them. A member that joined
-// mid-episode (a swap) starts at the step of the first Tick it sees. A member the
+// streams stay where the local rig has them. A guidance source that joined
+// mid-episode (a swap) starts at the first Tick that lists it. A member the
 // roster no longer lists (it was replaced) retires; a dynamics, sensor, wind
 // or arbiter acts only while the roster lists it, and one dropped from it
 // (late: frozen) announces itself again to be readmitted at an episode
@@ -81,6 +82,11 @@ class LockstepMember {
   bool reports(const hydestoc_msg_Tick& tick) const;
   /// Warns of inputs refused as foreign since the last report.
   void report_foreign();
+  /// Whether `tick` lists this member as the guidance source it serves.
+  bool lists_me(const hydestoc_msg_Tick& tick) const;
+  /// Takes the go for one step (`tick.step`): kept while the step is to
+  /// come, answered with StepDone again where it is done and reported.
+  void take_tick(const hydestoc_msg_Tick& tick);
   void say_hello(bool leaving);
   void on_wake();
   void begin_episode(const hydestoc_msg_EpisodeStart& start, dds_instance_handle_t clock);
@@ -121,7 +127,7 @@ class LockstepMember {
   std::optional<Taken<hydestoc_msg_EpisodeStart>> waiting_start_;  ///< another clock's
   std::int64_t last_done_ = -1;
   bool last_over_ = false;
-  /// Ticks of steps not yet done, by step: the clock ticks ahead.
+  /// The go for each step not yet done, by step: the clock ticks ahead.
   std::map<std::int64_t, hydestoc_msg_Tick> ahead_;
   /// This member's place on a campaign's roster.
   struct RosterPlace {

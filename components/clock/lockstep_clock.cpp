@@ -139,13 +139,15 @@ std::string LockstepClock::refusal(const ArbiterChange& change) const {
   return "";
 }
 
-void LockstepClock::publish_tick(std::int64_t step, std::uint32_t attempt, bool roll_call) {
+void LockstepClock::publish_tick(std::int64_t step, std::uint32_t more_steps, std::uint32_t attempt,
+                                 bool roll_call) {
   hydestoc_msg_Tick t{};
   t.roll_call = roll_call;
   t.rig = node_.rig();
   t.campaign = campaign_;
   t.episode = episode_;
   t.step = step;
+  t.more_steps = more_steps;
   t.attempt = attempt;
   for (const auto& [source, member] : members_->sources()) {
     if (t.source_count == 4)
@@ -155,16 +157,39 @@ void LockstepClock::publish_tick(std::int64_t step, std::uint32_t attempt, bool 
     ++t.source_count;
   }
   t.wind_active = members_->member_of(kWind).has_value();
-  if (const std::optional<ArbiterChange> change = schedule_.at(episode_, step)) {
+  if (const std::optional<ArbiterChange> change = change_at(step)) {
     t.has_change = true;
     t.change = bus::to_msg(*change);
+    sent_changes_[step] = *change;
   }
   tick_writer_.write(t);
 }
 
+std::optional<ArbiterChange> LockstepClock::change_at(std::int64_t step) const {
+  // A step ticked keeps the change it was ticked with: the schedule may
+  // gain one for it (an operator's) before it is flown.
+  if (step < next_step_) {
+    const auto sent = sent_changes_.find(step);
+    return sent == sent_changes_.end() ? std::nullopt : std::optional(sent->second);
+  }
+  return schedule_.at(episode_, step);
+}
+
+void LockstepClock::publish_ticks(std::int64_t first, std::int64_t last, std::uint32_t attempt) {
+  // A live change goes with the Tick whose first step it applies before.
+  std::int64_t from = first;
+  for (std::int64_t step = first + 1; step <= last + 1; ++step) {
+    if (step > last || change_at(step)) {
+      publish_tick(from, static_cast<std::uint32_t>(step - 1 - from), attempt,
+                   /*roll_call=*/false);
+      from = step;
+    }
+  }
+}
+
 void LockstepClock::note_change(std::int64_t step) {
   // A step ticked ahead may never be flown (the episode ended before it).
-  if (const std::optional<ArbiterChange> change = schedule_.at(episode_, step)) {
+  if (const std::optional<ArbiterChange> change = change_at(step)) {
     if (step == 0)
       flown_ = changed(flown_, *change);
     else
@@ -174,28 +199,31 @@ void LockstepClock::note_change(std::int64_t step) {
 
 std::int64_t LockstepClock::tick_through(std::int64_t step, std::int64_t ticked,
                                          Clock::time_point paced_from) {
+  const bool paced = timing_.realtime_factor > 0.0;
+  const std::int64_t per_tick = paced ? 1 : timing_.steps_per_tick;
   if (ticked < step) {
     // Nothing is ticked ahead: the roster may change at this boundary.
     admit(false);
-    if (timing_.realtime_factor > 0.0) {
+    if (paced) {
       const auto due =
           paced_from +
           std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
               static_cast<double>(step) * setup_.vehicle.step_s / timing_.realtime_factor));
       wait_until([] { return false; }, due);
     }
-    publish_tick(step, 0, /*roll_call=*/false);
-    ticked = step;
+    publish_ticks(step, step + per_tick - 1, 0);
+    ticked = step + per_tick - 1;
   }
-  // The next step's Tick goes out now, so that its chain starts on the
-  // dynamics' state rather than on a Tick from here (one hop less per
-  // step). Not while a member waits to join (it joins at a boundary with
+  // The next steps' Tick goes out as the last step ticked begins, so that
+  // their chain starts on the dynamics' state rather than on a Tick from
+  // here (one hop less per step); one Tick for several steps is fewer
+  // samples. Not while a member waits to join (it joins at a boundary with
   // nothing ticked ahead, so that no member leaves a ticked step undone),
   // nor past the end, nor when paced.
-  if (ticked == step && timing_.realtime_factor <= 0.0 && !members_->episode_over(episode_, step) &&
+  if (ticked == step && !paced && !members_->episode_over(episode_, step) &&
       !members_->admission_pending(episode_)) {
-    publish_tick(step + 1, 0, /*roll_call=*/false);
-    ticked = step + 1;
+    publish_ticks(step + 1, step + per_tick, 0);
+    ticked = step + per_tick;
   }
   next_step_ = ticked + 1;  // where an operator's change can still go
   return ticked;
@@ -231,6 +259,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
   changes_.clear();
   result_.reset();
   next_step_ = 0;
+  sent_changes_.clear();
   admit(/*episode_boundary=*/true);
   if (!members_->missing(false).empty())
     return std::nullopt;
@@ -290,7 +319,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
         spdlog::info("step {} of episode {}: not done within {} ms: roll call", step, episode_,
                      deadline.count());
         roll_call = true;
-        publish_tick(step, ++attempt, roll_call);
+        publish_tick(step, 0, ++attempt, roll_call);
         continue;
       }
       const std::string fault = members_->drop_late(episode_, step, deadline, wind_lost_);
@@ -300,9 +329,9 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
         return rig_fault_row(index, std::max<std::int64_t>(step, 0), fault);
       }
       if (step >= 0) {
-        publish_tick(step, ++attempt, roll_call);
-        for (std::int64_t ahead = step + 1; ahead <= ticked; ++ahead)
-          publish_tick(ahead, attempt, /*roll_call=*/false);  // with the new roster
+        publish_tick(step, 0, ++attempt, roll_call);
+        if (ticked > step)
+          publish_ticks(step + 1, ticked, attempt);  // with the new roster
       }
     }
     if (step >= 0 && members_->episode_over(episode_, step))

@@ -5,18 +5,19 @@
 //
 // It waits for the members the campaign needs (naming the missing ones at
 // the start-up deadline), then runs each episode: EpisodeStart, every
-// member's StepDone(-1), and for each step k a Tick(k) and the dynamics'
-// StepDone(k), which stands for all (its input is the end of the step's
-// chain). If that misses the step deadline, a roll call (the Tick again)
-// asks every member for its StepDone(k), and a member whose StepDone then
-// misses the deadline is lost: an optional one (a guidance source, wind) is dropped and the step's
+// member's StepDone(-1), and for each step k the dynamics' StepDone(k),
+// which stands for all (its input is the end of the step's chain); one
+// Tick, sent ahead, is the go for several steps. If a StepDone misses the
+// step deadline, a roll call (a Tick again) asks every member for its
+// StepDone(k), and a member whose StepDone then misses the deadline is
+// lost: an optional one (a guidance source, wind) is dropped and the step's
 // barrier re-run with the smaller roster (the arbiter falls back); a
 // required one (dynamics, sensor, arbiter), or the last guidance source,
 // aborts the episode as a rig fault, and the campaign goes on if a
 // replacement joins within the rejoin time (the lost member itself, come
 // back from a freeze, counts), or stops naming it. One member per role: a
-// second one is not admitted (and acts on nothing). New members
-// are admitted at step boundaries; one serving a source already on the
+// second one is not admitted (and acts on nothing). New members are
+// admitted at step boundaries; one serving a source already on the
 // roster takes it over and the old one retires. Operator requests
 // (hydestoc-ctl) are answered and scheduled (operator_desk.h). Who is on
 // the rig, and whom a late step blames, is membership.h's. Results are
@@ -25,6 +26,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +47,8 @@ struct ClockTiming {
   std::chrono::milliseconds step_deadline{5000};
   std::chrono::milliseconds rejoin_timeout{3000};
   double realtime_factor = 0.0;  ///< 0: as fast as possible
+  /// The steps one Tick is a go for (1 when paced): fewer samples per step.
+  int steps_per_tick = 8;
 };
 
 class LockstepClock {
@@ -65,11 +69,17 @@ class LockstepClock {
   void publish_roster();
   /// Why a live change is refused ("" if it is not).
   std::string refusal(const ArbiterChange& change) const;
-  /// Tick(step); on a roll call every member reports its StepDone.
-  void publish_tick(std::int64_t step, std::uint32_t attempt, bool roll_call);
+  /// Tick(step .. step + more_steps); on a roll call every member reports
+  /// its StepDone.
+  void publish_tick(std::int64_t step, std::uint32_t more_steps, std::uint32_t attempt,
+                    bool roll_call);
+  /// Ticks steps first .. last, a new Tick from each step with a live change.
+  void publish_ticks(std::int64_t first, std::int64_t last, std::uint32_t attempt);
   /// Ticks what may be ticked while `step` is awaited (`ticked`: the last
   /// step ticked so far); returns the last step ticked.
   std::int64_t tick_through(std::int64_t step, std::int64_t ticked, Clock::time_point paced_from);
+  /// The live change the arbiter applies before `step`, if any.
+  std::optional<ArbiterChange> change_at(std::int64_t step) const;
   /// Records the change flown from `step` on, once the step is reached.
   void note_change(std::int64_t step);
   /// Runs one episode; returns its result, or nullopt if the rig cannot go on.
@@ -104,8 +114,9 @@ class LockstepClock {
 
   bool wind_lost_ = false;
   std::optional<hydestoc_msg_EpisodeResult> result_;
-  std::int64_t next_step_ = 0;
-  LatencyHistogram step_latency_;  ///< the time each step took, to its barrier
+  std::int64_t next_step_ = 0;  ///< the first step of this episode not ticked yet
+  std::map<std::int64_t, ArbiterChange> sent_changes_;  ///< by step, this episode's
+  LatencyHistogram step_latency_;                       ///< the time each step took, to its barrier
 };
 
 }  // namespace hydestoc

@@ -8,6 +8,7 @@
 #include "components/bus/node_runtime.h"
 #include "components/clock/campaign_file.h"
 #include "components/clock/lockstep_clock.h"
+#include "lander.h"
 #include "sim/base/input_error.h"
 #include "sim/base/tool_main.h"
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   std::uint32_t rig = 0;
   std::string campaign_file;
   double startup_s = 20.0, deadline_s = 5.0, rejoin_s = 3.0, realtime = 0.0;
+  int steps_per_tick = hydestoc::ClockTiming{}.steps_per_tick;
   app.add_option("--rig", rig, "rig id (its own DDS domain), 0..230")
       ->check(CLI::Range(0, 230))
       ->capture_default_str();
@@ -40,6 +42,10 @@ int main(int argc, char** argv) {
   app.add_option("--realtime", realtime, "pace at this multiple of real time (0: flat out)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--steps-per-tick", steps_per_tick,
+                 "steps one Tick is the go for (1 when paced by --realtime)")
+      ->check(CLI::Range(1, hydestoc_msg_kMaxMoreSteps + 1))
+      ->capture_default_str();
   return hydestoc::run_tool(app, argc, argv, [&] {
     if (!options.trajectories.empty()) {
       throw hydestoc::InputError(
@@ -54,9 +60,9 @@ int main(int argc, char** argv) {
     auto ms = [](double s) {
       return std::chrono::milliseconds(static_cast<long long>(s * 1000.0));
     };
-    hydestoc::LockstepClock clock(
-        node, options,
-        hydestoc::ClockTiming{ms(startup_s), ms(deadline_s), ms(rejoin_s), realtime});
+    hydestoc::LockstepClock clock(node, options,
+                                  hydestoc::ClockTiming{ms(startup_s), ms(deadline_s), ms(rejoin_s),
+                                                        realtime, steps_per_tick});
     return clock.run();
   });
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Over real processes, the DDS campaign's episodes.csv and summary.json are
 # byte-identical to the local rig's: plain, with a scheduled live change (and
-# one at an episode's last step), with
+# one at an episode's last step) whatever the steps per Tick, with
 # the side thrusters modulated, HYDESTOC with a blended handover, and the
 # MPC source, with a scheduled live swap from pid to mpc.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -12,9 +12,11 @@ local_twin "$work/local" "${flags[@]}"
 cmp "$work/dds/episodes.csv" "$work/local/episodes.csv" || fail "episodes.csv differ"
 cmp "$work/dds/summary.json" "$work/local/summary.json" || fail "summary.json differ"
 
+# With 7 steps per Tick (8 elsewhere): the change at step 90 starts a Tick
+# of its own inside the range 84..90.
 change=(--switch-at 90:tvc=off+h_switch=3)
-"$root/launch/montecarlo.sh" pid "${flags[@]}" "${change[@]}" --out "$work/dds2" --log-level warn \
-  > /dev/null || fail "montecarlo.sh with --switch-at exited $?"
+"$root/launch/montecarlo.sh" pid "${flags[@]}" "${change[@]}" --steps-per-tick 7 --out "$work/dds2" \
+  --log-level warn > /dev/null || fail "montecarlo.sh with --switch-at exited $?"
 local_twin "$work/local2" "${flags[@]}" "${change[@]}"
 cmp "$work/dds2/episodes.csv" "$work/local2/episodes.csv" || fail "with a scheduled change: differ"
 cmp -s "$work/dds/episodes.csv" "$work/dds2/episodes.csv" && fail "the change changed nothing"

@@ -2,7 +2,8 @@
 // command that is not finite, out of range, of another episode or of a
 // stale step, and never applies it; a good one from a participant that is
 // not the roster's arbiter is never applied either; a good one from the
-// arbiter is applied at once. This test plays the clock (it admits the node
+// arbiter is applied at once. A Tick for too many steps is refused; one
+// for two steps is the go for both. This test plays the clock (it admits the node
 // to its roster) and the arbiter against a real hydestoc-dynamics.
 
 #include <gtest/gtest.h>
@@ -124,6 +125,9 @@ TEST_F(WireRefusal, BadCommandsAreRefusedCountedAndNeverApplied) {
   tick.rig = kRig;
   tick.campaign = kCampaign;
   tick.step = 0;
+  tick.more_steps = hydestoc_msg_kMaxMoreSteps + 1;  // refused
+  ticks.write(tick);
+  tick.more_steps = 1;  // the go for steps 0 and 1
   ticks.write(tick);
 
   auto command = [&](double fe, std::uint32_t episode, std::int64_t step) {
@@ -157,8 +161,11 @@ TEST_F(WireRefusal, BadCommandsAreRefusedCountedAndNeverApplied) {
       state_of(states, ws, 1, std::chrono::seconds(10));
   ASSERT_TRUE(next) << "the good command was not applied";
   EXPECT_GT(next->vy_mps, 0.0);  // full thrust beats gravity
+  command(1.0, 0, 1);            // step 1: the same Tick is its go
+  EXPECT_TRUE(state_of(states, ws, 2, std::chrono::seconds(10))) << "step 1 was not flown";
   const std::string log = log_text();
   EXPECT_NE(log.find("(4 so far)"), std::string::npos) << log;
+  EXPECT_NE(log.find("refused a Tick for 64 more steps (at most 63)"), std::string::npos) << log;
 }
 
 }  // namespace

@@ -3,6 +3,7 @@ uint32 rig
 uint32 campaign  # one run of a clock
 uint32 episode
 int64 step
+uint32 more_steps  # also a go for steps k+1 .. k+more_steps (at most kMaxMoreSteps)
 uint32 attempt
 uint32 source_count  # the guidance sources on the roster now ...
 string<=24[4] sources
