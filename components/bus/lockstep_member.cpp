@@ -55,8 +55,9 @@ void LockstepMember::report_done(std::int64_t step, std::uint32_t attempt, bool 
   done_.write(done);
 }
 
-bool LockstepMember::reports(const hydestoc_msg_Tick& tick) const {
-  return tick.roll_call || identity_.role == kDynamicsRole;
+bool LockstepMember::reports(const hydestoc_msg_Tick& tick, bool episode_over) const {
+  return tick.roll_call ||
+         (identity_.role == kDynamicsRole && (tick.more_steps == 0 || episode_over));
 }
 
 bool LockstepMember::held_by_other_clock(std::uint32_t campaign) const {
@@ -127,8 +128,9 @@ bool LockstepMember::lists_me(const hydestoc_msg_Tick& tick) const {
 
 void LockstepMember::take_tick(const hydestoc_msg_Tick& tick) {
   if (tick.step <= last_done_) {
-    if (reports(tick))
-      report_done(tick.step, tick.attempt, last_over_ && tick.step == last_done_);
+    const bool over = last_over_ && tick.step == last_done_;
+    if (reports(tick, over))
+      report_done(tick.step, tick.attempt, over);
   } else if (!last_over_) {
     // A step to come (a later attempt replaces an earlier one); for a
     // member that joined mid-episode (a swap), the first is the step it
@@ -242,11 +244,13 @@ void LockstepMember::on_wake() {
                    hydestoc_msg_kMaxMoreSteps);
       continue;
     }
-    // One Tick is the go for each of its steps; its change applies before the first.
+    // One Tick is the go for each of its steps; its change applies before
+    // the first. Each step's copy keeps the steps left in its Tick.
     hydestoc_msg_Tick tick = t.sample;
-    tick.more_steps = 0;
-    for (std::int64_t step = t.sample.step; step <= t.sample.step + t.sample.more_steps; ++step) {
+    const std::int64_t last = t.sample.step + t.sample.more_steps;
+    for (std::int64_t step = t.sample.step; step <= last; ++step) {
       tick.step = step;
+      tick.more_steps = static_cast<std::uint32_t>(last - step);
       tick.has_change = tick.has_change && step == t.sample.step;
       take_tick(tick);
     }
@@ -262,7 +266,7 @@ void LockstepMember::on_wake() {
       return;
     last_done_ = tick.step;
     last_over_ = status == StepStatus::kEpisodeOver;
-    if (reports(tick))
+    if (reports(tick, last_over_))
       report_done(tick.step, tick.attempt, last_over_);
     if (last_over_)
       ahead_.clear();

@@ -5,12 +5,12 @@
 //   announce (Hello) -> for each EpisodeStart: reset, report StepDone(-1)
 //   -> for each step k a Tick is the go for, in step order: once the
 //   node's inputs for step k are there, run the step, publish its outputs,
-//   and, for the dynamics or on a roll call, report StepDone(k) -> goodbye
-//   on stop. The dynamics' StepDone(k) stands for every member's: its input
-//   is the end of the step's chain. One Tick is the go for several steps,
-//   and the clock ticks ahead, so a member may hold the go for steps after
-//   the one it is doing; nothing past the step in which a member's episode
-//   ended is done.
+//   and, for the dynamics at a Tick's last step or on a roll call, report
+//   StepDone(k) -> goodbye on stop. The dynamics' StepDone(k) stands for
+//   every member's and every earlier step's: its input is the end of the
+//   step's chain. One Tick is the go for several steps, and the clock ticks
+//   ahead, so a member may hold the go for steps after the one it is doing;
+//   nothing past the step in which a member's episode ended is done.
 // A Tick for a step already done (a re-run of the barrier after the roster
 // changed) only repeats StepDone: no step is computed twice, so random
 // streams stay where the local rig has them. A guidance source that joined
@@ -77,9 +77,11 @@ class LockstepMember {
 
  private:
   void report_done(std::int64_t step, std::uint32_t attempt, bool episode_over);
-  /// Whether this member reports its StepDone for `tick` (the dynamics
-  /// always; the others on a roll call).
-  bool reports(const hydestoc_msg_Tick& tick) const;
+  /// Whether this member reports its StepDone for the step of `tick` (a
+  /// step's copy of its Tick, more_steps the steps left in it): the
+  /// dynamics at a Tick's last step and where the episode ended (`episode_over`);
+  /// every member on a roll call.
+  bool reports(const hydestoc_msg_Tick& tick, bool episode_over) const;
   /// Warns of inputs refused as foreign since the last report.
   void report_foreign();
   /// Whether `tick` lists this member as the guidance source it serves.

@@ -4,10 +4,10 @@
 
 namespace hydestoc {
 
-void LatencyHistogram::add(double us) {
+void LatencyHistogram::add(double us, std::uint64_t times) {
   const auto bin = static_cast<std::size_t>(std::max(0.0, us) / kBinUs);
-  ++bins_[std::min(bin, bins_.size() - 1)];
-  ++count_;
+  bins_[std::min(bin, bins_.size() - 1)] += times;
+  count_ += times;
 }
 
 double LatencyHistogram::quantile(double q) const {

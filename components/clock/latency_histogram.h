@@ -1,6 +1,6 @@
 #pragma once
 
-// The clock's step latencies (tick to barrier), for its rate report.
+// The clock's step latencies (barrier to barrier), for its rate report.
 
 #include <cstdint>
 #include <vector>
@@ -11,7 +11,8 @@ namespace hydestoc {
 /// so that a campaign of any length needs the same memory.
 class LatencyHistogram {
  public:
-  void add(double us);
+  /// `times` steps of `us` each.
+  void add(double us, std::uint64_t times = 1);
   std::uint64_t count() const { return count_; }
   /// The upper edge of the bin holding quantile q, in microseconds.
   double quantile(double q) const;

@@ -175,13 +175,13 @@ std::optional<ArbiterChange> LockstepClock::change_at(std::int64_t step) const {
   return schedule_.at(episode_, step);
 }
 
-void LockstepClock::publish_ticks(std::int64_t first, std::int64_t last, std::uint32_t attempt) {
+void LockstepClock::publish_ticks(std::int64_t first, std::int64_t last, std::uint32_t attempt,
+                                  bool roll_call) {
   // A live change goes with the Tick whose first step it applies before.
   std::int64_t from = first;
   for (std::int64_t step = first + 1; step <= last + 1; ++step) {
-    if (step > last || change_at(step)) {
-      publish_tick(from, static_cast<std::uint32_t>(step - 1 - from), attempt,
-                   /*roll_call=*/false);
+    if (step > last || change_at(step) || step - from > hydestoc_msg_kMaxMoreSteps) {
+      publish_tick(from, static_cast<std::uint32_t>(step - 1 - from), attempt, roll_call);
       from = step;
     }
   }
@@ -211,22 +211,38 @@ std::int64_t LockstepClock::tick_through(std::int64_t step, std::int64_t ticked,
               static_cast<double>(step) * setup_.vehicle.step_s / timing_.realtime_factor));
       wait_until([] { return false; }, due);
     }
-    publish_ticks(step, step + per_tick - 1, 0);
+    publish_ticks(step, step + per_tick - 1, 0, /*roll_call=*/false);
     ticked = step + per_tick - 1;
   }
-  // The next steps' Tick goes out as the last step ticked begins, so that
-  // their chain starts on the dynamics' state rather than on a Tick from
-  // here (one hop less per step); one Tick for several steps is fewer
-  // samples. Not while a member waits to join (it joins at a boundary with
-  // nothing ticked ahead, so that no member leaves a ticked step undone),
-  // nor past the end, nor when paced.
-  if (ticked == step && !paced && !members_->episode_over(episode_, step) &&
+  // The next steps' Tick goes out while the steps ticked before them run:
+  // the dynamics reports only each Tick's last step, and holds the next
+  // Tick by then, so each step starts on the dynamics' state rather than on
+  // a Tick from here (one hop less per step); one Tick and one StepDone
+  // for several steps are fewer samples. Not while a member waits to join
+  // (it joins at a boundary with nothing ticked ahead, so that no member
+  // leaves a ticked step undone), nor past the end, nor when paced.
+  if (ticked < step + per_tick && !paced && !members_->episode_over(episode_, step) &&
       !members_->admission_pending(episode_)) {
-    publish_ticks(step + 1, step + per_tick, 0);
-    ticked = step + per_tick;
+    publish_ticks(ticked + 1, ticked + per_tick, 0, /*roll_call=*/false);
+    ticked += per_tick;
   }
   next_step_ = ticked + 1;  // where an operator's change can still go
   return ticked;
+}
+
+void LockstepClock::note_barrier(std::int64_t step) {
+  // One StepDone can stand for several steps: each is given an equal share
+  // of the time since the barrier before them.
+  const std::optional<std::string> dynamics = members_->member_of(kDynamics);
+  if (dynamics && members_->done_by(*dynamics, episode_, step + 1) &&
+      !members_->episode_over(episode_, step))
+    return;  // the next step's barrier is seen already: one share for both
+  const Clock::time_point now = Clock::now();
+  const auto steps = static_cast<std::uint64_t>(step - last_barrier_.step);
+  step_latency_.add(std::chrono::duration<double, std::micro>(now - last_barrier_.at).count() /
+                        static_cast<double>(steps),
+                    steps);
+  last_barrier_ = {step, now};
 }
 
 CampaignColumns LockstepClock::flown_row_columns() const {
@@ -287,7 +303,6 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
       ticked = tick_through(step, ticked, paced_from);
       note_change(step);
     }
-    const Clock::time_point began = Clock::now();
     // Members still in the campaign of a clock that was killed come over
     // when that clock's lease runs out: the first start waits for them.
     const auto deadline = step < 0 && index == options_.first_episode
@@ -306,10 +321,10 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
           },
           Clock::now() + deadline);
       if (all_done) {
-        if (step >= 0) {
-          step_latency_.add(
-              std::chrono::duration<double, std::micro>(Clock::now() - began).count());
-        }
+        if (step >= 0)
+          note_barrier(step);
+        else
+          last_barrier_ = {-1, Clock::now()};
         break;
       }
       if (node_.stop().requested())
@@ -319,7 +334,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
         spdlog::info("step {} of episode {}: not done within {} ms: roll call", step, episode_,
                      deadline.count());
         roll_call = true;
-        publish_tick(step, 0, ++attempt, roll_call);
+        publish_ticks(step, ticked, ++attempt, roll_call);
         continue;
       }
       const std::string fault = members_->drop_late(episode_, step, deadline, wind_lost_);
@@ -328,11 +343,8 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
         spdlog::error("episode {}: rig fault at step {}: {}", index, step, fault);
         return rig_fault_row(index, std::max<std::int64_t>(step, 0), fault);
       }
-      if (step >= 0) {
-        publish_tick(step, 0, ++attempt, roll_call);
-        if (ticked > step)
-          publish_ticks(step + 1, ticked, attempt);  // with the new roster
-      }
+      if (step >= 0)
+        publish_ticks(step, ticked, ++attempt, roll_call);  // with the new roster
     }
     if (step >= 0 && members_->episode_over(episode_, step))
       break;

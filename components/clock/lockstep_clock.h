@@ -74,12 +74,14 @@ class LockstepClock {
   void publish_tick(std::int64_t step, std::uint32_t more_steps, std::uint32_t attempt,
                     bool roll_call);
   /// Ticks steps first .. last, a new Tick from each step with a live change.
-  void publish_ticks(std::int64_t first, std::int64_t last, std::uint32_t attempt);
+  void publish_ticks(std::int64_t first, std::int64_t last, std::uint32_t attempt, bool roll_call);
   /// Ticks what may be ticked while `step` is awaited (`ticked`: the last
   /// step ticked so far); returns the last step ticked.
   std::int64_t tick_through(std::int64_t step, std::int64_t ticked, Clock::time_point paced_from);
   /// The live change the arbiter applies before `step`, if any.
   std::optional<ArbiterChange> change_at(std::int64_t step) const;
+  /// Step `step`'s barrier is passed: its latency is recorded.
+  void note_barrier(std::int64_t step);
   /// Records the change flown from `step` on, once the step is reached.
   void note_change(std::int64_t step);
   /// Runs one episode; returns its result, or nullopt if the rig cannot go on.
@@ -116,7 +118,12 @@ class LockstepClock {
   std::optional<hydestoc_msg_EpisodeResult> result_;
   std::int64_t next_step_ = 0;  ///< the first step of this episode not ticked yet
   std::map<std::int64_t, ArbiterChange> sent_changes_;  ///< by step, this episode's
-  LatencyHistogram step_latency_;                       ///< the time each step took, to its barrier
+  LatencyHistogram step_latency_;  ///< the time each step took, barrier to barrier
+  struct Barrier {
+    std::int64_t step = -1;
+    Clock::time_point at;
+  };
+  Barrier last_barrier_;  ///< the last barrier whose steps' latency is recorded
 };
 
 }  // namespace hydestoc

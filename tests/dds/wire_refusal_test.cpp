@@ -3,7 +3,8 @@
 // stale step, and never applies it; a good one from a participant that is
 // not the roster's arbiter is never applied either; a good one from the
 // arbiter is applied at once. A Tick for too many steps is refused; one
-// for two steps is the go for both. This test plays the clock (it admits the node
+// for two steps is the go for both, and the dynamics reports the second
+// only. This test plays the clock (it admits the node
 // to its roster) and the arbiter against a real hydestoc-dynamics.
 
 #include <gtest/gtest.h>
@@ -16,6 +17,8 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 #include "components/bus/convert.h"
 #include "components/bus/dds.h"
@@ -83,6 +86,7 @@ TEST_F(WireRefusal, BadCommandsAreRefusedCountedAndNeverApplied) {
   Writer<hydestoc_msg_ActuatorCommand> commands(p);
   Reader<hydestoc_msg_VehicleState> states(p);
   Reader<hydestoc_msg_Hello> hellos(p);
+  Reader<hydestoc_msg_StepDone> dones(p);
   ws.attach(states.condition());
   ws.attach(hellos.condition());
 
@@ -163,6 +167,16 @@ TEST_F(WireRefusal, BadCommandsAreRefusedCountedAndNeverApplied) {
   EXPECT_GT(next->vy_mps, 0.0);  // full thrust beats gravity
   command(1.0, 0, 1);            // step 1: the same Tick is its go
   EXPECT_TRUE(state_of(states, ws, 2, std::chrono::seconds(10))) << "step 1 was not flown";
+  // The dynamics reports the Tick's last step only: StepDone(1), not (0).
+  std::vector<std::int64_t> reported;
+  for (int i = 0; i < 40 && (reported.empty() || reported.back() < 1); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    for (const auto& d : dones.take_all()) {
+      if (d.valid && d.sample.campaign == kCampaign)
+        reported.push_back(d.sample.step);
+    }
+  }
+  EXPECT_EQ(reported, (std::vector<std::int64_t>{-1, 1}));
   const std::string log = log_text();
   EXPECT_NE(log.find("(4 so far)"), std::string::npos) << log;
   EXPECT_NE(log.find("refused a Tick for 64 more steps (at most 63)"), std::string::npos) << log;
