@@ -5,20 +5,20 @@
 //
 // It waits for the members the campaign needs (naming the missing ones at
 // the start-up deadline), then runs each episode: EpisodeStart, every
-// member's StepDone(-1), and for each step k the dynamics' StepDone(k),
-// which stands for all (its input is the end of the step's chain); one
-// Tick, sent ahead, is the go for several steps. If a StepDone misses the
-// step deadline, a roll call (a Tick again) asks every member for its
-// StepDone(k), and a member whose StepDone then misses the deadline is
-// lost: an optional one (a guidance source, wind) is dropped and the step's
-// barrier re-run with the smaller roster (the arbiter falls back); a
-// required one (dynamics, sensor, arbiter), or the last guidance source,
-// aborts the episode as a rig fault, and the campaign goes on if a
-// replacement joins within the rejoin time (the lost member itself, come
-// back from a freeze, counts), or stops naming it. One member per role: a
-// second one is not admitted (and acts on nothing). New members are
-// admitted at step boundaries; one serving a source already on the
-// roster takes it over and the old one retires. Operator requests
+// member's StepDone(-1), and the steps: one Tick, sent ahead, is the go
+// for several, and the dynamics' StepDone at the last of them stands for
+// every member and step (its input is the end of each step's chain). If it
+// misses the step deadline, a roll call (a Tick again) asks every member
+// for its StepDone of each step ticked, and a member whose StepDone then
+// misses the deadline is lost: an optional one (a guidance source, wind)
+// is dropped and the step's barrier re-run with the smaller roster (the
+// arbiter falls back); a required one (dynamics, sensor, arbiter), or the
+// last guidance source, aborts the episode as a rig fault, and the
+// campaign goes on if a replacement joins within the rejoin time (the lost
+// member itself, come back from a freeze, counts), or stops naming it. One
+// member per role: a second one is not admitted (and acts on nothing). New
+// members are admitted at step boundaries; one serving a source already on
+// the roster takes it over and the old one retires. Operator requests
 // (hydestoc-ctl) are answered and scheduled (operator_desk.h). Who is on
 // the rig, and whom a late step blames, is membership.h's. Results are
 // written exactly as the local rig writes them.
@@ -73,7 +73,8 @@ class LockstepClock {
   /// its StepDone.
   void publish_tick(std::int64_t step, std::uint32_t more_steps, std::uint32_t attempt,
                     bool roll_call);
-  /// Ticks steps first .. last, a new Tick from each step with a live change.
+  /// Ticks steps first .. last: a new Tick from each step with a live
+  /// change, and after kMaxMoreSteps more.
   void publish_ticks(std::int64_t first, std::int64_t last, std::uint32_t attempt, bool roll_call);
   /// Ticks what may be ticked while `step` is awaited (`ticked`: the last
   /// step ticked so far); returns the last step ticked.

@@ -4,10 +4,9 @@
 # the same shape (hydestoc-bench-relay: same topics, QoS and lockstep
 # member, no logic) and against the same set under DDS Security
 # (launch/credentials.sh: its default, with --data sign and with --metadata
-# encrypt). Each round
-# runs every variant once, in turn, alone on the machine (idle DDS processes
-# cost rate); the ratios are taken within a round, so that the machine's
-# drift between rounds cancels. Prints each run's lockstep line, the
+# encrypt). Each round runs every variant once, in turn, alone on the
+# machine (idle DDS processes cost rate); the ratios are taken within a
+# round, so that the machine's drift between rounds cancels. Prints each run's lockstep line, the
 # per-round ratios to the full set and their medians.
 #   tests/bench/dds_bench.sh [EPISODES] [ROUNDS]
 set -euo pipefail

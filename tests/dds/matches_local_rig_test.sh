@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Over real processes, the DDS campaign's episodes.csv and summary.json are
 # byte-identical to the local rig's: plain, with a scheduled live change (and
-# one at an episode's last step) whatever the steps per Tick, with
-# the side thrusters modulated, HYDESTOC with a blended handover, and the
-# MPC source, with a scheduled live swap from pid to mpc.
+# one at an episode's last step) whatever the steps per Tick, with the side
+# thrusters modulated, HYDESTOC with a blended handover, and the MPC source,
+# with a scheduled live swap from pid to mpc.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 flags=(--controller pid --scenario reference --episodes 3 --seed 21)
 "$root/launch/montecarlo.sh" pid "${flags[@]}" --out "$work/dds" --log-level warn > /dev/null ||

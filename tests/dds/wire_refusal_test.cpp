@@ -4,8 +4,8 @@
 // not the roster's arbiter is never applied either; a good one from the
 // arbiter is applied at once. A Tick for too many steps is refused; one
 // for two steps is the go for both, and the dynamics reports the second
-// only. This test plays the clock (it admits the node
-// to its roster) and the arbiter against a real hydestoc-dynamics.
+// only. This test plays the clock (it admits the node to its roster) and
+// the arbiter against a real hydestoc-dynamics.
 
 #include <gtest/gtest.h>
 #include <signal.h>
