@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Faults over real processes: a killed optional member is dropped and the
-# campaign completes; a killed required member is a rig fault and the clock
+# campaign completes (a frozen one too, unpaced); a killed required member is a rig fault and the clock
 # exits non-zero naming it, within seconds; a member missing at the start is
 # named at the start-up deadline.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
@@ -19,6 +19,25 @@ grep -q "dropped optional member wind" "$work/a/clock.log" || fail "no drop logg
 [ "$(awk -F, 'NR > 1 && $8 != "rig_fault"' "$work/a/run/episodes.csv" | wc -l)" -eq 2 ] ||
   fail "expected 2 flown episodes: $(cat "$work/a/run/episodes.csv")"
 grep -q rig_fault "$work/a/run/episodes.csv" && fail "losing wind made a rig fault"
+
+# 1c. Unpaced, one Tick for 8 steps (the default): the wind frozen
+# mid-campaign is named and dropped, the campaign completes, and the rows
+# from then on say the wind was lost. On rig 202 again, its set gone.
+stop_pids "$work/a/pids"
+up $rig "$work/g" dynamics sensor wind pid arbiter
+"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 60 --seed 4 \
+  --step-deadline 0.5 --out "$work/g/run" --log-file "$work/g/clock.log" > /dev/null 2>&1 &
+clock=$!
+for _ in $(seq 300); do grep -q "roster v" "$work/g/clock.log" 2>/dev/null && break; sleep 0.1; done
+sleep 0.5
+wind=$(pid_of "$work/g" wind)
+kill -STOP "$wind"
+wait $clock || fail "the unpaced campaign did not complete after the wind froze (exit $?)"
+kill -CONT "$wind"
+grep -q "dropped optional member wind" "$work/g/clock.log" || fail "the frozen wind was not dropped"
+[ "$(grep -c ',rig_fault,' "$work/g/run/episodes.csv")" -eq 0 ] || fail "a frozen wind made a rig fault"
+lost=$(grep -c 'gusts(lost)' "$work/g/run/episodes.csv")
+(( lost >= 1 && lost < 60 )) || fail "expected the wind lost mid-campaign, $lost rows say so"
 
 # 1b. kill -9 the DDPG process, one of two guidance sources: the arbiter
 # falls back to PID, counted, and the campaign completes.
