@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Faults over real processes: a killed optional member is dropped and the
-# campaign completes (a frozen one too, unpaced); a killed required member is a rig fault and the clock
-# exits non-zero naming it, within seconds; a member missing at the start is
-# named at the start-up deadline.
+# campaign completes (a frozen one too, unpaced); a killed required member
+# is a rig fault and the clock exits non-zero naming it, within seconds; a
+# member missing at the start is named at the start-up deadline.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
 # 1. kill -9 the wind (the optional member until DDPG exists) mid-episode.
