@@ -1,10 +1,17 @@
 add_library(hydestoc_test_main INTERFACE)
 target_link_libraries(hydestoc_test_main INTERFACE hydestoc_rig GTest::gtest_main)
 
+# hydestoc_test(NAME [RIG_LOCK LOCK] SOURCES...): its tests run one at a
+# time where they share a rig id (LOCK).
 function(hydestoc_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "RIG_LOCK" "")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE hydestoc_test_main)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(arg_RIG_LOCK)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES RESOURCE_LOCK ${arg_RIG_LOCK})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 hydestoc_test(sim_tests
@@ -67,7 +74,7 @@ if(HYDESTOC_BUILD_PYTHON)
 endif()
 
 # Integration tests over real DDS processes (loopback only).
-hydestoc_test(wire_tests dds/wire_refusal_test.cpp)
+hydestoc_test(wire_tests RIG_LOCK rig206 dds/wire_refusal_test.cpp)
 target_link_libraries(wire_tests PRIVATE hydestoc_bus)
 target_compile_definitions(wire_tests PRIVATE HYDESTOC_BIN_DIR="${PROJECT_BINARY_DIR}/components")
 # An unwelcome process writing under the members' names (integrity_test.sh).

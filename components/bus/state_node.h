@@ -40,7 +40,7 @@ int run_state_node(const NodeConfig& config, NodeRuntime& node, const std::strin
     if (!s)
       return StepStatus::kWaiting;
     // The state after the last step ends the chain: nothing is made of it
-    // (the clock ticks a step ahead, past the end it cannot foresee).
+    // (the clock ticks ahead, past the end it cannot foresee).
     if (s->done)
       return StepStatus::kEpisodeOver;
     Out out = output(from_msg(*s));

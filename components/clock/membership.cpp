@@ -245,8 +245,8 @@ bool Membership::admit(bool episode_boundary, std::uint32_t episode) {
 bool Membership::done_by(const std::string& member, std::uint32_t episode,
                          std::int64_t step) const {
   const auto d = done_.find(member);
-  // A later step done says this one is: a step's chain can start on the
-  // dynamics' state before its barrier has been seen here (ticks ahead).
+  // A later step done says this one is: one StepDone stands for a Tick's
+  // steps, and a step's chain can start before its barrier is seen here.
   return d != done_.end() && d->second.episode == episode && d->second.step >= step;
 }
 

@@ -55,7 +55,7 @@ class Membership {
   /// The roster's members that have not reported `step` of `episode`.
   std::vector<std::string> not_done(std::uint32_t episode, std::int64_t step) const;
   /// Whether the dynamics has reported that `episode` ended, at `step` or
-  /// before (it can be a step ahead of the barrier the clock awaits).
+  /// before (it can be steps ahead of the barrier the clock awaits).
   bool episode_over(std::uint32_t episode, std::int64_t step) const;
 
   /// Drops the late members of a step (after a roll call): the earliest

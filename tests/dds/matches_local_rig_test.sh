@@ -21,7 +21,7 @@ local_twin "$work/local2" "${flags[@]}" "${change[@]}"
 cmp "$work/dds2/episodes.csv" "$work/local2/episodes.csv" || fail "with a scheduled change: differ"
 cmp -s "$work/dds/episodes.csv" "$work/dds2/episodes.csv" && fail "the change changed nothing"
 # A change at the last step of an episode is flown and recorded there (the
-# clock ticks a step ahead, and still awaits that step's barrier).
+# clock ticks ahead, and still awaits that step's barrier).
 steps_column=$(head -1 "$work/local/episodes.csv" | tr ',' '\n' | grep -nx steps | cut -d: -f1)
 last=$(($(sed -n 2p "$work/local/episodes.csv" | cut -d, -f"$steps_column") - 1))
 final=(--switch-at "$last:tvc=off")

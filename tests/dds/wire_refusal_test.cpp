@@ -4,8 +4,10 @@
 // not the roster's arbiter is never applied either; a good one from the
 // arbiter is applied at once. A Tick for too many steps is refused; one
 // for two steps is the go for both, and the dynamics reports the second
-// only. This test plays the clock (it admits the node to its roster) and
-// the arbiter against a real hydestoc-dynamics.
+// only. A guidance source does no step of a Tick that lists another
+// member as the source's. These tests play the clock (they admit the node
+// to a roster) and the node's neighbour against a real hydestoc-dynamics
+// and hydestoc-pid.
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -36,20 +38,69 @@ class WireRefusal : public ::testing::Test {
   void SetUp() override {
     ensure_loopback_config();
     dir_ = testing::temp_dir("wire");
-    log_ = dir_ / "dynamics.log";
+    p_.emplace(kRig);
+    ws_.emplace(*p_);
+    rosters_.emplace(*p_);
+    starts_.emplace(*p_);
+    ticks_.emplace(*p_);
+  }
+  void TearDown() override {
+    if (child_ > 0) {
+      kill(child_, SIGTERM);
+      int status = 0;
+      waitpid(child_, &status, 0);
+    }
+    std::filesystem::remove_all(dir_);
+  }
+  /// Starts the node `binary` (of build/components) on the rig, logging to log_.
+  void start_node(const std::string& binary) {
+    log_ = dir_ / (binary + ".log");
     child_ = fork();
     if (child_ == 0) {
-      const std::string bin = std::string(HYDESTOC_BIN_DIR) + "/hydestoc-dynamics";
+      const std::string bin = std::string(HYDESTOC_BIN_DIR) + "/" + binary;
       execl(bin.c_str(), bin.c_str(), "--rig", "206", "--log-file", log_.c_str(), "--log-level",
             "info", static_cast<char*>(nullptr));
       _exit(127);
     }
   }
-  void TearDown() override {
-    kill(child_, SIGTERM);
-    int status = 0;
-    waitpid(child_, &status, 0);
-    std::filesystem::remove_all(dir_);
+  /// Plays the clock: waits for the node's Hello, then admits it as
+  /// `node_role` with this test's participant as `own_role`, and starts
+  /// episode 0. The node's member name; "" if it never announced itself.
+  std::string admit_and_start(const char* node_role, const char* own_role) {
+    Reader<hydestoc_msg_Hello> hellos(*p_);
+    std::string member;
+    std::optional<ParticipantKey> node;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (member.empty() && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      for (const auto& h : hellos.take_all()) {
+        if (h.valid && !h.sample.leaving) {
+          member = h.sample.member;
+          node = hellos.writer_participant(h.writer);
+        }
+      }
+    }
+    if (member.empty() || !node)
+      return "";
+    hydestoc_msg_Roster roster{};
+    roster.rig = kRig;
+    roster.campaign = kCampaign;
+    roster.version = 1;
+    roster.count = 2;
+    copy_text(roster.members[0], member);
+    copy_text(roster.roles[0], node_role);
+    copy_text(roster.participants[0], participant_text(*node));
+    copy_text(roster.members[1], std::string(own_role) + "-test");
+    copy_text(roster.roles[1], own_role);
+    copy_text(roster.participants[1], participant_text(p_->key()));
+    rosters_->write(roster);
+    hydestoc_msg_EpisodeStart start{};
+    start.rig = kRig;
+    start.campaign = kCampaign;
+    copy_text(start.scenario, "calm");
+    copy_text(start.wind, "none");
+    starts_->write(start);
+    return member;
   }
   std::string log_text() const {
     std::ifstream in(log_);
@@ -60,6 +111,13 @@ class WireRefusal : public ::testing::Test {
 
   std::filesystem::path dir_, log_;
   pid_t child_ = 0;
+  // This test's participant, the clock's writers (they live as long as the
+  // node's campaign: a member whose clock has gone stops on it).
+  std::optional<Participant> p_;
+  std::optional<WaitSet> ws_;
+  std::optional<Writer<hydestoc_msg_Roster>> rosters_;
+  std::optional<Writer<hydestoc_msg_EpisodeStart>> starts_;
+  std::optional<Writer<hydestoc_msg_Tick>> ticks_;
 };
 
 /// Waits up to `timeout` for a VehicleState of `step`.
@@ -78,51 +136,17 @@ std::optional<hydestoc_msg_VehicleState> state_of(Reader<hydestoc_msg_VehicleSta
 }
 
 TEST_F(WireRefusal, BadCommandsAreRefusedCountedAndNeverApplied) {
-  Participant p(kRig);
-  WaitSet ws(p);
-  Writer<hydestoc_msg_Roster> rosters(p);
-  Writer<hydestoc_msg_EpisodeStart> starts(p);
-  Writer<hydestoc_msg_Tick> ticks(p);
+  Participant& p = *p_;
+  WaitSet& ws = *ws_;
+  Writer<hydestoc_msg_Tick>& ticks = *ticks_;
   Writer<hydestoc_msg_ActuatorCommand> commands(p);
   Reader<hydestoc_msg_VehicleState> states(p);
-  Reader<hydestoc_msg_Hello> hellos(p);
   Reader<hydestoc_msg_StepDone> dones(p);
   ws.attach(states.condition());
-  ws.attach(hellos.condition());
 
-  // Wait for the node to announce itself, admit it, then start an episode.
-  std::string member;
-  std::optional<ParticipantKey> dynamics;
-  for (int i = 0; i < 200 && member.empty(); ++i) {
-    ws.wait(std::chrono::milliseconds(50));
-    for (const auto& h : hellos.take_all()) {
-      if (h.valid && !h.sample.leaving) {
-        member = h.sample.member;
-        dynamics = hellos.writer_participant(h.writer);
-      }
-    }
-  }
-  ASSERT_FALSE(member.empty()) << "hydestoc-dynamics did not join";
-  ASSERT_TRUE(dynamics);
-  // The roster: the node as the dynamics, this test's participant as the arbiter.
-  hydestoc_msg_Roster roster{};
-  roster.rig = kRig;
-  roster.campaign = kCampaign;
-  roster.version = 1;
-  roster.count = 2;
-  copy_text(roster.members[0], member);
-  copy_text(roster.roles[0], "dynamics");
-  copy_text(roster.participants[0], participant_text(*dynamics));
-  copy_text(roster.members[1], "arbiter-test");
-  copy_text(roster.roles[1], "arbiter");
-  copy_text(roster.participants[1], participant_text(p.key()));
-  rosters.write(roster);
-  hydestoc_msg_EpisodeStart start{};
-  start.rig = kRig;
-  start.campaign = kCampaign;
-  copy_text(start.scenario, "calm");
-  copy_text(start.wind, "none");
-  starts.write(start);
+  start_node("hydestoc-dynamics");
+  // The node as the dynamics, this test's participant as the arbiter.
+  ASSERT_FALSE(admit_and_start("dynamics", "arbiter").empty()) << "hydestoc-dynamics did not join";
   ASSERT_TRUE(state_of(states, ws, 0, std::chrono::seconds(10))) << "no initial state";
 
   hydestoc_msg_Tick tick{};
@@ -180,6 +204,53 @@ TEST_F(WireRefusal, BadCommandsAreRefusedCountedAndNeverApplied) {
   const std::string log = log_text();
   EXPECT_NE(log.find("(4 so far)"), std::string::npos) << log;
   EXPECT_NE(log.find("refused a Tick for 64 more steps (at most 63)"), std::string::npos) << log;
+}
+
+TEST_F(WireRefusal, AGuidanceSourceStartsAtTheFirstTickThatListsIt) {
+  // A process swapped in gets the last Ticks sent, for the process it
+  // replaces: it does no step of those.
+  Writer<hydestoc_msg_Measurement> measurements(*p_);
+  Reader<hydestoc_msg_StepDone> dones(*p_);
+  Reader<hydestoc_msg_GuidanceCommand> commands(*p_);
+  start_node("hydestoc-pid");
+  const std::string member = admit_and_start("guidance", "sensor");
+  ASSERT_FALSE(member.empty()) << "hydestoc-pid did not join";
+  bool reset = false;
+  for (int i = 0; i < 200 && !reset; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    for (const auto& d : dones.take_all())
+      reset = reset || (d.valid && d.sample.campaign == kCampaign && d.sample.step == -1);
+  }
+  ASSERT_TRUE(reset) << "hydestoc-pid did not start the episode";
+
+  auto go = [&](std::int64_t step, const std::string& serving) {
+    hydestoc_msg_Measurement m{};
+    m.rig = kRig;
+    m.campaign = kCampaign;
+    m.step = step;
+    m.y_m = 10.0;
+    m.vy_mps = -2.0;
+    measurements.write(m);
+    hydestoc_msg_Tick t{};
+    t.rig = kRig;
+    t.campaign = kCampaign;
+    t.step = step;
+    t.source_count = 1;
+    copy_text(t.sources[0], "pid");
+    copy_text(t.source_members[0], serving);
+    ticks_->write(t);
+  };
+  go(0, "pid-replaced");  // the source's member before this one
+  go(1, member);
+  std::vector<std::int64_t> steps;
+  for (int i = 0; i < 200 && (steps.empty() || steps.back() < 1); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    for (const auto& c : commands.take_all()) {
+      if (c.valid && c.sample.campaign == kCampaign)
+        steps.push_back(c.sample.step);
+    }
+  }
+  EXPECT_EQ(steps, (std::vector<std::int64_t>{1}));
 }
 
 }  // namespace
