@@ -135,6 +135,22 @@ std::optional<hydestoc_msg_VehicleState> state_of(Reader<hydestoc_msg_VehicleSta
   return std::nullopt;
 }
 
+/// The steps of this campaign's samples that `reader` takes, in order,
+/// until one of step `last` (or 10 s).
+template <typename T>
+std::vector<std::int64_t> steps_through(Reader<T>& reader, std::int64_t last) {
+  std::vector<std::int64_t> steps;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while ((steps.empty() || steps.back() != last) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    for (const auto& t : reader.take_all()) {
+      if (t.valid && t.sample.campaign == kCampaign)
+        steps.push_back(t.sample.step);
+    }
+  }
+  return steps;
+}
+
 TEST_F(WireRefusal, BadCommandsAreRefusedCountedAndNeverApplied) {
   Participant& p = *p_;
   WaitSet& ws = *ws_;
@@ -192,15 +208,7 @@ TEST_F(WireRefusal, BadCommandsAreRefusedCountedAndNeverApplied) {
   command(1.0, 0, 1);            // step 1: the same Tick is its go
   EXPECT_TRUE(state_of(states, ws, 2, std::chrono::seconds(10))) << "step 1 was not flown";
   // The dynamics reports the Tick's last step only: StepDone(1), not (0).
-  std::vector<std::int64_t> reported;
-  for (int i = 0; i < 40 && (reported.empty() || reported.back() < 1); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    for (const auto& d : dones.take_all()) {
-      if (d.valid && d.sample.campaign == kCampaign)
-        reported.push_back(d.sample.step);
-    }
-  }
-  EXPECT_EQ(reported, (std::vector<std::int64_t>{-1, 1}));
+  EXPECT_EQ(steps_through(dones, 1), (std::vector<std::int64_t>{-1, 1}));
   const std::string log = log_text();
   EXPECT_NE(log.find("(4 so far)"), std::string::npos) << log;
   EXPECT_NE(log.find("refused a Tick for 64 more steps (at most 63)"), std::string::npos) << log;
@@ -215,13 +223,8 @@ TEST_F(WireRefusal, AGuidanceSourceStartsAtTheFirstTickThatListsIt) {
   start_node("hydestoc-pid");
   const std::string member = admit_and_start("guidance", "sensor");
   ASSERT_FALSE(member.empty()) << "hydestoc-pid did not join";
-  bool reset = false;
-  for (int i = 0; i < 200 && !reset; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    for (const auto& d : dones.take_all())
-      reset = reset || (d.valid && d.sample.campaign == kCampaign && d.sample.step == -1);
-  }
-  ASSERT_TRUE(reset) << "hydestoc-pid did not start the episode";
+  ASSERT_EQ(steps_through(dones, -1), (std::vector<std::int64_t>{-1}))
+      << "hydestoc-pid did not start the episode";
 
   auto go = [&](std::int64_t step, const std::string& serving) {
     hydestoc_msg_Measurement m{};
@@ -242,15 +245,7 @@ TEST_F(WireRefusal, AGuidanceSourceStartsAtTheFirstTickThatListsIt) {
   };
   go(0, "pid-replaced");  // the source's member before this one
   go(1, member);
-  std::vector<std::int64_t> steps;
-  for (int i = 0; i < 200 && (steps.empty() || steps.back() < 1); ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    for (const auto& c : commands.take_all()) {
-      if (c.valid && c.sample.campaign == kCampaign)
-        steps.push_back(c.sample.step);
-    }
-  }
-  EXPECT_EQ(steps, (std::vector<std::int64_t>{1}));
+  EXPECT_EQ(steps_through(commands, 1), (std::vector<std::int64_t>{1}));
 }
 
 }  // namespace
