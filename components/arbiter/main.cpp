@@ -17,6 +17,7 @@
 #include "components/bus/node_setup.h"
 #include "components/bus/roles.h"
 #include "components/bus/step_cache.h"
+#include "components/bus/wire_counts.h"
 #include "sim/base/input_error.h"
 
 using namespace hydestoc;       // NOLINT: a node's main
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
           if (!m)
             return StepStatus::kWaiting;
           GuidanceCommands in;
-          for (std::uint32_t i = 0; i < std::min<std::uint32_t>(t.source_count, 4); ++i) {
+          for (std::uint32_t i = 0; i < source_count(t); ++i) {
             // The command of the member the Tick names, from the process
             // that announced that member: a source's name is bound to it.
             const hydestoc_msg_GuidanceCommand* c =

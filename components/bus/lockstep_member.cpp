@@ -8,6 +8,7 @@
 #include "components/bus/convert.h"
 #include "components/bus/listener_delivery.h"
 #include "components/bus/roles.h"
+#include "components/bus/wire_counts.h"
 
 namespace hydestoc::bus {
 
@@ -111,7 +112,7 @@ void LockstepMember::begin_episode(const hydestoc_msg_EpisodeStart& start,
 }
 
 bool LockstepMember::misstates_me(const hydestoc_msg_Roster& roster) const {
-  for (std::uint32_t i = 0; i < std::min<std::uint32_t>(roster.count, 16); ++i) {
+  for (std::uint32_t i = 0; i < member_count(roster); ++i) {
     if (name_ == roster.members[i] && own_participant_ != roster.participants[i])
       return true;
   }
@@ -119,7 +120,7 @@ bool LockstepMember::misstates_me(const hydestoc_msg_Roster& roster) const {
 }
 
 bool LockstepMember::lists_me(const hydestoc_msg_Tick& tick) const {
-  for (std::uint32_t i = 0; i < std::min<std::uint32_t>(tick.source_count, 4); ++i) {
+  for (std::uint32_t i = 0; i < source_count(tick); ++i) {
     if (name_ == tick.source_members[i])
       return true;
   }
@@ -165,7 +166,7 @@ void LockstepMember::on_wake() {
       place.clock_participant = rosters_.writer_participant(r.writer);
     place.senders.update(r.sample);
     bool on = false;
-    for (std::uint32_t i = 0; i < std::min<std::uint32_t>(r.sample.count, 16); ++i) {
+    for (std::uint32_t i = 0; i < member_count(r.sample); ++i) {
       on = on || name_ == r.sample.members[i];
     }
     // Another clock's roster is kept too (its episode start waits until

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 
+#include "components/bus/wire_counts.h"
+
 namespace hydestoc::bus {
 
 void RosterSenders::update(const hydestoc_msg_Roster& roster) {
   entries_.clear();
-  for (std::uint32_t i = 0; i < std::min<std::uint32_t>(roster.count, 16); ++i) {
+  for (std::uint32_t i = 0; i < member_count(roster); ++i) {
     entries_.push_back(
         Entry{roster.members[i], roster.roles[i], parse_participant(roster.participants[i])});
   }

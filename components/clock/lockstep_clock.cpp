@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "components/bus/convert.h"
 #include "components/bus/node_setup.h"
@@ -149,9 +150,10 @@ void LockstepClock::publish_tick(std::int64_t step, std::uint32_t more_steps, st
   t.step = step;
   t.more_steps = more_steps;
   t.attempt = attempt;
+  // Membership admits at most kMaxSources, refusing a further one by name.
   for (const auto& [source, member] : members_->sources()) {
-    if (t.source_count == 4)
-      break;
+    if (t.source_count == hydestoc_msg_kMaxSources)
+      throw std::logic_error("the roster holds more guidance sources than a Tick carries");
     copy_text(t.sources[t.source_count], source);
     copy_text(t.source_members[t.source_count], member);
     ++t.source_count;

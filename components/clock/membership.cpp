@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "components/arbiter/guidance_rule.h"
 #include "components/bus/convert.h"
@@ -124,7 +125,11 @@ void Membership::publish_roster(std::uint32_t campaign, std::uint64_t started_us
   r.clock_started_us = started_us;
   r.version = ++roster_version_;
   const std::vector<std::string> members = roster();
-  r.count = static_cast<std::uint32_t>(std::min<std::size_t>(members.size(), 16));
+  // The roles are four and the sources at most kMaxSources (admit()).
+  static_assert(4 + hydestoc_msg_kMaxSources <= hydestoc_msg_kMaxRosterMembers);
+  if (members.size() > hydestoc_msg_kMaxRosterMembers)
+    throw std::logic_error("the roster holds more members than a Roster carries");
+  r.count = static_cast<std::uint32_t>(members.size());
   for (std::uint32_t i = 0; i < r.count; ++i) {
     bus::copy_text(r.members[i], members[i]);
     const auto m = known_.find(members[i]);
@@ -187,13 +192,29 @@ Membership::Admission Membership::admission(const std::string& name, const Membe
     const auto d = done_.find(name);
     const bool ready = episode_boundary ||
                        (d != done_.end() && d->second.episode == episode && d->second.step >= -1);
-    return ready ? Admission::kSource : Admission::kNone;
+    if (!ready)
+      return Admission::kNone;
+    return fits_the_tick(m.source) ? Admission::kSource : Admission::kOverLimit;
   }
   if (roles_.count(m.role))
     return Admission::kSecond;
   if ((episode_boundary || m.role == kWind) && (m.role != kWind || wind_needed_))
     return Admission::kRole;
   return Admission::kNone;
+}
+
+bool Membership::fits_the_tick(const std::string& source) const {
+  if (sources_.count(source))
+    return true;  // a hand-over
+  // Slots are kept for the sources the campaign needs (pid always) that no
+  // member serves yet, so that an extra source never crowds one out.
+  std::size_t kept = 0;
+  std::set<std::string> needed = needed_sources_;
+  needed.insert(kPidSource);
+  for (const std::string& n : needed)
+    kept += n != source && !sources_.count(n);
+  const std::size_t free = hydestoc_msg_kMaxSources - sources_.size();
+  return needed.count(source) ? free >= 1 : free > kept;
 }
 
 bool Membership::admission_pending(std::uint32_t episode) const {
@@ -227,6 +248,17 @@ bool Membership::admit(bool episode_boundary, std::uint32_t episode) {
         if (second_members_.insert(name).second) {
           spdlog::warn("{}: a second {} on rig {}, not admitted while {} serves it (one per role)",
                        name, m.role, node_.rig(), roles_.at(m.role));
+        }
+        break;
+      case Admission::kOverLimit:
+        if (over_limit_.insert(name).second) {
+          std::vector<std::string> served;
+          for (const auto& [source, member] : sources_)
+            served.push_back(source);
+          spdlog::error(
+              "{}: guidance source '{}' not admitted: a Tick carries at most {} guidance sources "
+              "(served: {}; the rest kept for those the campaign needs)",
+              name, m.source, hydestoc_msg_kMaxSources, joined(served));
         }
         break;
       case Admission::kRole:

@@ -85,9 +85,13 @@ class Membership {
   };
 
   /// What admit() does with announced member `name` now (`on`: the roster).
-  enum class Admission { kNone, kSource, kRole, kSecond };
+  /// kOverLimit: a new source while the Tick's kMaxSources are all taken.
+  enum class Admission { kNone, kSource, kRole, kSecond, kOverLimit };
   Admission admission(const std::string& name, const Member& m, const std::vector<std::string>& on,
                       bool episode_boundary, std::uint32_t episode) const;
+  /// Whether a member serving `source` can be admitted without a Tick
+  /// listing more than kMaxSources sources.
+  bool fits_the_tick(const std::string& source) const;
   void take_hellos();
   std::vector<std::string> roster() const;
 
@@ -108,6 +112,7 @@ class Membership {
   std::set<std::string> dropped_;         ///< a lost dynamics, sensor or arbiter: may come back
   std::set<std::string> second_members_;  ///< announced for a role that is served (warned once)
   std::set<std::string> impostors_;       ///< names announced by a second participant (warned once)
+  std::set<std::string> over_limit_;      ///< sources past the Tick's kMaxSources (warned once)
   std::int64_t foreign_ = 0;  ///< samples under a member's name from another participant
   std::map<std::string, Done> done_;
   // The roster: one member per role, one per guidance source.

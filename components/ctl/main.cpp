@@ -16,6 +16,7 @@
 #include "components/bus/convert.h"
 #include "components/bus/node_runtime.h"
 #include "components/bus/topic_traits.h"
+#include "components/bus/wire_counts.h"
 #include "sim/base/input_error.h"
 #include "sim/base/rng.h"
 #include "sim/base/tool_main.h"
@@ -70,7 +71,7 @@ int watch_roster(NodeRuntime& node, const std::string& wait_member, const std::s
         continue;
       bool has = false, gone = true;
       std::string names;
-      for (std::uint32_t i = 0; i < std::min<std::uint32_t>(r.sample.count, 16); ++i) {
+      for (std::uint32_t i = 0; i < member_count(r.sample); ++i) {
         names += fmt::format("{}{}", names.empty() ? "" : " ", r.sample.members[i]);
         has = has || wait_member == r.sample.members[i];
         gone = gone && wait_gone != r.sample.members[i];

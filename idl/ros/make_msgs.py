@@ -13,7 +13,7 @@ from pathlib import Path
 
 PRIMITIVES = {"boolean": "bool", "uint8": "uint8", "int32": "int32", "uint32": "uint32",
               "int64": "int64", "uint64": "uint64", "double": "float64"}
-FIELD = re.compile(r"^\s*(?:@key\s+)?(\w+)(?:<(\d+)>)?\s+(\w+)(?:\[(\d+)\])?;\s*(?://\s*(.*))?$")
+FIELD = re.compile(r"^\s*(?:@key\s+)?(\w+)(?:<(\d+)>)?\s+(\w+)(?:\[(\w+)\])?;\s*(?://\s*(.*))?$")
 
 
 def msg_type(idl_type, bound, structs):
@@ -29,6 +29,8 @@ def msg_type(idl_type, bound, structs):
 def main(idl_file, out_dir):
     text = Path(idl_file).read_text()
     structs = re.findall(r"^struct (\w+) \{", text, re.M)
+    # An array's size may be a constant of the IDL (const long kMaxSources = 4;).
+    consts = dict(re.findall(r"^const long (\w+) = (\d+);", text, re.M))
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     for name, body in re.findall(r"^struct (\w+) \{\n(.*?)^\};", text, re.M | re.S):
@@ -40,6 +42,10 @@ def main(idl_file, out_dir):
             if not m:
                 sys.exit(f"{idl_file}: struct {name}: cannot read '{line.strip()}'")
             idl_type, bound, field, count, comment = m.groups()
+            if count and not count.isdigit():
+                if count not in consts:
+                    sys.exit(f"{idl_file}: struct {name}: {field}: no constant '{count}'")
+                count = consts[count]
             t = msg_type(idl_type, bound, structs) + (f"[{count}]" if count else "")
             lines.append(f"{t} {field}" + (f"  # {comment}" if comment else ""))
         (out / f"{name}.msg").write_text("\n".join(lines) + "\n")

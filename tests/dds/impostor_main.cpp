@@ -22,6 +22,7 @@
 #include "components/bus/node_runtime.h"
 #include "components/bus/roles.h"
 #include "components/bus/topic_traits.h"
+#include "components/bus/wire_counts.h"
 #include "sim/base/tool_main.h"
 
 using namespace hydestoc;       // NOLINT: a tool's main
@@ -46,7 +47,7 @@ struct Forger {
         tick(p) {}
 
   void announce_as(const hydestoc_msg_Roster& r) {
-    for (std::uint32_t i = 0; i < std::min<std::uint32_t>(r.count, 16); ++i) {
+    for (std::uint32_t i = 0; i < member_count(r); ++i) {
       hydestoc_msg_Hello h{};
       h.rig = r.rig;
       copy_text(h.member, r.members[i]);
@@ -56,7 +57,7 @@ struct Forger {
       hello.write(h);
     }
     hydestoc_msg_Roster forged = r;
-    for (std::uint32_t i = 0; i < std::min<std::uint32_t>(r.count, 16); ++i)
+    for (std::uint32_t i = 0; i < member_count(r); ++i)
       copy_text(forged.participants[i], self);
     roster.write(forged);
   }
@@ -68,7 +69,7 @@ struct Forger {
   }
 
   void answer(const hydestoc_msg_Tick& t, const std::vector<std::string>& members) {
-    for (std::uint32_t i = 0; i < std::min<std::uint32_t>(t.source_count, 4); ++i) {
+    for (std::uint32_t i = 0; i < source_count(t); ++i) {
       hydestoc_msg_GuidanceCommand c{};
       stamp_step(c, t);
       copy_text(c.source, t.sources[i]);
@@ -158,8 +159,7 @@ int main(int argc, char** argv) {
       for (const auto& r : rosters.take_all()) {
         if (!r.valid || !announced.insert(r.sample.version).second)
           continue;
-        members.assign(r.sample.members,
-                       r.sample.members + std::min<std::uint32_t>(r.sample.count, 16));
+        members.assign(r.sample.members, r.sample.members + member_count(r.sample));
         forger.announce_as(r.sample);
       }
       for (const auto& s : starts.take_all()) {
