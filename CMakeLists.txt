@@ -147,7 +147,8 @@ install(FILES README.md DESTINATION share/doc/hydestoc)
 # laws and the trainer: find_package(hydestoc CONFIG) gives hydestoc::rig,
 # hydestoc::training, ... and hydestoc_CONFIG_DIR (the shipped
 # configuration). The DDS layer stays the nodes' own.
-set(hydestoc_exported base tool vehicle simbody_model sim components ${hydestoc_guidance_sources} rig training)
+set(hydestoc_exported base tool vehicle simbody_model sim guidance components ${hydestoc_guidance_sources}
+  source_registry rig training)
 foreach(name ${hydestoc_exported})
   set_target_properties(hydestoc_${name} PROPERTIES EXPORT_NAME ${name})
   list(APPEND hydestoc_exported_targets hydestoc_${name})

@@ -102,3 +102,7 @@ else()
   add_test(NAME fuzz.parsers_and_wire COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh)
   set_tests_properties(fuzz.parsers_and_wire PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
 endif()
+
+# The structure: the layer order of the sources (docs/architecture.md).
+add_test(NAME structure.layers_go_down
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/layers_test.sh)

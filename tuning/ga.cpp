@@ -11,6 +11,7 @@
 #include <optional>
 #include <sstream>
 
+#include "components/ddpg/ddpg_source.h"
 #include "components/ddpg/policy.h"
 #include "components/rig/campaign.h"
 #include "sim/actuators.h"

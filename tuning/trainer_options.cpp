@@ -1,5 +1,7 @@
 #include "tuning/trainer_options.h"
 
+#include "components/ddpg/policy.h"
+
 namespace hydestoc {
 
 void add_trainer_overrides(CLI::App& app, TrainerOverrides& o) {

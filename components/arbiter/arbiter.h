@@ -18,9 +18,10 @@
 #include <optional>
 #include <string>
 
-#include "components/arbiter/guidance_rule.h"
 #include "components/arbiter/handover_blend.h"
 #include "components/arbiter/side_modulation.h"
+#include "components/guidance/arbiter_change.h"
+#include "components/guidance/guidance_rule.h"
 #include "sim/signals.h"
 #include "sim/vehicle_config.h"
 
@@ -35,22 +36,6 @@ struct ArbiterSettings {
   SideModulation side_modulation = SideModulation::kOff;
 };
 
-/// A live change: any of the rule ("mode"), h_switch and TVC.
-struct ArbiterChange {
-  std::optional<GuidanceRule> rule;
-  std::optional<double> h_switch_m;
-  std::optional<bool> tvc;
-};
-
-/// Parses "mode=pid", "h_switch=5", "tvc=off", or several joined by '+'
-/// ("mode=ddpg/mpc+h_switch=5"; a mode is a rule name); an unknown key or
-/// value is refused naming
-/// `what`.
-ArbiterChange parse_change(const std::string& text, const std::string& what);
-/// The change as parse_change() reads it back ("mode=pid+tvc=off").
-std::string change_text(const ArbiterChange& change);
-/// `earlier` then `later` as one change (what `later` sets wins).
-ArbiterChange merged(ArbiterChange earlier, const ArbiterChange& later);
 /// `settings` with `change` applied.
 ArbiterSettings changed(ArbiterSettings settings, const ArbiterChange& change);
 

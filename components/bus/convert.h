@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "components/arbiter/arbiter.h"
+#include "components/guidance/arbiter_change.h"
 #include "lander.h"
 #include "sim/episode_result.h"
 #include "sim/signals.h"

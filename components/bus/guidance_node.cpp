@@ -6,6 +6,7 @@
 #include "components/bus/lockstep_member.h"
 #include "components/bus/roles.h"
 #include "components/bus/step_cache.h"
+#include "sim/base/config_dir.h"
 
 namespace hydestoc::bus {
 
@@ -49,6 +50,26 @@ int run_guidance_node(const NodeConfig& config, NodeRuntime& node, const std::st
                         h);
   member_name = member.name();
   return member.run(node.stop());
+}
+
+int run_source_node(int argc, char** argv, const SourceKind& kind) {
+  const std::string program = "hydestoc-" + kind.name;
+  std::string source = kind.name;
+  std::filesystem::path file;
+  return run_node(
+      argc, argv, program.c_str(), kind.node_help.c_str(),
+      [&](CLI::App& app) {
+        CLI::Option* settings = app.add_option(kind.settings_flag, file, kind.settings_help);
+        if (kind.shipped_file.empty())
+          settings->required();
+        app.add_option("--source", source, "the guidance source name it serves")
+            ->capture_default_str();
+      },
+      [&](const NodeConfig& config, NodeRuntime& node) {
+        return run_guidance_node(
+            config, node, source,
+            kind.load(or_shipped(file, kind.shipped_file.c_str()), config.vehicle)());
+      });
 }
 
 }  // namespace hydestoc::bus

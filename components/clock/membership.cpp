@@ -5,9 +5,9 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "components/arbiter/guidance_rule.h"
 #include "components/bus/convert.h"
 #include "components/bus/roles.h"
+#include "components/guidance/guidance_rule.h"
 
 namespace hydestoc {
 namespace {

@@ -2,10 +2,9 @@
 //   Measurement(k) -> GuidanceCommand(k) of source "pid" (every step, selected
 //   or not, so that a hand-over is bumpless).
 
-#include "components/arbiter/arbiter.h"
 #include "components/bus/guidance_node.h"
-#include "components/pid/pid.h"
-#include "components/rig/guidance_source.h"
+#include "components/guidance/guidance_rule.h"
+#include "components/pid/pid_source.h"
 
 using namespace hydestoc;       // NOLINT: a node's main
 using namespace hydestoc::bus;  // NOLINT

@@ -2,10 +2,19 @@
 
 #include <fmt/format.h>
 
+#include "components/pid/pid_source.h"
 #include "components/rig/results.h"
 #include "sim/base/input_error.h"
 
 namespace hydestoc {
+
+std::map<std::string, GuidanceSource> make_guidance_sources(const RigSetup& setup) {
+  std::map<std::string, GuidanceSource> sources;
+  sources.emplace(kPidSource, pid_source(setup.gains, setup.vehicle));
+  for (const auto& [name, make] : setup.sources)
+    sources.emplace(name, make());
+  return sources;
+}
 
 ScheduledChange parse_scheduled_change(const std::string& text, const std::string& what) {
   const auto colon = text.find(':');

@@ -1,11 +1,11 @@
 #pragma once
 
 // The local rig: every component's logic driven in-process, in the lockstep
-// order of DESIGN.md. For step k:
+// order of the lockstep (docs/architecture.md). For step k:
 //   1. scheduled live changes for step k reach the arbiter;
 //   2. wind turns VehicleState_k into WindForce_k; the sensor turns it into
 //      Measurement_k;
-//   3. every guidance source (guidance_source.h: the PID, and each other
+//   3. every guidance source (components/guidance/guidance_source.h: the PID, and each other
 //      source the campaign has) turns Measurement_k into its command,
 //      every step, selected or not, so that a hand-over is bumpless;
 //   4. the arbiter selects ActuatorCommand_k;
@@ -22,8 +22,8 @@
 
 #include "components/arbiter/arbiter.h"
 #include "components/dynamics/dynamics.h"
+#include "components/guidance/guidance_source.h"
 #include "components/pid/pid.h"
-#include "components/rig/guidance_source.h"
 #include "components/sensor/sensor.h"
 #include "components/wind/wind.h"
 #include "sim/scenario.h"
@@ -39,6 +39,13 @@ struct ScheduledChange {
 
 /// Parses "STEP:CHANGE" (parse_change() for CHANGE); refused naming `what`.
 ScheduledChange parse_scheduled_change(const std::string& text, const std::string& what);
+
+/// What a source was made from, for the record (campaign.json).
+struct SourceSettingsRecord {
+  std::string file;  ///< as given, or the shipped file's name
+  bool shipped = false;
+  std::uint64_t digest = 0;  ///< FNV-1a 64 of the bytes loaded
+};
 
 struct RigSetup {
   VehicleConfig vehicle;
@@ -58,6 +65,9 @@ struct RigSetup {
 };
 
 /// One step as the rig saw it, for trajectory files.
+/// The sources `setup` has, by name: pid always, and one of each maker.
+std::map<std::string, GuidanceSource> make_guidance_sources(const RigSetup& setup);
+
 struct StepRecord {
   const VehicleState& state;
   const Measurement& measurement;

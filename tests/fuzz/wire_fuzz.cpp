@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "components/arbiter/guidance_rule.h"
+#include "components/guidance/guidance_rule.h"
 #include "components/bus/convert.h"
 #include "tests/fuzz/refused_or_done.h"
 

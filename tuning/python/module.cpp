@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "components/ddpg/policy.h"
 #include "components/ddpg/reward_shaping.h"
 #include "components/rig/campaign.h"
 #include "components/rig/local_rig.h"

@@ -9,7 +9,7 @@
 #include <stdexcept>
 
 #include "components/arbiter/arbiter.h"
-#include "components/rig/guidance_source.h"
+#include "components/guidance/guidance_source.h"
 #include "sim/base/input_error.h"
 
 namespace py = pybind11;

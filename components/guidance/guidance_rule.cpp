@@ -1,4 +1,4 @@
-#include "components/arbiter/guidance_rule.h"
+#include "components/guidance/guidance_rule.h"
 
 #include <fmt/format.h>
 

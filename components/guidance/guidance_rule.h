@@ -8,7 +8,7 @@
 // A source the rule wants that sent no usable command falls back in a fixed
 // order: the rule's other source, then "pid", then any other source there,
 // by name. The rule names sources without knowing them: which sources there
-// are is the rig's registry (components/rig/guidance_source.h) and, over
+// are is the registry (components/guidance/guidance_source.h) and, over
 // DDS, the roster.
 
 #include <string>

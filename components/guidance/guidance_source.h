@@ -1,26 +1,30 @@
 #pragma once
 
-// The guidance laws as sources (components/arbiter/guidance_law.h) and their
-// registry, the one place that knows each source: its name, the flag of its
-// settings file and the file's shipped default, and how to make it. The
-// campaign options, both rigs, the trainer, the Python module and every DDS
-// guidance node take a source's flag and law from here, so adding a law adds
-// an entry here and nothing to them.
+// A guidance law as a source of commands, as both rigs and every guidance
+// node drive one: a reset for each episode and a command for each
+// measurement (none when it has no usable one: the arbiter falls back).
+// And the registry of the source kinds besides the rig's PID: each law's
+// folder gives its kind (components/<law>/<law>_source.h), and the build
+// lists the laws (hydestoc_guidance_sources, components/CMakeLists.txt),
+// so that the campaign options, both rigs, the trainer, the Python module
+// and every DDS guidance node know a law from its entry alone.
 
-#include <cstdint>
 #include <filesystem>
 #include <functional>
-#include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
 
-#include "components/arbiter/guidance_law.h"
-#include "components/ddpg/policy.h"
-#include "components/pid/pid.h"
+#include "sim/signals.h"
 #include "sim/vehicle_config.h"
 
 namespace hydestoc {
+
+struct GuidanceSource {
+  std::function<void()> reset;
+  std::function<std::optional<ActuatorCommand>(const Measurement&)> command;
+};
 
 /// Makes a fresh source, with state of its own, for each rig that flies it;
 /// the settings are loaded once, when the maker is.
@@ -39,30 +43,16 @@ struct SourceKind {
   std::function<SourceMaker(const std::filesystem::path& file, const VehicleConfig& vehicle)> load;
 };
 
-/// What a source was made from, for the record (campaign.json).
-struct SourceSettingsRecord {
-  std::string file;  ///< as given, or the shipped file's name
-  bool shipped = false;
-  std::uint64_t digest = 0;  ///< FNV-1a 64 of the bytes loaded
-};
-
-/// Every source kind, by name.
+/// Every source kind of this build, in the order of its list of laws (the
+/// definition is generated from that list).
 const std::vector<SourceKind>& guidance_source_kinds();
 /// Every source a rig can have: pid, then each kind's, in the registry's order.
 std::vector<std::string> guidance_source_names();
 /// The same as a set: the flown_elsewhere of a rig whose sources are all
-/// other processes (make_rig_setup(), campaign.h).
+/// other processes.
 std::set<std::string> all_source_names();
 /// The kind named `name`; an unknown one is refused naming `what` and the
 /// sources there are.
 const SourceKind& guidance_source_kind(const std::string& name, const std::string& what);
-
-GuidanceSource pid_source(const PidGains& gains, const VehicleConfig& vehicle);
-/// The DDPG source of a policy held in memory (the trainer's, the GA's).
-SourceMaker policy_source_maker(const Policy& policy, const VehicleConfig& vehicle);
-
-struct RigSetup;
-/// The sources `setup` has, by name: pid always, and one of each maker.
-std::map<std::string, GuidanceSource> make_guidance_sources(const RigSetup& setup);
 
 }  // namespace hydestoc
