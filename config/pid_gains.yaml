@@ -1,4 +1,4 @@
-# The reference three-loop PID of vehicle.md (config/FORMATS.md).
+# The reference three-loop PID of the study (docs/guidance.md; config/FORMATS.md).
 # Each loop: out = kp*e + ki*I + kd*e', I the running sum of e over steps
 # (no dt, as in the original) clamped to +-integral_limit (the anti-windup).
 integral_limit: 3.0

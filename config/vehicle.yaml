@@ -1,4 +1,4 @@
-# The reference vehicle and scene of shared/reference/vehicle.md, SI units.
+# The reference vehicle and scene of the study (docs/vehicle-model.md), SI units.
 # Body-frame points: origin at the body's bottom centre (the gimbal), y along
 # the axis, x to the right. Every key is required; unknown keys are refused.
 # The format is documented in config/FORMATS.md.

@@ -1,6 +1,6 @@
 #pragma once
 
-// The actuator table of vehicle.md: from commands to forces and flow.
+// The actuator table (docs/vehicle-model.md): from commands to forces and flow.
 //   main engine: fe <= 0 off; else throttle p = offset + gain*fe, thrust
 //     p*T_max (times a noise factor), plus a lateral force (noise) of
 //     U(lo, hi)*thrust perpendicular to the nozzle;

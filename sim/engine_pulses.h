@@ -1,6 +1,6 @@
 #pragma once
 
-// The main engine burns off or from its minimum throttle up (vehicle.md:
+// The main engine burns off or from its minimum throttle up (docs/vehicle-model.md:
 // p = offset + gain*fe for fe > 0), so a law cannot ask it for less than the
 // minimum, whose thrust outweighs the vehicle near the ground. A throttle
 // below the minimum flies as a deterministic train of off and minimum steps

@@ -1,7 +1,7 @@
 #pragma once
 
 // Decides, after every step, whether the episode has ended and how
-// (DESIGN.md "Monte Carlo"): a crash (body or nozzle contact, a touchdown
+// (docs/vehicle-model.md, "Episode outcomes"): a crash (body or nozzle contact, a touchdown
 // faster than the legs take, tilt past the limit), out of bounds, at rest
 // (both feet down, slow and steady for the hold time: landed, or
 // landed_off_pad with a foot off the pad), or a timeout. When several hold

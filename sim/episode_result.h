@@ -8,7 +8,7 @@
 
 namespace hydestoc {
 
-/// How one episode ended (DESIGN.md "Monte Carlo" defines every field).
+/// How one episode ended (docs/vehicle-model.md, "Episode outcomes", defines every field).
 struct EpisodeResult {
   Outcome outcome = Outcome::kTimeout;
   std::string reason;      ///< a short human explanation of the outcome

@@ -1,6 +1,6 @@
 #pragma once
 
-// How an episode ends and how it is scored (DESIGN.md "Monte Carlo").
+// How an episode ends and how it is scored (docs/vehicle-model.md, "Episode outcomes").
 
 #include <array>
 #include <string>

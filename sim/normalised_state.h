@@ -1,7 +1,7 @@
 #pragma once
 
-// The normalised state of the original environment (vehicle.md, "The
-// reference guidance"), which the reference PID and the reward work on:
+// The normalised state of the original environment (docs/vehicle-model.md,
+// "The normalised state"), which the reference PID and the reward work on:
 //   dx = x/16.5, dy = (y - 0.01)/16.5 - 0.03, vx' = 0.275 vx, vy' = 0.2167 vy,
 //   theta, omega' = omega/3.
 

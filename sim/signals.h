@@ -1,7 +1,7 @@
 #pragma once
 
 // The values that flow between components each step, in SI units and the
-// frame of vehicle.md: x right, y up, the pad's top at y = 0 with its centre
+// frame of the vehicle model (docs/vehicle-model.md): x right, y up, the pad's top at y = 0 with its centre
 // at x = 0, tilt theta counter-clockwise positive. Positions and velocities
 // are those of the body's bottom centre (the gimbal point).
 
@@ -26,7 +26,7 @@ struct VehicleState {
   std::array<double, 2> foot_height_m{0.0, 0.0};   ///< left, right, above the surface
 };
 
-/// What guidance asks of the actuators (ranges of vehicle.md).
+/// What guidance asks of the actuators (ranges of docs/vehicle-model.md).
 struct ActuatorCommand {
   double fe = 0.0;       ///< main engine, [0, 1]; <= 0 is off
   double fs = 0.0;       ///< side thrusters, [-1, 1]; |fs| <= 0.5 is off

@@ -37,7 +37,7 @@ struct ActuatorNoiseConfig {
   std::array<double, 2> side_scale{};    ///< side force multiplied by U(lo, hi)
 };
 
-/// Every physical figure of the vehicle and the scene (vehicle.md), SI units.
+/// Every physical figure of the vehicle and the scene (docs/vehicle-model.md), SI units.
 /// No defaults here on purpose: every figure comes from the vehicle file.
 /// Body-frame points have their origin at the body's bottom centre, y along
 /// the axis.

@@ -3,7 +3,7 @@
 // The vehicle on Simbody: one planar rigid body (the body with its rigid
 // legs and the nozzle's mass) on a MobilizedBody::Planar (q = theta, x, y of
 // the body's bottom centre), pushed by one custom force element that holds
-// the whole physics of vehicle.md: gravity, main thrust along the gimballed
+// the whole physics of docs/vehicle-model.md: gravity, main thrust along the gimballed
 // nozzle at the gimbal, side thrusters, an external force at the centre of
 // mass, and compliant Hunt-Crossley contact with friction at the two feet.
 //
@@ -20,7 +20,7 @@
 // at the exact instant the tank empties by splitting the step there.
 //
 // Commands live in a discrete state variable, not in C++ members, so that
-// Simbody's caches and the integrator see every change (toolchain.md).
+// Simbody's caches and the integrator see every change.
 
 #include <array>
 #include <memory>

@@ -12,8 +12,7 @@
 // an episode that does not end at rest on its feet (crash, out of bounds,
 // tipping, timeout) gets the large finite kFailedResidual on every terminal
 // term instead. Every gain is fitted within bounds (through a tanh map),
-// with forward differences on a fixed step that suits a simulated cost
-// (toolchain.md).
+// with forward differences on a fixed step that suits a simulated cost.
 
 #include <cstdint>
 #include <map>

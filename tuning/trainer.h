@@ -67,7 +67,7 @@ struct TrainerSettings {
 /// The agent's decisions per training episode: max_steps control steps in
 /// the holds of the schedule, the last one perhaps cut short.
 std::int64_t agent_steps(const TrainerSettings& settings);
-/// The two profiles: "paper" (vehicle.md's original settings) and "small"
+/// The two profiles: "paper" (the original agent's settings, docs/learning.md) and "small"
 /// (the default); an unknown name is refused.
 TrainerSettings trainer_profile(const std::string& name);
 /// Refuses (InputError, naming the option) a learning rate, tau or sigma out

@@ -1,7 +1,7 @@
 #pragma once
 
 // The part of the lockstep protocol every member shares, in one place so
-// that no node forgets a piece of it (DESIGN.md "Lockstep"):
+// that no node forgets a piece of it (docs/architecture.md, "The lockstep protocol"):
 //   announce (Hello) -> for each EpisodeStart: reset, report StepDone(-1)
 //   -> for each step k a Tick is the go for, in step order: once the
 //   node's inputs for step k are there, run the step, publish its outputs,

@@ -1,6 +1,6 @@
 #pragma once
 
-// The roles of a rig's members (DESIGN.md "Lockstep"): one member each,
+// The roles of a rig's members (docs/architecture.md, "The lockstep protocol"): one member each,
 // and any number of guidance sources.
 
 namespace hydestoc::bus {

@@ -1,6 +1,6 @@
 #pragma once
 
-// The clock and campaign runner of the DDS rig (DESIGN.md "Lockstep",
+// The clock and campaign runner of the DDS rig (docs/architecture.md, "The lockstep protocol",
 // "Membership, faults, live swap", "Monte Carlo").
 //
 // It waits for the members the campaign needs (naming the missing ones at

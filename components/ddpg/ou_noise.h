@@ -34,7 +34,7 @@ class OuNoise {
   Eigen::VectorXf x_;
 };
 
-/// The original rocket-lander agent's exploration (vehicle.md): each action
+/// The original rocket-lander agent's exploration (docs/learning.md): each action
 /// a' = keep a + N(0, sigma^2), before clipping; keep 0.8, sigma 0.4 there.
 struct ShrinkNoiseSettings {
   double keep = 0.8;

@@ -1,7 +1,7 @@
 #pragma once
 
 // The reward-shaping function (RSF) of the PbGA search: the reference reward
-// of vehicle.md with a coefficient on every term and a form on every state
+// of the original environment (docs/learning.md, "Reward shaping") with a coefficient on every term and a form on every state
 // term (method.md §2). On the normalised state s (sim/normalised_state.h):
 //   Phi_w(s) = -200 w_pos sqrt(w_x f(s0) + w_y f(s1))
 //              -100 w_vel sqrt(w_vx f(s2) + w_vy f(s3))

@@ -34,7 +34,7 @@ namespace hydestoc {
 /// Index of a knot's control in the parameter vector.
 inline constexpr int kThrottle = 0, kSide = 1, kNozzle = 2, kControls = 3;
 
-/// What a plan ends at, in vehicle.md's pose, and the propellant it burns.
+/// What a plan ends at, in the vehicle model's pose (docs/vehicle-model.md), and the propellant it burns.
 template <typename T>
 struct PlanEnd {
   PlanState<T> touchdown;  ///< of the bottom centre

@@ -12,7 +12,7 @@
 //   m a      = T (-sin(theta + psi), cos(theta + psi)) + Fs (cos theta, sin theta) - m g e_y
 //   I alpha  = -h T sin(psi) - l Fs
 // with h the gimbal's distance below the centre of mass and l the thrusters'
-// height above it. States are of the centre of mass; poses of vehicle.md
+// height above it. States are of the centre of mass; poses of the vehicle model
 // (the body's bottom centre) convert both ways.
 
 #include <cmath>
@@ -85,7 +85,7 @@ PlanState<T> plan_step(const PlanModel& model, const PlanState<T>& s, const Plan
                       s.vy + dt * k2.vy, s.theta + dt * k2.theta, s.omega + dt * k2.omega};
 }
 
-/// The body's bottom centre (vehicle.md's pose) of a centre-of-mass state.
+/// The body's bottom centre (the vehicle model's pose) of a centre-of-mass state.
 template <typename T>
 PlanState<T> bottom_pose(const PlanModel& model, const PlanState<T>& s) {
   using std::cos;

@@ -1,6 +1,6 @@
 #pragma once
 
-// The reference three-loop PID of vehicle.md on the normalised state
+// The reference three-loop PID of the study (docs/guidance.md, "PID gains files") on the normalised state
 // (sim/normalised_state.h). Each loop is out = kp e + ki I + kd e', with e'
 // the velocity-like signal of the table (not a numerical derivative) and I
 // the running sum of e over steps clamped to +-integral_limit, which is the

@@ -1,5 +1,5 @@
-# The original reward of the rocket-lander environment (vehicle.md, "The
-# reference reward"): every weight 1 but the nozzle cost, which it lacks.
+# The original reward of the rocket-lander environment (docs/learning.md,
+# "Reward shaping"): every weight 1 but the nozzle cost, which it lacks.
 # Format: config/FORMATS.md ("Reward-shaping individual").
 name: reference
 weights:

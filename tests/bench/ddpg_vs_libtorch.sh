@@ -1,21 +1,22 @@
 #!/usr/bin/env bash
-# The DDPG update against the libtorch yardstick (../shared/bench/libtorch-ddpg),
+# The DDPG update against a libtorch yardstick (the same DDPG on libtorch),
 # side by side in one run: ROUNDS rounds, each timing in turn this build's
 # hydestoc-bench-ddpg, then (with --baseline DIR) another build's, then
 # libtorch, all pinned to one core with one thread; prints updates/s per
 # round, the ratios within each round and their medians.
 #   tests/bench/ddpg_vs_libtorch.sh [--rounds 4] [--core 1] [--baseline BUILD_DIR]
-#       [--yardstick DIR] [--blas DIR]
+#       [--yardstick DIR] [--yardstick-source DIR] [--blas DIR]
 # --baseline: a build folder of another configuration (e.g. one configured
 # with -DHYDESTOC_ISA=x86-64, `--target hydestoc-bench-ddpg`). --yardstick:
 # where the libtorch benchmark is built (default /tmp/hydestoc-libtorch-bench,
-# built there when missing; needs Debian's libtorch-dev). --blas: a folder
+# built there from --yardstick-source, the libtorch benchmark's CMake folder
+# holding ddpg_bench.cpp, when missing; needs Debian's libtorch-dev). --blas: a folder
 # holding the libblas.so.3 libtorch is to load for the run alone (e.g. an
 # unpacked libopenblas0-openmp), never the system's alternative.
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/../../launch/common.sh"
 usage_on_help "$@"
-rounds=4 core=1 baseline="" yardstick=/tmp/hydestoc-libtorch-bench blas=""
+rounds=4 core=1 baseline="" yardstick=/tmp/hydestoc-libtorch-bench source_dir="" blas=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --rounds) [[ "${2:-}" =~ ^[1-9][0-9]*$ ]] || die "--rounds: expected a whole number, got '${2:-}'"
@@ -26,6 +27,9 @@ while [ $# -gt 0 ]; do
         die "--baseline: expected a build folder with tests/bench/hydestoc-bench-ddpg, got '${2:-}'"
       baseline=$2; shift 2 ;;
     --yardstick) [ -n "${2:-}" ] || die "--yardstick: expected a folder"; yardstick=$2; shift 2 ;;
+    --yardstick-source) [ -f "${2:-}/ddpg_bench.cpp" ] ||
+        die "--yardstick-source: expected the libtorch benchmark's folder (with ddpg_bench.cpp), got '${2:-}'"
+      source_dir=$2; shift 2 ;;
     --blas) [ -f "${2:-}/libblas.so.3" ] || die "--blas: expected a folder with libblas.so.3, got '${2:-}'"
       blas=$2; shift 2 ;;
     *) die "unknown argument '$1' (--help: usage)" ;;
@@ -33,9 +37,9 @@ while [ $# -gt 0 ]; do
 done
 ours="$root/build/tests/bench/hydestoc-bench-ddpg"
 [ -x "$ours" ] || die "$ours is missing: run launch/build.sh"
-source_dir="$root/../shared/bench/libtorch-ddpg"
-[ -f "$source_dir/ddpg_bench.cpp" ] || die "$source_dir: the libtorch yardstick is not there"
 if [ ! -x "$yardstick/ddpg_bench" ]; then
+  [ -n "$source_dir" ] ||
+    die "$yardstick holds no built yardstick: give --yardstick-source DIR to build it there"
   [ -d /usr/include/torch ] || [ -d /usr/lib/x86_64-linux-gnu/cmake/Torch ] ||
     die "libtorch is missing: apt-get install libtorch-dev"
   echo "building the libtorch yardstick into $yardstick" >&2

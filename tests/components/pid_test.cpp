@@ -1,4 +1,4 @@
-// The reference PID: the loops of vehicle.md's table, the integrator's
+// The reference PID: the loops of the study's table (docs/guidance.md), the integrator's
 // clamp, reset, and silence with a foot down; the optional descent knee.
 
 #include "components/pid/pid.h"
@@ -38,7 +38,7 @@ TEST(Pid, ReproducesTheReferenceLoopsOnOneState) {
   const Measurement m = descending();
   const NormalisedState s = normalise(m);
   const ActuatorCommand c = pid.command(m);
-  // The table of vehicle.md, by hand (first step: I = e).
+  // The study's table, by hand (first step: I = e).
   const double e_main = -0.1 - s.dy + 0.1 * s.dx;
   EXPECT_DOUBLE_EQ(c.fe,
                    (10.0 * e_main + 10.0 * (-s.vy + 0.1 * s.vx)) * (50.0 * std::abs(s.dx) + 1.0));

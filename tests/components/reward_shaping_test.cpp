@@ -1,5 +1,5 @@
 // The reward-shaping function: the reference individual is exactly the
-// original reward of vehicle.md; forms and weights change what they should;
+// original reward (docs/learning.md); forms and weights change what they should;
 // bad individuals are refused.
 
 #include "components/ddpg/reward_shaping.h"
@@ -24,7 +24,7 @@ NormalisedState random_state(Rng& rng) {
                          rng.uniform(-1, 1), rng.uniform(-0.5, 0.5), rng.uniform(-1, 1)};
 }
 
-/// vehicle.md's reference potential, written out.
+/// The original environment's potential, written out.
 double reference_potential(const NormalisedState& s, bool l, bool r) {
   return -200.0 * std::sqrt(s.dx * s.dx + s.dy * s.dy) -
          100.0 * std::sqrt(s.vx * s.vx + s.vy * s.vy) - 1000.0 * std::abs(s.theta) -

@@ -1,4 +1,4 @@
-// The vehicle model against analytic figures (vehicle.md): free fall, hover,
+// The vehicle model against analytic figures (docs/vehicle-model.md): free fall, hover,
 // thrust, the rocket equation, side thrusters and the gimbal, propellant
 // flow, and the ways a landing ends.
 
@@ -148,7 +148,7 @@ TEST_F(VehiclePhysics, PropellantFallsAtTheDocumentedRateAndEveryEngineStopsAtZe
   model.reset(at_height(1000.0), v.propellant_kg);
   double nozzle = 0.0;
   VehicleInputs in = actuator_inputs(v, ActuatorCommand{1.0, 1.0, 0.0}, ActuatorNoise{}, nozzle);
-  const double flow = 0.9 * 0.6 + 0.018 * 1.0;  // vehicle.md: 0.9 p + 0.018 s
+  const double flow = 0.9 * 0.6 + 0.018 * 1.0;  // the actuator table: 0.9 p + 0.018 s
   EXPECT_DOUBLE_EQ(in.flow_kgps, flow);
   model.advance_to(1.0, in);
   EXPECT_NEAR(v.propellant_kg - model.propellant_kg(), flow * 1.0, 1e-9);
