@@ -86,15 +86,18 @@ foreach(node dynamics sensor wind pid arbiter ctl)
   add_executable(hydestoc-${node} ${node}/main.cpp)
   target_link_libraries(hydestoc-${node} PRIVATE hydestoc_bus hydestoc_components)
 endforeach()
-add_executable(hydestoc-clock
+# The clock's logic as a library (its tests link it), and its main.
+add_library(hydestoc_clock STATIC
   clock/campaign_file.cpp
   clock/change_schedule.cpp
   clock/latency_histogram.cpp
   clock/lockstep_clock.cpp
-  clock/main.cpp
   clock/membership.cpp
+  clock/membership_transport.cpp
   clock/operator_desk.cpp)
-target_link_libraries(hydestoc-clock PRIVATE hydestoc_bus hydestoc_rig)
+target_link_libraries(hydestoc_clock PUBLIC hydestoc_bus hydestoc_rig)
+add_executable(hydestoc-clock clock/main.cpp)
+target_link_libraries(hydestoc-clock PRIVATE hydestoc_clock)
 add_executable(hydestoc-compare rig/compare_main.cpp)
 target_link_libraries(hydestoc-compare PRIVATE hydestoc_rig)
 add_executable(hydestoc-merge rig/merge_main.cpp)

@@ -41,6 +41,8 @@ hydestoc_test(record_tests components/record_test.cpp)
 target_link_libraries(record_tests PRIVATE hydestoc_record)
 hydestoc_test(study_tests components/statistics_test.cpp components/switching_study_test.cpp)
 target_link_libraries(study_tests PRIVATE hydestoc_study)
+hydestoc_test(clock_tests clock/membership_test.cpp)
+target_link_libraries(clock_tests PRIVATE hydestoc_clock)
 hydestoc_test(bus_tests components/listener_delivery_test.cpp)
 target_link_libraries(bus_tests PRIVATE hydestoc_bus)
 
@@ -106,3 +108,14 @@ endif()
 # The structure: the layer order of the sources (docs/architecture.md).
 add_test(NAME structure.layers_go_down
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/layers_test.sh)
+
+# The documentation: links, paths, commands and their flags, the front
+# page's cap and headline figures (check_docs.py, and shown failing for a
+# broken link, a missing flag and a README over its cap); the results pages'
+# structure; the architecture picture's source.
+add_test(NAME docs.links_paths_and_commands_hold
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_test.sh ${PROJECT_BINARY_DIR})
+add_test(NAME docs.results_pages_have_their_structure
+  COMMAND ${PROJECT_SOURCE_DIR}/launch/study.sh --check)
+add_test(NAME docs.architecture_picture_is_the_repositorys
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/docs/make_architecture.py --check)

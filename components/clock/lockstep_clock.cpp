@@ -50,8 +50,10 @@ LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, Cl
   if (options_.first_episode + options_.episodes > (1ULL << 31)) {
     throw InputError("--first-episode/--episodes: episode indices must stay below 2^31");
   }
+  membership_transport_.emplace(node_);
   members_.emplace(
-      node_, config_digest(options_.vehicle_file, options_.scenarios_file, options_.gains_file),
+      *membership_transport_,
+      config_digest(options_.vehicle_file, options_.scenarios_file, options_.gains_file),
       !wind.components.empty(), needed_sources(setup_));
   for (const ScheduledChange& c : setup_.schedule)
     schedule_.add_every_episode(c.step, c.change);

@@ -106,6 +106,7 @@ class LockstepClock {
   std::string changes_;
   ChangeSchedule schedule_;
 
+  std::optional<DdsMembershipTransport> membership_transport_;
   std::optional<Membership> members_;
   OperatorDesk desk_;
   bus::Writer<hydestoc_msg_EpisodeStart> start_writer_;

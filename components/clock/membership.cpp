@@ -27,26 +27,20 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
-Membership::Membership(bus::NodeRuntime& node, std::uint64_t config_digest, bool wind_needed,
-                       std::set<std::string> needed_sources)
-    : node_(node),
+Membership::Membership(MembershipTransport& transport, std::uint64_t config_digest,
+                       bool wind_needed, std::set<std::string> needed_sources)
+    : transport_(transport),
       config_digest_(config_digest),
       wind_needed_(wind_needed),
-      needed_sources_(std::move(needed_sources)),
-      roster_writer_(node.participant()),
-      hello_reader_(node.participant()),
-      done_reader_(node.participant()) {
-  node_.waitset().attach(hello_reader_.condition());
-  node_.waitset().attach(done_reader_.condition());
-}
+      needed_sources_(std::move(needed_sources)) {}
 
 void Membership::take_hellos() {
-  for (const auto& h : hello_reader_.take_all()) {
-    if (!h.valid || h.sample.rig != node_.rig())
+  for (const Heard<hydestoc_msg_Hello>& h : transport_.take_hellos()) {
+    if (h.sample.rig != transport_.rig())
       continue;
     const std::string name = h.sample.member;
     const std::string role = h.sample.role;
-    const std::optional<bus::ParticipantKey> from = hello_reader_.writer_participant(h.writer);
+    const std::optional<bus::ParticipantKey>& from = h.from;
     // A name is its first announcer's for good (a process's name is its
     // own): another participant announcing it, saying goodbye for it or
     // taking it up once it was dropped is an impostor.
@@ -86,10 +80,10 @@ void Membership::take_hellos() {
 
 void Membership::take(std::uint32_t campaign) {
   take_hellos();
-  for (const auto& d : done_reader_.take_all()) {
-    if (!d.valid || d.sample.rig != node_.rig() || d.sample.campaign != campaign)
+  for (const Heard<hydestoc_msg_StepDone>& d : transport_.take_done()) {
+    if (d.sample.rig != transport_.rig() || d.sample.campaign != campaign)
       continue;
-    if (impersonates(done_reader_.writer_participant(d.writer), d.sample.member, "a step done"))
+    if (impersonates(d.from, d.sample.member, "a step done"))
       continue;
     done_[d.sample.member] = Done{d.sample.episode, d.sample.step, d.sample.episode_over};
   }
@@ -120,7 +114,7 @@ std::vector<std::string> Membership::roster() const {
 
 void Membership::publish_roster(std::uint32_t campaign, std::uint64_t started_us) {
   hydestoc_msg_Roster r{};
-  r.rig = node_.rig();
+  r.rig = transport_.rig();
   r.campaign = campaign;
   r.clock_started_us = started_us;
   r.version = ++roster_version_;
@@ -138,7 +132,7 @@ void Membership::publish_roster(std::uint32_t campaign, std::uint64_t started_us
     bus::copy_text(r.roles[i], m->second.role);
     bus::copy_text(r.participants[i], bus::participant_text(bound_.at(members[i])));
   }
-  roster_writer_.write(r);
+  transport_.publish(r);
   spdlog::info("roster v{}: {}", r.version, joined(members));
 }
 
@@ -247,7 +241,7 @@ bool Membership::admit(bool episode_boundary, std::uint32_t episode) {
       case Admission::kSecond:
         if (second_members_.insert(name).second) {
           spdlog::warn("{}: a second {} on rig {}, not admitted while {} serves it (one per role)",
-                       name, m.role, node_.rig(), roles_.at(m.role));
+                       name, m.role, transport_.rig(), roles_.at(m.role));
         }
         break;
       case Admission::kOverLimit:

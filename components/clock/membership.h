@@ -5,7 +5,7 @@
 // roster the clock counts on (one member per role, one per guidance
 // source), their StepDone reports, and whom to blame when a step is late.
 // The clock (lockstep_clock.h) drives the episodes; this class keeps the
-// people.
+// people. It hears and speaks through a MembershipTransport, DDS on the rig.
 
 #include <chrono>
 #include <cstdint>
@@ -15,8 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "components/bus/node_runtime.h"
-#include "components/bus/topic_traits.h"
+#include "components/clock/membership_transport.h"
 
 namespace hydestoc {
 
@@ -25,7 +24,7 @@ class Membership {
   /// `config_digest`: what every member must have loaded; `wind_needed`:
   /// the campaign's wind has parts; `needed_sources`: the guidance sources
   /// its rule flies.
-  Membership(bus::NodeRuntime& node, std::uint64_t config_digest, bool wind_needed,
+  Membership(MembershipTransport& transport, std::uint64_t config_digest, bool wind_needed,
              std::set<std::string> needed_sources);
 
   /// Takes the announcements and `campaign`'s StepDone reports (a report
@@ -95,13 +94,10 @@ class Membership {
   void take_hellos();
   std::vector<std::string> roster() const;
 
-  bus::NodeRuntime& node_;
+  MembershipTransport& transport_;
   std::uint64_t config_digest_;
   bool wind_needed_;
   std::set<std::string> needed_sources_;
-  bus::Writer<hydestoc_msg_Roster> roster_writer_;
-  bus::Reader<hydestoc_msg_Hello> hello_reader_;
-  bus::Reader<hydestoc_msg_StepDone> done_reader_;
 
   std::map<std::string, Member> known_;  ///< announced and not gone
   /// Every name admitted to `known_`, and the participant that announced it:
