@@ -21,6 +21,7 @@ packages=(
   libsqlite3-dev sqlite3  # hydestoc-record writes rosbag2's sqlite3 layout (the test reads it back)
   libopenmpi-dev openmpi-bin  # mpirun -np N hydestoc-ga (tuning/mpi_farm.h)
   iproute2  # network namespaces of the isolated and two-host DDS tests
+  graphviz  # docs/make_architecture.py draws docs/architecture.svg
 )
 
 missing=()
