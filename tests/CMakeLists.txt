@@ -105,6 +105,9 @@ else()
   set_tests_properties(fuzz.parsers_and_wire PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
 endif()
 
+# A law of the tests' own, flown over both rigs (docs/adding-a-law.md).
+add_subdirectory(laws/descent)
+
 # The structure: the layer order of the sources (docs/architecture.md).
 add_test(NAME structure.layers_go_down
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/structure/layers_test.sh)
