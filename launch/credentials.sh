@@ -12,7 +12,7 @@
 # every payload is still encrypted and authenticated (AES-GCM), and a
 # replayed payload is inert (each sample names its campaign, episode and
 # step); encrypt costs about a sixth of the secured lockstep rate more and
-# guards the headers too (README, "DDS Security").
+# guards the headers too (docs/results/dds-security-cost.md).
 # --data: the topics' payloads encrypted and authenticated (encrypt, the
 # default: AES-GCM) or authenticated only (sign: AES-GMAC, readable by
 # whoever sees the packets; a participant without credentials still

@@ -9,7 +9,7 @@
 #   --isolated: the whole set and its clock run in a network namespace of
 #   their own with only a loopback interface, so nothing on any other
 #   address can send to the rig's sockets (Cyclone binds them to 0.0.0.0);
-#   operators reach it with nsenter (README, "What reaches the sockets").
+#   operators reach it with nsenter (docs/dds-rig.md, "Isolation and several rigs").
 #   --only M,M... and --address A --peers B,...: a rig spread over hosts
 #   (launch/up.sh's); the clock runs here.
 #   --rigs K: the episodes split over K rigs side by side (each its own set

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the README's result tables on the local rig: every guidance
+# Regenerates the result tables of docs/results/ on the local rig: every guidance
 # law on the same seeded episodes of each set (reference, the airborne wind
 # along x, the study's random-direction wind, and the wind that goes on
 # blowing on the ground), two campaigns at a time, then one table per set

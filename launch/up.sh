@@ -7,7 +7,7 @@
 # just those members of the set (a set spread over hosts: each host starts
 # its part). --address and --peers: a rig whose members are on several
 # hosts, this one at address A and the others at B, C... (unicast, no
-# multicast; README "Across hosts"). Each member
+# multicast; docs/dds-rig.md, "Across hosts"). Each member
 # runs secured as its role (DDS Security): with the credentials in
 # HYDESTOC_CREDENTIALS, or ones issued into DIR/credentials;
 # HYDESTOC_INSECURE=1 runs the set without security.

@@ -4,7 +4,7 @@
 // costs two thread wake-ups per sample: Cyclone's receive thread, which
 // stores it, then the waiter. A data-available listener on each reader runs
 // the handler in the receive thread itself: one wake-up per hop of the
-// lockstep chain (README, "DDS lockstep rate", has the measurement).
+// lockstep chain (docs/results/dds-lockstep-rate.md has the measurement).
 
 #include <dds/dds.h>
 

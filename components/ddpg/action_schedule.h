@@ -5,7 +5,7 @@
 // first_hold 0 stands for `repeat` (every multiple of it, as before
 // version 5 of the policy file). The start's kick lands during step 0, so a
 // first action taken at rest and held for 4 steps brakes 3 steps late
-// (README, "DDPG"); first_hold 1 decides again on the first state that
+// (docs/learning.md, "Action repeat and the first hold"); first_hold 1 decides again on the first state that
 // moves. The trainer (tuning/action_repeat.h) and the guidance
 // (held_policy.h) fly the same schedule.
 

@@ -1,4 +1,4 @@
-# The best individual of the GA run in README ("The GA": `hydestoc-ga
+# The best individual of the GA run in docs/results/ga-small.md (`hydestoc-ga
 # --preset small --seed 1`, runs/ga-small2, individual #15 of generation 1):
 # the reference reward without the right-leg term and both action costs.
 # Format: config/FORMATS.md ("Reward-shaping individual").

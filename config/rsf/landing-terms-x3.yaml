@@ -2,7 +2,7 @@
 # weighted 3 instead of 1: the potential credits a metre of miss three times
 # as much. With --below-minimum pulses --side-modulation sigma-delta
 # --action-repeat 4 --n-step 3 --episodes 600 it trained
-# config/policies/ddpg-pulses.json (README, "DDPG").
+# config/policies/ddpg-pulses.json (docs/results/ddpg-pulses.md).
 name: landing-terms-x3
 weights:
   pos: 1.0

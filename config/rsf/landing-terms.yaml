@@ -2,7 +2,7 @@
 # (config/FORMATS.md): a rest on the pad earns 2 per fitness term met instead
 # of a flat +10, and at the first foot contact the reward gives back the
 # potential's credit for the legs' braking. With --action-repeat 4 --n-step 3
-# --episodes 600 it is the trainer's reliable command (README, "DDPG").
+# --episodes 600 it is the trainer's reliable command (docs/learning.md, "Reliable training").
 name: landing-terms
 weights:
   pos: 1.0

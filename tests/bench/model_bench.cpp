@@ -1,6 +1,6 @@
 // Benchmarks of the vehicle model and the local rig (not tests):
 //   cmake --build build --target bench   (runs them all)
-// The figures go into the README with the command that produced them.
+// The figures go into docs/results/ with the command that produced them.
 
 #include <benchmark/benchmark.h>
 

@@ -35,8 +35,8 @@ TrainerSettings tiny() {
   return s;
 }
 
-/// A training run's bits differ between builds and machines (README, "What
-/// is bit-identical"), and a healthy trainer passes the learning bar on
+/// A training run's bits differ between builds and machines (docs/learning.md,
+/// "What is bit-identical"), and a healthy trainer passes the learning bar on
 /// most seeds but not all, so one seed proves nothing elsewhere: the test
 /// trains kSeeds seeds and needs kPass of them to pass. Per-seed pass rates
 /// measured with `hydestoc-learncheck --seeds 60` (seeds 1-60) on the

@@ -56,7 +56,7 @@ diff <(awk -F, -v e="$faulted" '$1 != e' "$work/b/run/episodes.csv") \
 # member under the names and roles of the roster (hydestoc-test-impostor).
 # It joins a running campaign (as the outsider did): one that is
 # there before a member has heard its clock's first roster can be taken for
-# the clock by that member, which only DDS Security prevents (README).
+# the clock by that member, which only DDS Security prevents (docs/dds-rig.md, "DDS Security").
 rig=213
 up $rig "$work/c" dynamics sensor wind pid arbiter
 flags=(--controller pid --scenario reference --episodes 6 --seed 6)

@@ -95,6 +95,37 @@ class Docs:
                         self.fail(rel, number, f"names '{m.group(0)}', which is not in the "
                                   "repository (say it in docs/, and link that)")
 
+    def check_section_citations(self):
+        """A comment or page that cites a section, as DOC, "Heading" or
+        DOC ("Heading"), names a heading DOC has."""
+        cite = re.compile(r'((?:docs/[\w./-]+|config/FORMATS|README)\.md|README)(?:,\s*|\s+\()"([^"]+)"')
+        headings = {}
+        for rel in self.tracked_files():
+            try:
+                text = self.text(rel)
+            except (UnicodeDecodeError, FileNotFoundError, IsADirectoryError):
+                continue
+            # Comment lines joined, so that a citation may wrap.
+            lines = text.splitlines()
+            joined, starts = "", []
+            for number, line in enumerate(lines, 1):
+                starts.append((len(joined), number))
+                joined += re.sub(r"^\s*(//+|#+|\*)\s?", "", line) + " "
+            for m in cite.finditer(joined):
+                doc = m.group(1) if m.group(1).endswith(".md") else "README.md"
+                if doc not in headings:
+                    try:
+                        headings[doc] = [h.replace("`", "").strip().lower() for h in
+                                         re.findall(r"^#+ (.*)$", self.text(doc), re.M)]
+                    except FileNotFoundError:
+                        headings[doc] = None
+                number = max(n for offset, n in starts if offset <= m.start())
+                wanted = " ".join(m.group(2).split()).lower()
+                if headings[doc] is None:
+                    self.fail(rel, number, f"cites {doc}, which is not in the repository")
+                elif not any(h.startswith(wanted) for h in headings[doc]):
+                    self.fail(rel, number, f"cites {doc}, \"{m.group(2)}\": no such heading there")
+
     def check_links(self, rel, lines):
         here = (self.root / rel).parent
         for number, line in lines:
@@ -114,8 +145,8 @@ class Docs:
         if "/" not in first or first.split("/")[0] not in TOP:
             return
         path = first.rstrip("/").rstrip(",.:;")
-        if "<" in path or path.isupper():
-            return  # a placeholder: components/<law>/
+        if "<" in path or any(part.isupper() for part in path.split("/")):
+            return  # a placeholder: components/<law>/, components/NAME
         braces = re.match(r"^(.*)\{([^}]*)\}(.*)$", path)
         if braces:  # components/x.{h,cpp}
             for part in braces.group(2).split(","):
@@ -129,9 +160,8 @@ class Docs:
 
     # --- commands ----------------------------------------------------------
     def project_tool(self, name):
-        for sub in ("components", "tuning", "tests", "tests/bench"):
-            for d in [self.build / sub] + list((self.build / sub).glob("*/")):
-                p = d / name
+        for sub in ("components", "tuning", "tests"):
+            for p in sorted((self.build / sub).rglob(name)):
                 if p.is_file() and os.access(p, os.X_OK):
                     return p
         return None
@@ -339,6 +369,7 @@ class Docs:
     def run(self):
         self.read_debian_tools()
         self.check_foreign_docs()
+        self.check_section_citations()
         for rel in self.doc_files():
             self.check_page(rel)
         self.check_readme()

@@ -186,7 +186,7 @@ TEST(LocalRig, ShippedHardStartsPolicyBrakesFromTheFirstStateThatMovesAndLandsAH
 }
 
 TEST(LocalRig, TunedHydestocLandsAndMissesLessThanEitherOfItsPartsAlone) {
-  // The shipped best configuration (README, "The tuned HYDESTOC"): DDPG
+  // The shipped best configuration (docs/results/hydestoc-tuned.md): DDPG
   // above 8 m, the HYDESTOC gains below, a blended handover and modulated
   // side thrusters. On 40 fixed reference episodes it lands them all and
   // misses less than DDPG or its PID flying alone with the same switches;
@@ -374,7 +374,7 @@ TEST(EpisodeResult, FailuresAreClassifiedByPhase) {
 TEST(Campaign, EpisodesCarryTheTouchdownTimeAndSummaryCountsFailurePhases) {
   const std::filesystem::path dir = testing::temp_dir("phases");
   CampaignOptions o = small_campaign(dir / "c", 3);
-  o.gains_file = shipped_config_dir() / "pid_gains_fitted.yaml";  // 1000 of 1000 land (README)
+  o.gains_file = shipped_config_dir() / "pid_gains_fitted.yaml";  // 1000 of 1000 land (docs/results/pid-fitted.md)
   run_local_campaign(o);
   const CsvTable csv = read_csv_table(dir / "c" / "episodes.csv");
   ASSERT_EQ(csv.rows.size(), 3u);

@@ -18,8 +18,10 @@ LAYERS = [
     ("sim", ["sim"]),
     ("guidance", ["components/guidance"]),
     ("bus", ["components/bus"]),
+    # The plant's parts and the laws (the laws besides the PID: the build's
+    # list, hydestoc_guidance_sources, read in main()).
     ("components", ["components/dynamics", "components/sensor", "components/wind",
-                    "components/pid", "components/ddpg", "components/mpc"]),
+                    "components/pid"]),
     ("arbiter", ["components/arbiter"]),
     ("rig", ["components/rig"]),
     ("tools", ["components/clock", "components/record", "components/ctl"]),
@@ -93,10 +95,21 @@ def file_violations(root, f, rel, own):
     return out
 
 
+def guidance_laws(root):
+    """The laws of the build's list (components/CMakeLists.txt), each a
+    folder of components/."""
+    text = (root / "components" / "CMakeLists.txt").read_text()
+    m = re.search(r"^set\(hydestoc_guidance_sources ([^)$]*)\)", text, re.M)
+    if not m:
+        sys.exit(f"{root}/components/CMakeLists.txt: no set(hydestoc_guidance_sources ...)")
+    return [f"components/{law}" for law in m.group(1).split()]
+
+
 def main(argv):
     root = Path(argv[1] if len(argv) > 1 else Path(__file__).resolve().parents[2])
     if not (root / "components").is_dir():
         sys.exit(f"{root}: not a hydestoc repository (no components/)")
+    next(folders for name, folders in LAYERS if name == "components").extend(guidance_laws(root))
     unplaced = sorted(d.relative_to(root).as_posix() for d in (root / "components").iterdir()
                       if d.is_dir() and folder_of(d.relative_to(root).as_posix()) is None)
     found = violations(root)
