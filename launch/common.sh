@@ -15,6 +15,13 @@ export CYCLONEDDS_URI="file://$root/config/cyclonedds-loopback.xml"
 
 die() { echo "$(basename "$0"): $*" >&2; exit 2; }
 
+# The engineering switches the tuned laws fly with (HYDESTOC tuned, DDPG
+# over the MPC, the gains fitted for HYDESTOC): a 60-step blended handover
+# and sigma-delta side modulation; and HYDESTOC tuned's PID gains. Written
+# once for demo.sh, tables.sh and fit_hydestoc_gains.sh.
+tuned_switches=(--blend-steps 60 --side-modulation sigma-delta)
+tuned_gains="$root/config/pid_gains_hydestoc.yaml"
+
 # ensure_built: in a source tree, builds what is missing (launch/build.sh);
 # installed, the tools are there already.
 ensure_built() {

@@ -16,8 +16,8 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 usage_on_help "$@"
 episodes=30; seed=1; scenario=reference; h_switch=8
 policy="$root/config/policies/ddpg-reference.json"; gains=()
-switches=(--blend-steps 60 --side-modulation sigma-delta)
-tuned=(--gains "$root/config/pid_gains_hydestoc.yaml" "${switches[@]}")
+switches=("${tuned_switches[@]}")
+tuned=(--gains "$tuned_gains" "${switches[@]}")
 while [ $# -gt 0 ]; do
   case "$1" in
     --episodes) episodes="$2"; shift 2 ;;

@@ -19,8 +19,8 @@ usage_on_help "$@"
 episodes=1000; seed=9001; out=""; sets="reference wind50 wind50_dir wind50_ground"; wanted=""
 policy="$root/config/policies/ddpg-reference.json"
 fitted="$root/config/pid_gains_fitted.yaml"
-tuned="$root/config/pid_gains_hydestoc.yaml"
-engineered="--blend-steps 60 --side-modulation sigma-delta"
+tuned="$tuned_gains"
+engineered="${tuned_switches[*]}"
 while [ $# -gt 0 ]; do
   case "$1" in
     --out) out="$2"; shift 2 ;;

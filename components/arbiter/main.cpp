@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
         LockstepMember::Handlers h;
         h.drain = [&](bool /*acting: cached either way*/) {
           measurements.take_from(measurement_reader, node.rig(), step_key<hydestoc_msg_Measurement>,
-                                 [](const auto& m) { return std::isfinite(m.y_m); });
+                                 [](const auto& m) { return usable(m); });
           // Non-finite commands are kept: the arbiter's own rule turns them
           // into a counted fallback, as on the local rig.
           commands.take_from(command_reader, node.rig(), command_key,
@@ -106,13 +106,9 @@ int main(int argc, char** argv) {
           hydestoc_msg_ActuatorCommand out{};
           stamp_step(out, t);
           copy_text(out.source, s.source);
-          out.valid = s.command.has_value();
-          if (s.command) {
-            out.fe = s.command->fe;
-            out.fs = s.command->fs;
+          put_command(out, s.command);
+          if (s.command)
             out.fs_commanded = s.fs_commanded;
-            out.psi_rad = s.command->psi_rad;
-          }
           out.fallbacks = arbiter.fallbacks();
           if (s.fell_back)
             spdlog::warn("step {}: fell back to {}", t.step, s.source);

@@ -3,73 +3,108 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <type_traits>
 
 #include "sim/base/input_error.h"
 
 namespace hydestoc::bus {
 
+namespace {
+
+// Each pair of fields of a message and its value, walked once for both
+// directions: `copy(wire, value)` writes one from the other (to_msg: the
+// wire from the value; from_msg: the other way).
+template <typename Msg, typename Value, typename Copy>
+void each_observed(Msg& m, Value& v, Copy copy) {
+  copy(m.step, v.step);
+  copy(m.x_m, v.x_m);
+  copy(m.y_m, v.y_m);
+  copy(m.vx_mps, v.vx_mps);
+  copy(m.vy_mps, v.vy_mps);
+  copy(m.theta_rad, v.theta_rad);
+  copy(m.omega_radps, v.omega_radps);
+  copy(m.foot_contact_left, v.foot_contact[0]);
+  copy(m.foot_contact_right, v.foot_contact[1]);
+  copy(m.propellant_kg, v.propellant_kg);
+}
+
+template <typename Msg, typename Value, typename Copy>
+void each_state_field(Msg& m, Value& v, Copy copy) {
+  each_observed(m, v, copy);
+  copy(m.t_s, v.t_s);
+  copy(m.nozzle_rad, v.nozzle_rad);
+  copy(m.foot_height_left_m, v.foot_height_m[0]);
+  copy(m.foot_height_right_m, v.foot_height_m[1]);
+}
+
+template <typename Msg, typename Value, typename Copy>
+void each_result_field(Msg& m, Value& r, Copy copy) {
+  copy(m.steps, r.steps);
+  copy(m.time_s, r.time_s);
+  copy(m.miss_m, r.miss_m);
+  copy(m.touched_down, r.touched_down);
+  copy(m.td_vx_mps, r.td_vx_mps);
+  copy(m.td_vy_mps, r.td_vy_mps);
+  copy(m.td_tilt_rad, r.td_tilt_rad);
+  copy(m.td_time_s, r.td_time_s);
+  copy(m.max_tilt_rad, r.max_tilt_rad);
+  copy(m.fuel_kg, r.fuel_kg);
+  copy(m.fitness, r.fitness);
+}
+
+constexpr auto kToWire = [](auto& wire, const auto& value) { wire = value; };
+constexpr auto kFromWire = [](const auto& wire, auto& value) { value = wire; };
+
+/// Whether every floating-point field `walk` visits in `m` is finite.
+template <typename Value, typename Msg, typename Walk>
+bool all_finite(const Msg& m, Walk walk) {
+  bool finite = true;
+  Value unused;
+  walk(m, unused, [&](const auto& wire, auto&) {
+    if constexpr (std::is_floating_point_v<std::decay_t<decltype(wire)>>)
+      finite = finite && std::isfinite(wire);
+  });
+  return finite;
+}
+
+}  // namespace
+
+bool usable(const hydestoc_msg_VehicleState& m) {
+  return all_finite<VehicleState>(
+      m, [](const auto& msg, auto& value, auto copy) { each_state_field(msg, value, copy); });
+}
+
+bool usable(const hydestoc_msg_Measurement& m) {
+  return all_finite<Measurement>(
+      m, [](const auto& msg, auto& value, auto copy) { each_observed(msg, value, copy); });
+}
+
+bool usable(const hydestoc_msg_WindForce& m) {
+  return std::isfinite(m.fx_n) && std::isfinite(m.fy_n);
+}
+
 hydestoc_msg_VehicleState to_msg(const VehicleState& s) {
   hydestoc_msg_VehicleState m{};
-  m.step = s.step;
-  m.t_s = s.t_s;
-  m.x_m = s.x_m;
-  m.y_m = s.y_m;
-  m.vx_mps = s.vx_mps;
-  m.vy_mps = s.vy_mps;
-  m.theta_rad = s.theta_rad;
-  m.omega_radps = s.omega_radps;
-  m.propellant_kg = s.propellant_kg;
-  m.nozzle_rad = s.nozzle_rad;
-  m.foot_contact_left = s.foot_contact[0];
-  m.foot_contact_right = s.foot_contact[1];
-  m.foot_height_left_m = s.foot_height_m[0];
-  m.foot_height_right_m = s.foot_height_m[1];
+  each_state_field(m, s, kToWire);
   return m;
 }
 
 VehicleState from_msg(const hydestoc_msg_VehicleState& m) {
   VehicleState s;
-  s.step = m.step;
-  s.t_s = m.t_s;
-  s.x_m = m.x_m;
-  s.y_m = m.y_m;
-  s.vx_mps = m.vx_mps;
-  s.vy_mps = m.vy_mps;
-  s.theta_rad = m.theta_rad;
-  s.omega_radps = m.omega_radps;
-  s.propellant_kg = m.propellant_kg;
-  s.nozzle_rad = m.nozzle_rad;
-  s.foot_contact = {m.foot_contact_left, m.foot_contact_right};
-  s.foot_height_m = {m.foot_height_left_m, m.foot_height_right_m};
+  each_state_field(m, s, kFromWire);
   return s;
 }
 
 hydestoc_msg_Measurement to_msg(const Measurement& s) {
   hydestoc_msg_Measurement m{};
-  m.step = s.step;
-  m.x_m = s.x_m;
-  m.y_m = s.y_m;
-  m.vx_mps = s.vx_mps;
-  m.vy_mps = s.vy_mps;
-  m.theta_rad = s.theta_rad;
-  m.omega_radps = s.omega_radps;
-  m.foot_contact_left = s.foot_contact[0];
-  m.foot_contact_right = s.foot_contact[1];
-  m.propellant_kg = s.propellant_kg;
+  each_observed(m, s, kToWire);
   return m;
 }
 
 Measurement from_msg(const hydestoc_msg_Measurement& m) {
   Measurement s;
-  s.step = m.step;
-  s.x_m = m.x_m;
-  s.y_m = m.y_m;
-  s.vx_mps = m.vx_mps;
-  s.vy_mps = m.vy_mps;
-  s.theta_rad = m.theta_rad;
-  s.omega_radps = m.omega_radps;
-  s.foot_contact = {m.foot_contact_left, m.foot_contact_right};
-  s.propellant_kg = m.propellant_kg;
+  each_observed(m, s, kFromWire);
   return s;
 }
 
@@ -77,22 +112,19 @@ ActuatorCommand command_of(const hydestoc_msg_GuidanceCommand& m) {
   return ActuatorCommand{m.fe, m.fs, m.psi_rad};
 }
 
+hydestoc_msg_WindForce to_msg(const WindForce& f) {
+  hydestoc_msg_WindForce m{};
+  m.fx_n = f.fx_n;
+  m.fy_n = f.fy_n;
+  return m;
+}
+
 hydestoc_msg_EpisodeResult to_msg(const EpisodeResult& r) {
   hydestoc_msg_EpisodeResult m{};
   m.outcome = static_cast<std::uint8_t>(
       std::find(kAllOutcomes.begin(), kAllOutcomes.end(), r.outcome) - kAllOutcomes.begin());
   copy_text(m.reason, r.reason);
-  m.steps = r.steps;
-  m.time_s = r.time_s;
-  m.miss_m = r.miss_m;
-  m.touched_down = r.touched_down;
-  m.td_vx_mps = r.td_vx_mps;
-  m.td_vy_mps = r.td_vy_mps;
-  m.td_tilt_rad = r.td_tilt_rad;
-  m.td_time_s = r.td_time_s;
-  m.max_tilt_rad = r.max_tilt_rad;
-  m.fuel_kg = r.fuel_kg;
-  m.fitness = r.fitness;
+  each_result_field(m, r, kToWire);
   return m;
 }
 
@@ -104,17 +136,7 @@ EpisodeResult from_msg(const hydestoc_msg_EpisodeResult& m) {
   }
   r.outcome = kAllOutcomes[m.outcome];
   r.reason = m.reason;
-  r.steps = m.steps;
-  r.time_s = m.time_s;
-  r.miss_m = m.miss_m;
-  r.touched_down = m.touched_down;
-  r.td_vx_mps = m.td_vx_mps;
-  r.td_vy_mps = m.td_vy_mps;
-  r.td_tilt_rad = m.td_tilt_rad;
-  r.td_time_s = m.td_time_s;
-  r.max_tilt_rad = m.max_tilt_rad;
-  r.fuel_kg = m.fuel_kg;
-  r.fitness = m.fitness;
+  each_result_field(m, r, kFromWire);
   return r;
 }
 

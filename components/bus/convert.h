@@ -3,6 +3,7 @@
 // Between the logic's types and the wire's. Exact: doubles travel as they
 // are, so both rigs compute on the same bits.
 
+#include <optional>
 #include <string>
 
 #include "components/guidance/arbiter_change.h"
@@ -35,11 +36,30 @@ void stamp_step(To& to, const From& from) {
   to.step = from.step;
 }
 
+/// Whether a sample of the stepped data can be flown: every quantity
+/// finite. Every reader of the topic drops another, as if it had not come
+/// (and counts it).
+bool usable(const hydestoc_msg_VehicleState& m);
+bool usable(const hydestoc_msg_Measurement& m);
+bool usable(const hydestoc_msg_WindForce& m);
+
 hydestoc_msg_VehicleState to_msg(const VehicleState& s);
 VehicleState from_msg(const hydestoc_msg_VehicleState& m);
 hydestoc_msg_Measurement to_msg(const Measurement& m);
 Measurement from_msg(const hydestoc_msg_Measurement& m);
 ActuatorCommand command_of(const hydestoc_msg_GuidanceCommand& m);
+/// A guidance or actuator command on the wire: `c`, or not valid (none:
+/// the arbiter falls back; the dynamics flies its own fallback).
+template <typename Msg>
+void put_command(Msg& out, const std::optional<ActuatorCommand>& c) {
+  out.valid = c.has_value();
+  if (c) {
+    out.fe = c->fe;
+    out.fs = c->fs;
+    out.psi_rad = c->psi_rad;
+  }
+}
+hydestoc_msg_WindForce to_msg(const WindForce& f);
 hydestoc_msg_EpisodeResult to_msg(const EpisodeResult& r);
 /// Refuses (InputError) an outcome that is none of the known ones.
 EpisodeResult from_msg(const hydestoc_msg_EpisodeResult& m);

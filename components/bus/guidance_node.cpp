@@ -20,7 +20,7 @@ int run_guidance_node(const NodeConfig& config, NodeRuntime& node, const std::st
   LockstepMember::Handlers h;
   h.drain = [&](bool /*acting: cached either way*/) {
     measurements.take_from(measurement_reader, node.rig(), step_key<hydestoc_msg_Measurement>,
-                           [](const auto& m) { return std::isfinite(m.x_m); });
+                           [](const auto& m) { return usable(m); });
   };
   h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
     measurements.start_episode(e.campaign, e.episode);
@@ -36,12 +36,7 @@ int run_guidance_node(const NodeConfig& config, NodeRuntime& node, const std::st
     stamp_step(out, t);
     copy_text(out.source, source);
     copy_text(out.member, member_name);
-    out.valid = c.has_value();
-    if (c) {
-      out.fe = c->fe;
-      out.fs = c->fs;
-      out.psi_rad = c->psi_rad;
-    }
+    put_command(out, c);
     command_writer.write(out);
     return StepStatus::kDone;
   };

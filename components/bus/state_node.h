@@ -3,7 +3,6 @@
 // The body of every node driven by the vehicle state (sensor, wind):
 // VehicleState(k) -> one output sample of type Out for step k.
 
-#include <cmath>
 #include <functional>
 #include <string>
 
@@ -29,7 +28,7 @@ int run_state_node(const NodeConfig& config, NodeRuntime& node, const std::strin
   LockstepMember::Handlers h;
   h.drain = [&](bool /*acting: cached either way*/) {
     states.take_from(state_reader, node.rig(), step_key<hydestoc_msg_VehicleState>,
-                     [](const auto& m) { return std::isfinite(m.x_m) && std::isfinite(m.y_m); });
+                     [](const auto& m) { return usable(m); });
   };
   h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
     states.start_episode(e.campaign, e.episode);

@@ -63,9 +63,7 @@ int main(int argc, char** argv) {
                                return current(c) && (in_range || !c.valid);
                              });
           winds.take_from(wind_reader, node.rig(), step_key<hydestoc_msg_WindForce>,
-                          [&](const hydestoc_msg_WindForce& w) {
-                            return current(w) && std::isfinite(w.fx_n) && std::isfinite(w.fy_n);
-                          });
+                          [&](const hydestoc_msg_WindForce& w) { return current(w) && usable(w); });
           const std::int64_t refused = commands.refused() + winds.refused();
           if (refused > refused_seen) {
             spdlog::warn("refused {} bad sample(s) on the wire ({} so far)", refused - refused_seen,

@@ -21,12 +21,6 @@ int main(int argc, char** argv) {
                                            e.base_seed, e.episode);
                           wind.reset(plan.wind, plan.streams.wind);
                         },
-                        [&](const VehicleState& s) {
-                          const WindForce f = wind.force(s);
-                          hydestoc_msg_WindForce m{};
-                          m.fx_n = f.fx_n;
-                          m.fy_n = f.fy_n;
-                          return m;
-                        });
+                        [&](const VehicleState& s) { return to_msg(wind.force(s)); });
                   });
 }
