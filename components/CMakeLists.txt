@@ -1,3 +1,7 @@
+# Every node and tool of components/ and its folders lands in
+# build/components, where launch/common.sh and the tests run them.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
 # The guidance vocabulary, below the middleware: the source interface and
 # the registry's functions, the rule, the live change.
 add_library(hydestoc_guidance STATIC
