@@ -54,21 +54,13 @@ add_library(hydestoc_source_registry STATIC ${CMAKE_CURRENT_BINARY_DIR}/source_k
 list(TRANSFORM hydestoc_guidance_sources PREPEND hydestoc_ OUTPUT_VARIABLE source_libraries)
 target_link_libraries(hydestoc_source_registry PUBLIC hydestoc_guidance ${source_libraries})
 
-add_library(hydestoc_rig STATIC
-  rig/campaign.cpp
-  rig/campaign_merge.cpp
-  rig/campaign_record.cpp
-  rig/local_rig.cpp
-  rig/paired_comparison.cpp
-  rig/progress.cpp
-  rig/results.cpp
-  rig/trajectory_csv.cpp)
-target_link_libraries(hydestoc_rig PUBLIC hydestoc_components hydestoc_source_registry hydestoc_tool nlohmann_json::nlohmann_json)
+# The local rig: every component in process, in the lockstep's order.
+add_library(hydestoc_rig STATIC rig/local_rig.cpp)
+target_link_libraries(hydestoc_rig PUBLIC hydestoc_components)
 
-add_executable(hydestoc-mc rig/mc_main.cpp)
-target_link_libraries(hydestoc-mc PRIVATE hydestoc_rig)
-add_executable(hydestoc-sim rig/sim_main.cpp)
-target_link_libraries(hydestoc-sim PRIVATE hydestoc_rig)
+# Campaigns on the local rig, their files and tools (hydestoc-mc, -sim,
+# -merge, -compare).
+add_subdirectory(campaign)
 
 # The DDS rig: the bus layer, one node per component, the clock and ctl.
 add_library(hydestoc_bus STATIC
@@ -98,11 +90,7 @@ add_executable(hydestoc-clock
   clock/main.cpp
   clock/membership.cpp
   clock/operator_desk.cpp)
-target_link_libraries(hydestoc-clock PRIVATE hydestoc_bus hydestoc_rig)
-add_executable(hydestoc-compare rig/compare_main.cpp)
-target_link_libraries(hydestoc-compare PRIVATE hydestoc_rig)
-add_executable(hydestoc-merge rig/merge_main.cpp)
-target_link_libraries(hydestoc-merge PRIVATE hydestoc_rig)
+target_link_libraries(hydestoc-clock PRIVATE hydestoc_bus hydestoc_campaign)
 
 # Recording a rig (rosbag2's sqlite3 layout) and reading recordings back.
 find_package(SQLite3 REQUIRED)
@@ -113,7 +101,7 @@ add_library(hydestoc_record STATIC
   record/rig_player.cpp
   record/rig_recorder.cpp
   record/wire_decode.cpp)
-target_link_libraries(hydestoc_record PUBLIC hydestoc_bus hydestoc_rig SQLite::SQLite3)
+target_link_libraries(hydestoc_record PUBLIC hydestoc_bus hydestoc_campaign SQLite::SQLite3)
 foreach(tool record replay)
   add_executable(hydestoc-${tool} record/${tool}_main.cpp)
   target_link_libraries(hydestoc-${tool} PRIVATE hydestoc_record)

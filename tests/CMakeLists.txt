@@ -1,5 +1,5 @@
 add_library(hydestoc_test_main INTERFACE)
-target_link_libraries(hydestoc_test_main INTERFACE hydestoc_rig GTest::gtest_main)
+target_link_libraries(hydestoc_test_main INTERFACE hydestoc_campaign GTest::gtest_main)
 
 # hydestoc_test(NAME [RIG_LOCK LOCK] SOURCES...): its tests run one at a
 # time where they share a rig id (LOCK).
@@ -24,8 +24,8 @@ hydestoc_test(component_tests
   components/pid_test.cpp
   components/sensor_wind_test.cpp
   components/side_modulation_test.cpp)
-hydestoc_test(rig_tests
-  rig/campaign_test.cpp)
+hydestoc_test(campaign_tests
+  campaign/campaign_test.cpp)
 hydestoc_test(mpc_tests components/mpc_test.cpp)
 hydestoc_test(ddpg_tests
   components/ddpg_test.cpp

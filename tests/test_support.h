@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <string>
 
+#include "components/campaign/campaign.h"
 #include "components/dynamics/dynamics.h"
-#include "components/rig/campaign.h"
 #include "sim/scenario.h"
 #include "sim/vehicle_config.h"
 

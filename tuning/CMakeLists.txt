@@ -4,7 +4,7 @@ add_executable(hydestoc-policy policy_main.cpp)
 target_link_libraries(hydestoc-policy PRIVATE hydestoc_ddpg hydestoc_tool)
 
 add_library(hydestoc_training STATIC checkpoint.cpp landing_env.cpp trainer.cpp)
-target_link_libraries(hydestoc_training PUBLIC hydestoc_rig hydestoc_ddpg)
+target_link_libraries(hydestoc_training PUBLIC hydestoc_campaign hydestoc_ddpg)
 # Recorded in every policy it trains: a policy's bits depend on the build.
 target_compile_definitions(hydestoc_training PRIVATE HYDESTOC_BUILD="${HYDESTOC_BUILD_DESCRIPTION}")
 # The hyper-parameter flags of every tool that trains.
@@ -16,10 +16,10 @@ target_link_libraries(hydestoc-train PRIVATE hydestoc_trainer_options)
 add_library(hydestoc_pidfit STATIC pid_fit.cpp)
 target_link_libraries(hydestoc_pidfit PUBLIC hydestoc_rig Ceres::ceres)
 add_executable(hydestoc-pidfit pidfit_main.cpp)
-target_link_libraries(hydestoc-pidfit PRIVATE hydestoc_pidfit)
+target_link_libraries(hydestoc-pidfit PRIVATE hydestoc_pidfit hydestoc_campaign)
 
 add_library(hydestoc_study STATIC statistics.cpp switching_study.cpp)
-target_link_libraries(hydestoc_study PUBLIC hydestoc_rig Boost::headers)
+target_link_libraries(hydestoc_study PUBLIC hydestoc_campaign Boost::headers)
 add_executable(hydestoc-hswitch hswitch_main.cpp)
 target_link_libraries(hydestoc-hswitch PRIVATE hydestoc_study)
 

@@ -3,7 +3,7 @@
 
 #include <fmt/format.h>
 
-#include "components/rig/campaign.h"
+#include "components/campaign/campaign.h"
 #include "sim/base/input_error.h"
 #include "sim/base/tool_main.h"
 #include "tuning/crossval.h"

@@ -11,9 +11,9 @@
 #include <optional>
 #include <sstream>
 
+#include "components/campaign/campaign.h"
 #include "components/ddpg/ddpg_source.h"
 #include "components/ddpg/policy.h"
-#include "components/rig/campaign.h"
 #include "sim/actuators.h"
 #include "sim/base/fnv.h"
 #include "sim/base/gnuplot.h"

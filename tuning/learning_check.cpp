@@ -5,7 +5,7 @@
 
 #include <mutex>
 
-#include "components/rig/progress.h"
+#include "components/campaign/progress.h"
 #include "sim/base/input_error.h"
 #include "sim/base/parallel_for.h"
 #include "tuning/point_mass_env.h"

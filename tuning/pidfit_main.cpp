@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "components/rig/campaign.h"
+#include "components/campaign/campaign.h"
 #include "sim/base/input_error.h"
 #include "sim/base/staged_dir.h"
 #include "sim/base/tool_main.h"

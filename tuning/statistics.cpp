@@ -7,7 +7,7 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "components/rig/results.h"
+#include "components/campaign/results.h"
 
 namespace hydestoc {
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "components/rig/campaign.h"
+#include "components/campaign/campaign.h"
 #include "tuning/statistics.h"
 
 namespace hydestoc {

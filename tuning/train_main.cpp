@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "components/campaign/campaign.h"
 #include "components/ddpg/reward_shaping.h"
-#include "components/rig/campaign.h"
 #include "sim/base/input_error.h"
 #include "sim/base/tool_main.h"
 #include "tuning/trainer.h"

@@ -5,10 +5,10 @@
 
 #include <cmath>
 
+#include "components/campaign/progress.h"
 #include "components/ddpg/n_step_window.h"
 #include "components/ddpg/policy.h"
 #include "components/ddpg/replay_buffer.h"
-#include "components/rig/progress.h"
 #include "sim/base/fnv.h"
 #include "sim/base/gnuplot.h"
 #include "sim/base/input_error.h"

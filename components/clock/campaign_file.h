@@ -3,7 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 
-#include "components/rig/campaign.h"
+#include "components/campaign/campaign.h"
 
 namespace hydestoc {
 

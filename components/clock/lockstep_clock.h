@@ -33,12 +33,12 @@
 
 #include "components/bus/node_runtime.h"
 #include "components/bus/topic_traits.h"
+#include "components/campaign/campaign.h"
+#include "components/campaign/results.h"
 #include "components/clock/change_schedule.h"
 #include "components/clock/latency_histogram.h"
 #include "components/clock/membership.h"
 #include "components/clock/operator_desk.h"
-#include "components/rig/campaign.h"
-#include "components/rig/results.h"
 
 namespace hydestoc {
 

@@ -6,8 +6,8 @@
 
 #include "components/bus/convert.h"
 #include "components/bus/topic_traits.h"
+#include "components/campaign/trajectory_csv.h"
 #include "components/record/wire_decode.h"
-#include "components/rig/trajectory_csv.h"
 #include "sim/base/input_error.h"
 
 namespace hydestoc::record {

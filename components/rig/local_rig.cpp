@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include "components/pid/pid_source.h"
-#include "components/rig/results.h"
 #include "sim/base/input_error.h"
 
 namespace hydestoc {
@@ -29,6 +28,10 @@ ScheduledChange parse_scheduled_change(const std::string& text, const std::strin
   out.step = parsed;
   out.change = parse_change(text.substr(colon + 1), what);
   return out;
+}
+
+void add_change(std::string& changes, std::int64_t step, const std::string& change) {
+  changes += fmt::format("{}{}:{}", changes.empty() ? "" : ";", step, change);
 }
 
 LocalRig::LocalRig(const RigSetup& setup)

@@ -39,6 +39,9 @@ struct ScheduledChange {
 
 /// Parses "STEP:CHANGE" (parse_change() for CHANGE); refused naming `what`.
 ScheduledChange parse_scheduled_change(const std::string& text, const std::string& what);
+/// Appends "STEP:CHANGE" to `changes` ("STEP:CHANGE;...": an episode's, a
+/// row's). Beside its parser, since the local rig records its own changes.
+void add_change(std::string& changes, std::int64_t step, const std::string& change);
 
 /// What a source was made from, for the record (campaign.json).
 struct SourceSettingsRecord {

@@ -1,11 +1,11 @@
 add_executable(hydestoc-bench-model model_bench.cpp)
-target_link_libraries(hydestoc-bench-model PRIVATE hydestoc_rig benchmark::benchmark)
+target_link_libraries(hydestoc-bench-model PRIVATE hydestoc_campaign benchmark::benchmark)
 
 add_executable(hydestoc-bench-ddpg ddpg_bench.cpp)
 target_link_libraries(hydestoc-bench-ddpg PRIVATE hydestoc_training benchmark::benchmark)
 
 add_executable(hydestoc-bench-mpc mpc_bench.cpp)
-target_link_libraries(hydestoc-bench-mpc PRIVATE hydestoc_rig)
+target_link_libraries(hydestoc-bench-mpc PRIVATE hydestoc_campaign)
 
 add_custom_target(bench
   COMMAND hydestoc-bench-model

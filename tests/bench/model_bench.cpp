@@ -4,7 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "components/rig/campaign.h"
+#include "components/campaign/campaign.h"
 #include "components/rig/local_rig.h"
 #include "sim/mass_properties.h"
 #include "sim/vehicle_model.h"

@@ -11,8 +11,8 @@
 #include <chrono>
 #include <vector>
 
+#include "components/campaign/campaign.h"
 #include "components/mpc/mpc_guidance.h"
-#include "components/rig/campaign.h"
 #include "sim/base/tool_main.h"
 
 int main(int argc, char** argv) {

@@ -15,7 +15,7 @@
 #include "components/bus/node_setup.h"
 #include "components/bus/roles.h"
 #include "components/bus/step_cache.h"
-#include "components/rig/campaign.h"
+#include "components/campaign/campaign.h"
 #include "sim/base/tool_main.h"
 
 using namespace hydestoc;       // NOLINT: a tool's main

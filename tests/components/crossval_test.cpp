@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include "components/campaign/campaign.h"
 #include "components/ddpg/policy.h"
 #include "components/ddpg/reward_shaping.h"
-#include "components/rig/campaign.h"
 #include "sim/base/input_error.h"
 #include "tests/test_support.h"
 #include "tuning/action_repeat.h"

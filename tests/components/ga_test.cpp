@@ -10,8 +10,8 @@
 
 #include <algorithm>
 
+#include "components/campaign/campaign.h"
 #include "components/ddpg/policy.h"
-#include "components/rig/campaign.h"
 #include "sim/base/input_error.h"
 #include "sim/base/staged_dir.h"
 #include "tests/test_support.h"

@@ -9,12 +9,12 @@
 #include <optional>
 #include <vector>
 
+#include "components/campaign/campaign.h"
 #include "components/dynamics/dynamics.h"
 #include "components/mpc/disturbance_estimate.h"
 #include "components/mpc/mpc_config.h"
 #include "components/mpc/mpc_guidance.h"
 #include "components/mpc/plan_model.h"
-#include "components/rig/campaign.h"
 #include "sim/actuators.h"
 #include "sim/base/staged_dir.h"
 #include "tests/test_support.h"

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "components/rig/campaign.h"
+#include "components/campaign/campaign.h"
 #include "components/rig/local_rig.h"
 #include "sim/base/input_error.h"
 #include "sim/feet_altitude.h"

@@ -9,7 +9,7 @@
 
 #include <cmath>
 
-#include "components/rig/campaign.h"
+#include "components/campaign/campaign.h"
 #include "sim/base/input_error.h"
 
 namespace hydestoc {

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "components/rig/campaign.h"
+#include "components/campaign/campaign.h"
 #include "sim/base/input_error.h"
 #include "sim/base/rng.h"
 

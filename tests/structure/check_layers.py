@@ -22,6 +22,7 @@ LAYERS = [
                     "components/pid", "components/ddpg", "components/mpc"]),
     ("arbiter", ["components/arbiter"]),
     ("rig", ["components/rig"]),
+    ("campaign", ["components/campaign"]),
     ("tools", ["components/clock", "components/record", "components/ctl"]),
     ("tuning", ["tuning"]),
 ]

@@ -16,9 +16,9 @@
 #include <filesystem>
 #include <vector>
 
+#include "components/campaign/campaign.h"
 #include "components/ddpg/policy.h"
 #include "components/ddpg/reward_shaping.h"
-#include "components/rig/campaign.h"
 #include "components/rig/local_rig.h"
 #include "sim/base/config_dir.h"
 #include "sim/base/input_error.h"

@@ -10,7 +10,7 @@
 
 #include <string>
 
-#include "components/rig/campaign.h"
+#include "components/campaign/campaign.h"
 
 namespace hydestoc {
 

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "components/rig/campaign.h"
+#include "components/campaign/campaign.h"
 #include "components/rig/local_rig.h"
 
 int main(int argc, char** argv) {

@@ -1,4 +1,4 @@
-#include "components/rig/campaign_record.h"
+#include "components/campaign/campaign_record.h"
 
 #include <utility>
 

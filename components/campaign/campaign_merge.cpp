@@ -1,4 +1,4 @@
-#include "components/rig/campaign_merge.h"
+#include "components/campaign/campaign_merge.h"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "components/rig/results.h"
+#include "components/campaign/results.h"
 #include "sim/base/csv_table.h"
 #include "sim/base/input_error.h"
 #include "sim/base/staged_dir.h"

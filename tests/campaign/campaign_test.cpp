@@ -2,9 +2,9 @@
 // the byte, any episode replays alone, a scheduled change takes effect, and
 // a refused campaign leaves no folder behind.
 
-#include "components/rig/campaign.h"
+#include "components/campaign/campaign.h"
 
-#include "components/rig/paired_comparison.h"
+#include "components/campaign/paired_comparison.h"
 #include "sim/base/csv_table.h"
 
 #include <gtest/gtest.h>

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "components/campaign/results.h"
 #include "components/rig/local_rig.h"
-#include "components/rig/results.h"
 #include "sim/base/config_dir.h"
 
 namespace hydestoc {

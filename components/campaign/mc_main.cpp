@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-#include "components/rig/campaign.h"
+#include "components/campaign/campaign.h"
 #include "sim/base/tool_main.h"
 
 int main(int argc, char** argv) {

@@ -1,4 +1,4 @@
-#include "components/rig/results.h"
+#include "components/campaign/results.h"
 
 #include <fmt/format.h>
 
@@ -90,10 +90,6 @@ std::string episodes_csv_header() {
   return "episode,seed,scenario,controller,h_switch_m,tvc,wind,outcome,miss_m,td_vx,td_vy,"
          "td_tilt_deg,max_tilt_deg,fuel_kg,time_s,fitness,steps,fallbacks,td_time_s,"
          "failure_phase,changes\n";
-}
-
-void add_change(std::string& changes, std::int64_t step, const std::string& change) {
-  changes += fmt::format("{}{}:{}", changes.empty() ? "" : ";", step, change);
 }
 
 RowFigures row_figures(const EpisodeRow& row) {

@@ -10,8 +10,8 @@
 #include <numbers>
 #include <sstream>
 
-#include "components/rig/campaign.h"
-#include "components/rig/trajectory_csv.h"
+#include "components/campaign/campaign.h"
+#include "components/campaign/trajectory_csv.h"
 #include "sim/base/input_error.h"
 #include "sim/base/staged_dir.h"
 #include "sim/base/tool_main.h"

@@ -36,9 +36,6 @@ struct EpisodeRow {
   std::string changes;
 };
 
-/// Appends "STEP:CHANGE" to a row's `changes`.
-void add_change(std::string& changes, std::int64_t step, const std::string& change);
-
 std::string episodes_csv_header();
 std::string episodes_csv_row(const EpisodeRow& row);
 

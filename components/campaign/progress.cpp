@@ -1,4 +1,4 @@
-#include "components/rig/progress.h"
+#include "components/campaign/progress.h"
 
 #include <spdlog/spdlog.h>
 

@@ -1,4 +1,4 @@
-#include "components/rig/campaign.h"
+#include "components/campaign/campaign.h"
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "components/rig/campaign_record.h"
-#include "components/rig/progress.h"
-#include "components/rig/trajectory_csv.h"
+#include "components/campaign/campaign_record.h"
+#include "components/campaign/progress.h"
+#include "components/campaign/trajectory_csv.h"
 #include "sim/base/fnv.h"
 #include "sim/base/input_error.h"
 #include "sim/base/parallel_for.h"

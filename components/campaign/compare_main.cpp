@@ -9,7 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "components/rig/paired_comparison.h"
+#include "components/campaign/paired_comparison.h"
 #include "sim/base/input_error.h"
 #include "sim/base/tool_main.h"
 

@@ -4,7 +4,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "components/rig/campaign_merge.h"
+#include "components/campaign/campaign_merge.h"
 #include "sim/base/tool_main.h"
 
 int main(int argc, char** argv) {

@@ -1,4 +1,4 @@
-#include "components/rig/trajectory_csv.h"
+#include "components/campaign/trajectory_csv.h"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "components/rig/paired_comparison.h"
+#include "components/campaign/paired_comparison.h"
 
 #include <fmt/format.h>
 

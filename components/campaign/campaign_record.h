@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "components/rig/campaign.h"
-#include "components/rig/results.h"
+#include "components/campaign/campaign.h"
+#include "components/campaign/results.h"
 
 namespace hydestoc {
 
