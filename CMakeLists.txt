@@ -146,10 +146,11 @@ install(FILES README.md DESTINATION share/doc/hydestoc)
 # The CMake package for programs that embed the local rig, the guidance
 # laws and the trainer: find_package(hydestoc CONFIG) gives hydestoc::rig
 # (the local rig), hydestoc::campaign (its campaigns' options and files),
-# hydestoc::training, ... and hydestoc_CONFIG_DIR (the shipped
-# configuration). The DDS layer stays the nodes' own.
+# hydestoc::training, hydestoc::ga (the reward-shaping search), ... and
+# hydestoc_CONFIG_DIR (the shipped configuration). The DDS layer stays the
+# nodes' own.
 set(hydestoc_exported base tool vehicle simbody_model sim guidance components ${hydestoc_guidance_sources}
-  source_registry rig campaign training)
+  source_registry rig campaign training ga)
 foreach(name ${hydestoc_exported})
   set_target_properties(hydestoc_${name} PROPERTIES EXPORT_NAME ${name})
   list(APPEND hydestoc_exported_targets hydestoc_${name})

@@ -32,14 +32,13 @@ hydestoc_test(ddpg_tests
   components/policy_test.cpp
   components/reward_shaping_test.cpp)
 target_link_libraries(ddpg_tests PRIVATE hydestoc_ddpg)
-hydestoc_test(trainer_tests components/trainer_test.cpp components/ga_test.cpp
-  components/crossval_test.cpp)
-target_link_libraries(trainer_tests PRIVATE hydestoc_training)
-hydestoc_test(pidfit_tests components/pidfit_test.cpp)
+hydestoc_test(trainer_tests tuning/trainer_test.cpp tuning/ga_test.cpp tuning/crossval_test.cpp)
+target_link_libraries(trainer_tests PRIVATE hydestoc_ga)
+hydestoc_test(pidfit_tests tuning/pidfit_test.cpp)
 target_link_libraries(pidfit_tests PRIVATE hydestoc_pidfit)
 hydestoc_test(record_tests components/record_test.cpp)
 target_link_libraries(record_tests PRIVATE hydestoc_record)
-hydestoc_test(study_tests components/statistics_test.cpp components/switching_study_test.cpp)
+hydestoc_test(study_tests tuning/statistics_test.cpp tuning/switching_study_test.cpp)
 target_link_libraries(study_tests PRIVATE hydestoc_study)
 hydestoc_test(bus_tests components/listener_delivery_test.cpp)
 target_link_libraries(bus_tests PRIVATE hydestoc_bus)

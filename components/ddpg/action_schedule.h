@@ -6,7 +6,7 @@
 // version 5 of the policy file). The start's kick lands during step 0, so a
 // first action taken at rest and held for 4 steps brakes 3 steps late
 // (README, "DDPG"); first_hold 1 decides again on the first state that
-// moves. The trainer (tuning/action_repeat.h) and the guidance
+// moves. The trainer (tuning/training/action_repeat.h) and the guidance
 // (held_policy.h) fly the same schedule.
 
 #include <cstdint>

@@ -4,7 +4,7 @@
 // schedule (action_schedule.h: the episode's first step, then every
 // action_repeat steps after the first hold; counted from the episode's
 // start, the step the measurement carries), held in between. The trainer
-// acts at the same steps (tuning/action_repeat.h), so a policy meets in
+// acts at the same steps (tuning/training/action_repeat.h), so a policy meets in
 // flight the timing it learned; action_repeat 1 acts every step. A policy
 // trained with the engine's pulses below its minimum flies its fe through
 // the same pulse train as the trainer's environment, one pulse decision

@@ -7,7 +7,7 @@
 
 #include "components/ddpg/agent.h"
 #include "components/ddpg/policy.h"
-#include "tuning/trainer.h"
+#include "tuning/training/trainer.h"
 
 namespace hydestoc {
 namespace {

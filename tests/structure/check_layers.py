@@ -24,8 +24,13 @@ LAYERS = [
     ("rig", ["components/rig"]),
     ("campaign", ["components/campaign"]),
     ("tools", ["components/clock", "components/record", "components/ctl"]),
-    ("tuning", ["tuning"]),
+    # The offline tools' families; the GA and the Python module build on
+    # the trainer.
+    ("tuning", ["tuning/training", "tuning/pidfit", "tuning/study", "tuning/report"]),
+    ("on training", ["tuning/ga", "tuning/python"]),
 ]
+# Every folder directly under these belongs to a layer.
+PLACED = ("components", "tuning")
 # The generated wire types, first seen by the middleware.
 WIRE_HEADERS = {"lander.h": "bus", "lander_ros.h": "bus"}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
@@ -98,7 +103,8 @@ def main(argv):
     root = Path(argv[1] if len(argv) > 1 else Path(__file__).resolve().parents[2])
     if not (root / "components").is_dir():
         sys.exit(f"{root}: not a hydestoc repository (no components/)")
-    unplaced = sorted(d.relative_to(root).as_posix() for d in (root / "components").iterdir()
+    unplaced = sorted(d.relative_to(root).as_posix() for top in PLACED if (root / top).is_dir()
+                      for d in (root / top).iterdir()
                       if d.is_dir() and folder_of(d.relative_to(root).as_posix()) is None)
     found = violations(root)
     for v in found:

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The layer order holds (tests/structure/check_layers.py passes on the
 # sources), and the check fails, naming the file and line, when the
-# middleware includes a law, a law includes another law or the local rig
-# includes its campaigns' files.
+# middleware includes a law, a law includes another law, the local rig
+# includes its campaigns' files or the trainer includes the GA.
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 check="$root/tests/structure/check_layers.py"
@@ -28,4 +28,5 @@ expect_refused components/bus/guidance_node.cpp components/arbiter/arbiter.h
 expect_refused components/mpc/mpc_guidance.h components/ddpg/policy.h
 expect_refused sim/scenario.h lander.h
 expect_refused components/rig/local_rig.cpp components/campaign/results.h
+expect_refused tuning/training/trainer.h tuning/ga/ga.h
 echo "ok: the sources keep the layer order; an include up or sideways fails, named"

@@ -22,8 +22,8 @@
 #include "components/rig/local_rig.h"
 #include "sim/base/config_dir.h"
 #include "sim/base/input_error.h"
-#include "tuning/landing_env.h"
 #include "tuning/python/python_setup.h"
+#include "tuning/training/landing_env.h"
 
 namespace py = pybind11;
 
