@@ -80,6 +80,16 @@ find_package(Boost 1.74 REQUIRED)  # Boost.Math: the statistical distributions
 find_package(yaml-cpp REQUIRED CONFIG)
 find_package(CLI11 CONFIG QUIET)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
+# mpirun -np N: the MPI farm (components/campaign/mpi_farm.h) with Open MPI
+# (Debian's libopenmpi-dev) when it is there (HYDESTOC_MPI=OFF builds
+# without it).
+option(HYDESTOC_MPI "Build hydestoc-ga with MPI when MPI is found" ON)
+if(HYDESTOC_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+  if(NOT MPI_C_FOUND)
+    message(STATUS "MPI not found: hydestoc-ga without mpirun support")
+  endif()
+endif()
 if(NOT CLI11_FOUND)
   find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
   add_library(CLI11::CLI11 INTERFACE IMPORTED)

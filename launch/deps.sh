@@ -19,7 +19,7 @@ packages=(
   chromium  # headless, to check that the HTML reports render (launch/report.sh --check)
   libfastrtps-dev  # a Fast DDS reader stands in for a ROS 2 node (tests/dds/ros_names_test.sh)
   libsqlite3-dev sqlite3  # hydestoc-record writes rosbag2's sqlite3 layout (the test reads it back)
-  libopenmpi-dev openmpi-bin  # mpirun -np N hydestoc-ga (tuning/ga/mpi_farm.h)
+  libopenmpi-dev openmpi-bin  # mpirun -np N hydestoc-ga (tuning/ga/ga_farm.h)
   iproute2  # network namespaces of the isolated and two-host DDS tests
 )
 

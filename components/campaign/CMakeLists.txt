@@ -16,3 +16,14 @@ foreach(tool mc sim merge compare)
   add_executable(hydestoc-${tool} ${tool}_main.cpp)
   target_link_libraries(hydestoc-${tool} PRIVATE hydestoc_campaign)
 endforeach()
+
+# The MPI farm (mpi_farm.h), below every tool that farms work over mpirun;
+# only where MPI was found (the top level's HYDESTOC_MPI).
+if(HYDESTOC_MPI AND MPI_C_FOUND)
+  add_library(hydestoc_mpi_farm STATIC mpi_farm.cpp)
+  target_link_libraries(hydestoc_mpi_farm PUBLIC hydestoc_base PRIVATE MPI::MPI_C)
+  # Its users build their mpirun code paths; mpi.h, the C API only (it
+  # would otherwise pull in the removed C++ bindings).
+  target_compile_definitions(hydestoc_mpi_farm PUBLIC HYDESTOC_WITH_MPI
+    PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+endif()

@@ -117,7 +117,7 @@ struct GaJob {
   int jobs = 1;
   bool resume = false;
   /// Where evaluations run: empty, on `jobs` threads here; else this (MPI
-  /// ranks: mpi_farm.h).
+  /// ranks: ga_farm.h).
   GaFarm farm;
 };
 

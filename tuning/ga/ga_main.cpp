@@ -3,7 +3,7 @@
 //               [--search-hyperparameters true|false] [the trainer's overrides:
 //               --action-repeat K, --n-step N, --tau T, ... (trainer_options.h)]
 //   mpirun -np N hydestoc-ga ... (built with MPI): the evaluations farmed to
-//               N ranks (mpi_farm.h), the same search as --jobs.
+//               N ranks (ga_farm.h), the same search as --jobs.
 
 #include <fmt/format.h>
 
@@ -13,7 +13,8 @@
 #include "tuning/ga/ga.h"
 #include "tuning/training/trainer_options.h"
 #ifdef HYDESTOC_WITH_MPI
-#include "tuning/ga/mpi_farm.h"
+#include "components/campaign/mpi_farm.h"
+#include "tuning/ga/ga_farm.h"
 #endif
 
 using namespace hydestoc;  // NOLINT: a tool's main
@@ -74,12 +75,12 @@ int main(int argc, char** argv) {
             "--jobs: not with mpirun (each rank evaluates one individual at a time; "
             "give mpirun -np the number of evaluations at once)");
       if (mpi.rank() > 0) {
-        mpi.serve(job);
+        serve_evaluations(mpi, job);
         return 0;
       }
       job.farm = [&mpi](const GaJob& j, const std::filesystem::path& work,
                         const std::vector<const Individual*>& todo,
-                        const auto& done) { mpi.evaluate(j, work, todo, done); };
+                        const auto& done) { farm_evaluations(mpi, j, work, todo, done); };
     }
 #endif
     const GaResult r = run_ga(job);
