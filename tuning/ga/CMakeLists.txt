@@ -2,7 +2,9 @@
 # cross-validation of agents against RSFs (hydestoc-crossval).
 add_library(hydestoc_ga STATIC
   crossval.cpp
-  ga.cpp)
+  ga.cpp
+  ga_checkpoint.cpp
+  ga_outputs.cpp)
 target_link_libraries(hydestoc_ga PUBLIC hydestoc_training)
 
 add_executable(hydestoc-ga ga_main.cpp)

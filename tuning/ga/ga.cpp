@@ -5,31 +5,26 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <mutex>
 #include <numeric>
-#include <optional>
-#include <sstream>
 
 #include "components/campaign/campaign.h"
 #include "components/ddpg/ddpg_source.h"
 #include "components/ddpg/policy.h"
 #include "sim/actuators.h"
 #include "sim/base/fnv.h"
-#include "sim/base/gnuplot.h"
 #include "sim/base/input_error.h"
 #include "sim/base/parallel_for.h"
 #include "sim/base/staged_dir.h"
+#include "tuning/ga/ga_checkpoint.h"
+#include "tuning/ga/ga_genes.h"
+#include "tuning/ga/ga_outputs.h"
 
 namespace hydestoc {
 namespace {
 
 namespace fs = std::filesystem;
+using namespace ga_genes;  // NOLINT: the chromosome's layout, in this file's terms
 
-constexpr std::size_t kWeightCount = 13, kFormCount = 6, kRsfGeneCount = kWeightCount + kFormCount;
-constexpr std::size_t kHyperCount = kHyperLadders.size(), kGeneCount = kRsfGeneCount + kHyperCount;
-// Weight genes (RewardShaping::kWeightNames order).
-constexpr std::size_t kPos = 0, kVel = 3, kMain = 10, kSide = 11;
 constexpr double kMaxWeight = 10.0;
 
 /// Weights, forms (0 square, 1 abs), then the hyper-parameters.
@@ -293,64 +288,11 @@ std::vector<std::uint64_t> training_seeds_of(const GaSettings& s, int id) {
   return seeds;
 }
 
-/// Finished evaluations by id, kept in DIR.partial/evaluations.csv after
-/// each one. Version 2 of the file adds the usage (a search of version 1
-/// is not resumed: its header differs).
-class EvaluationLog {
- public:
-  EvaluationLog(fs::path file, std::uint64_t fingerprint, bool resume)
-      : file_(std::move(file)), header_(fmt::format("# hydestoc-ga 2 {:016x}\n", fingerprint)) {
-    if (!resume || !fs::exists(file_))
-      return;
-    std::stringstream in(read_file(file_));
-    std::string line;
-    std::getline(in, line);
-    if (line + "\n" != header_) {
-      throw InputError(
-          fmt::format("{}: cannot resume: written by another search configuration; resume with the "
-                      "options it was started with, or remove the folder",
-                      file_.string()));
-    }
-    for (int id; std::getline(in, line);) {
-      Evaluation e;
-      ActuatorUsage& u = e.usage;
-      if (std::sscanf(line.c_str(), "%d,%lf,%lf,%lf,%lf,%lf", &id, &e.mean, &e.spread,
-                      &u.main_throttle, &u.side_share, &u.nozzle_deg) != 6)
-        throw InputError(
-            fmt::format("{}: cannot resume: malformed line '{}'", file_.string(), line));
-      done_[id] = e;
-      text_ += line + "\n";
-    }
-  }
-  std::optional<Evaluation> find(int id) const {
-    const std::lock_guard lock(mutex_);
-    const auto it = done_.find(id);
-    if (it == done_.end())
-      return std::nullopt;
-    return it->second;
-  }
-  void add(int id, const Evaluation& e) {
-    const std::lock_guard lock(mutex_);
-    done_[id] = e;
-    // %a: the exact bits, so a resumed search ranks exactly as before.
-    const ActuatorUsage& u = e.usage;
-    text_ += fmt::format("{},{:a},{:a},{:a},{:a},{:a}\n", id, e.mean, e.spread, u.main_throttle,
-                         u.side_share, u.nozzle_deg);
-    write_file_atomically(file_, header_ + text_);
-  }
-
- private:
-  fs::path file_;
-  std::string header_, text_;
-  std::map<int, Evaluation> done_;
-  mutable std::mutex mutex_;
-};
-
 /// Evaluates what `todo` has not evaluated before (the log of a resumed
 /// search has the rest) on the job's farm, or on `jobs` threads here; each
 /// result lands in its own individual and is logged as it comes.
 void evaluate_all(const GaJob& job, const fs::path& work, std::vector<Individual*> todo,
-                  EvaluationLog& log) {
+                  GaEvaluationLog& log) {
   const auto record = [](Individual& ind, const Evaluation& e) {
     ind.fitness_mean = e.mean;
     ind.fitness_std = e.spread;
@@ -424,89 +366,6 @@ GaEvaluation evaluate_individual(const GaJob& job, const fs::path& work, const I
   return e;
 }
 
-namespace {
-
-std::string individuals_csv(const std::vector<Individual>& all) {
-  std::string csv = "id,generation,phase,parents";
-  for (const char* w : RewardShaping::kWeightNames)
-    csv += fmt::format(",w_{}", w);
-  for (const char* f : RewardShaping::kFormNames)
-    csv += fmt::format(",form_{}", f);
-  csv +=
-      ",actor_lr,critic_lr,gamma,batch,fitness_mean,fitness_std,main_throttle,side_share,"
-      "nozzle_deg,training_seeds\n";
-  for (const Individual& i : all) {
-    csv += fmt::format("{},{},{},{}", i.id, i.generation, i.phase, fmt::join(i.parents, ";"));
-    for (double w : i.rsf.weights)
-      csv += fmt::format(",{}", w);
-    for (TermForm f : i.rsf.forms)
-      csv += f == TermForm::kAbs ? ",abs" : ",square";
-    const Hyperparameters& h = i.hyper;
-    csv += fmt::format(",{},{},{},{},{},{},{},{},{},{}\n", h.actor_lr, h.critic_lr, h.gamma,
-                       h.batch, i.fitness_mean, i.fitness_std, i.usage.main_throttle,
-                       i.usage.side_share, i.usage.nozzle_deg, fmt::join(i.training_seeds, ";"));
-  }
-  return csv;
-}
-
-/// The study's per-phase table: per way an individual was made (the
-/// generation-0 phases, each crossover kind, each mutation or none), how
-/// many and their fitness.
-std::string phases_csv(const std::vector<Individual>& all) {
-  std::map<std::string, std::vector<double>> by;
-  for (const Individual& i : all) {
-    const std::size_t plus = i.phase.find('+');
-    by[i.phase.substr(0, plus)].push_back(i.fitness_mean);
-    if (i.generation > 0)
-      by["mutation:" + (plus == std::string::npos ? "none" : i.phase.substr(plus + 1))].push_back(
-          i.fitness_mean);
-  }
-  std::string csv = "phase,individuals,fitness_mean,fitness_best\n";
-  for (const auto& [phase, f] : by) {
-    csv += fmt::format("{},{},{},{}\n", phase, f.size(),
-                       std::accumulate(f.begin(), f.end(), 0.0) / double(f.size()),
-                       *std::max_element(f.begin(), f.end()));
-  }
-  return csv;
-}
-
-/// The mapping candidates: which state term each has on, whether the action
-/// costs are on, and how its agent came to use the actuators.
-std::string mapping_csv(const std::vector<Individual>& all) {
-  std::string csv = "id,term,action_costs,fitness_mean,main_throttle,side_share,nozzle_deg\n";
-  for (const Individual& i : all) {
-    if (i.phase != "mapping")
-      continue;
-    std::string term;
-    for (std::size_t w : {1, 2, 4, 5, 6, 7, 8, 9}) {  // the state terms
-      if (i.rsf.weights[w] > 0.0)
-        term = RewardShaping::kWeightNames[w];
-    }
-    csv +=
-        fmt::format("{},{},{},{},{},{},{}\n", i.id, term, i.rsf.weights[kMain] > 0.0 ? "on" : "off",
-                    i.fitness_mean, i.usage.main_throttle, i.usage.side_share, i.usage.nozzle_deg);
-  }
-  return csv;
-}
-
-constexpr const char* kPlotScript =
-    R"gp(# Fitness by generation (re-render: gnuplot fitness_by_generation.gp).
-set terminal pngcairo size 900,520 font "sans,10"
-set output "fitness_by_generation.png"
-set datafile separator ","
-set title "PbGA: fitness of every individual by generation"
-set xlabel "generation"
-set xtics 1
-set ylabel "mean potential-based fitness (0..5)"
-set yrange [0:5.2]
-set grid
-set key bottom right
-plot "individuals.csv" skip 1 using ($2 + 0.1 * (rand(0) - 0.5)):28 with points pt 7 ps 0.8 title "individual", \
-     "" skip 1 using 2:28 smooth unique with lines dt 2 title "generation mean"
-)gp";
-
-}  // namespace
-
 GaSettings ga_preset(const std::string& name) {
   GaSettings s;
   s.training = trainer_profile("small");
@@ -548,22 +407,6 @@ GaSettings ga_preset(const std::string& name) {
   throw InputError(fmt::format("--preset: expected tiny, small or paper, got '{}'", name));
 }
 
-std::string rsf_yaml(const RewardShaping& r) {
-  std::string y = fmt::format(
-      "# A reward-shaping individual (config/FORMATS.md).\nname: {}\nweights:\n", r.name);
-  for (std::size_t i = 0; i < kWeightCount; ++i)
-    y += fmt::format("  {}: {}\n", RewardShaping::kWeightNames[i], r.weights[i]);
-  y += "forms:\n";
-  for (std::size_t i = 0; i < kFormCount; ++i)
-    y += fmt::format("  {}: {}\n", RewardShaping::kFormNames[i],
-                     r.forms[i] == TermForm::kAbs ? "abs" : "square");
-  if (r.landing_bonus != LandingBonus::kFlat)
-    y += fmt::format("landing_bonus: {}\n", landing_bonus_name(r.landing_bonus));
-  if (r.touchdown_impact != 0.0)
-    y += fmt::format("touchdown_impact: {}\n", r.touchdown_impact);
-  return y;
-}
-
 GaResult run_ga(const GaJob& job) {
   const GaSettings& s = job.settings;
   if (s.population < 2 || s.generations < 1 || s.elite < 0 || s.elite >= s.population ||
@@ -578,7 +421,7 @@ GaResult run_ga(const GaJob& job) {
         fmt::format("{}: holds an interrupted search; pass --resume to go on with it, or remove it",
                     out.path().string()));
   }
-  EvaluationLog log(out.path() / "evaluations.csv", ga_fingerprint(job), job.resume);
+  GaEvaluationLog log(out.path() / "evaluations.csv", ga_fingerprint(job), job.resume);
 
   std::vector<Individual> all;
   const auto add = [&](const Genes& g, int generation, std::string phase,
@@ -648,27 +491,7 @@ GaResult run_ga(const GaJob& job) {
     if (i.fitness_mean > all[std::size_t(result.best)].fitness_mean)
       result.best = i.id;
   }
-  const Individual& best = all[std::size_t(result.best)];
-  write_file_atomically(out.path() / "individuals.csv", individuals_csv(all));
-  write_file_atomically(out.path() / "phases.csv", phases_csv(all));
-  write_file_atomically(out.path() / "mapping.csv", mapping_csv(all));
-  write_file_atomically(out.path() / "best_rsf.yaml", rsf_yaml(best.rsf));
-  // The best of each generation's population (elites included), for
-  // retraining them side by side on fresh seeds (launch/ga_check.sh).
-  fs::create_directories(out.path() / "generation_best");
-  for (std::size_t gen = 0; gen < populations.size(); ++gen) {
-    int top = populations[gen].front();
-    for (int id : populations[gen]) {
-      if (all[std::size_t(id)].fitness_mean > all[std::size_t(top)].fitness_mean)
-        top = id;
-    }
-    write_file_atomically(out.path() / "generation_best" / fmt::format("generation-{}.yaml", gen),
-                          rsf_yaml(all[std::size_t(top)].rsf));
-  }
-  fs::copy_file(
-      out.path() / "trainings" / fmt::format("individual-{}-training-0", best.id) / "policy.json",
-      out.path() / "best_policy.json", fs::copy_options::overwrite_existing);
-  render_gnuplot(out.path() / "fitness_by_generation.gp", kPlotScript);
+  write_ga_outputs(out.path(), all, populations, result.best);
   fs::remove(out.path() / "evaluations.csv");
   out.commit();
   return result;
