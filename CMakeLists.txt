@@ -80,6 +80,16 @@ find_package(Boost 1.74 REQUIRED)  # Boost.Math: the statistical distributions
 find_package(yaml-cpp REQUIRED CONFIG)
 find_package(CLI11 CONFIG QUIET)
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
+# mpirun -np N: the MPI farm (components/campaign/mpi_farm.h) with Open MPI
+# (Debian's libopenmpi-dev) when it is there (HYDESTOC_MPI=OFF builds
+# without it).
+option(HYDESTOC_MPI "Build hydestoc-ga with MPI when MPI is found" ON)
+if(HYDESTOC_MPI)
+  find_package(MPI COMPONENTS C QUIET)
+  if(NOT MPI_C_FOUND)
+    message(STATUS "MPI not found: hydestoc-ga without mpirun support")
+  endif()
+endif()
 if(NOT CLI11_FOUND)
   find_path(CLI11_INCLUDE_DIR CLI/CLI.hpp REQUIRED)
   add_library(CLI11::CLI11 INTERFACE IMPORTED)
@@ -144,11 +154,13 @@ install(FILES launch/sets.conf DESTINATION share/hydestoc/launch)
 install(FILES README.md DESTINATION share/doc/hydestoc)
 
 # The CMake package for programs that embed the local rig, the guidance
-# laws and the trainer: find_package(hydestoc CONFIG) gives hydestoc::rig,
-# hydestoc::training, ... and hydestoc_CONFIG_DIR (the shipped
-# configuration). The DDS layer stays the nodes' own.
+# laws and the trainer: find_package(hydestoc CONFIG) gives hydestoc::rig
+# (the local rig), hydestoc::campaign (its campaigns' options and files),
+# hydestoc::training, hydestoc::ga (the reward-shaping search), ... and
+# hydestoc_CONFIG_DIR (the shipped configuration). The DDS layer stays the
+# nodes' own.
 set(hydestoc_exported base tool vehicle simbody_model sim guidance components ${hydestoc_guidance_sources}
-  source_registry rig training)
+  source_registry rig campaign training ga)
 foreach(name ${hydestoc_exported})
   set_target_properties(hydestoc_${name} PROPERTIES EXPORT_NAME ${name})
   list(APPEND hydestoc_exported_targets hydestoc_${name})

@@ -1,5 +1,5 @@
 add_library(hydestoc_test_main INTERFACE)
-target_link_libraries(hydestoc_test_main INTERFACE hydestoc_rig GTest::gtest_main)
+target_link_libraries(hydestoc_test_main INTERFACE hydestoc_campaign GTest::gtest_main)
 
 # hydestoc_test(NAME [RIG_LOCK LOCK] SOURCES...): its tests run one at a
 # time where they share a rig id (LOCK).
@@ -24,22 +24,21 @@ hydestoc_test(component_tests
   components/pid_test.cpp
   components/sensor_wind_test.cpp
   components/side_modulation_test.cpp)
-hydestoc_test(rig_tests
-  rig/campaign_test.cpp)
+hydestoc_test(campaign_tests
+  campaign/campaign_test.cpp)
 hydestoc_test(mpc_tests components/mpc_test.cpp)
 hydestoc_test(ddpg_tests
   components/ddpg_test.cpp
   components/policy_test.cpp
   components/reward_shaping_test.cpp)
 target_link_libraries(ddpg_tests PRIVATE hydestoc_ddpg)
-hydestoc_test(trainer_tests components/trainer_test.cpp components/ga_test.cpp
-  components/crossval_test.cpp)
-target_link_libraries(trainer_tests PRIVATE hydestoc_training)
-hydestoc_test(pidfit_tests components/pidfit_test.cpp)
+hydestoc_test(trainer_tests tuning/trainer_test.cpp tuning/ga_test.cpp tuning/crossval_test.cpp)
+target_link_libraries(trainer_tests PRIVATE hydestoc_ga)
+hydestoc_test(pidfit_tests tuning/pidfit_test.cpp)
 target_link_libraries(pidfit_tests PRIVATE hydestoc_pidfit)
 hydestoc_test(record_tests components/record_test.cpp)
 target_link_libraries(record_tests PRIVATE hydestoc_record)
-hydestoc_test(study_tests components/statistics_test.cpp components/switching_study_test.cpp)
+hydestoc_test(study_tests tuning/statistics_test.cpp tuning/switching_study_test.cpp)
 target_link_libraries(study_tests PRIVATE hydestoc_study)
 hydestoc_test(clock_tests clock/membership_test.cpp)
 target_link_libraries(clock_tests PRIVATE hydestoc_clock)

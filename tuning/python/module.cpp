@@ -16,14 +16,14 @@
 #include <filesystem>
 #include <vector>
 
+#include "components/campaign/campaign.h"
 #include "components/ddpg/policy.h"
 #include "components/ddpg/reward_shaping.h"
-#include "components/rig/campaign.h"
 #include "components/rig/local_rig.h"
 #include "sim/base/config_dir.h"
 #include "sim/base/input_error.h"
-#include "tuning/landing_env.h"
 #include "tuning/python/python_setup.h"
+#include "tuning/training/landing_env.h"
 
 namespace py = pybind11;
 

@@ -9,8 +9,8 @@ target_link_libraries(hydestoc-descent PRIVATE hydestoc_bus hydestoc_descent)
 
 hydestoc_source_registry(hydestoc_registry_with_descent OBJECT
   LAWS ${hydestoc_guidance_sources} descent)
-add_executable(hydestoc-test-mc ${PROJECT_SOURCE_DIR}/components/rig/mc_main.cpp)
-target_link_libraries(hydestoc-test-mc PRIVATE hydestoc_registry_with_descent hydestoc_rig)
+add_executable(hydestoc-test-mc ${PROJECT_SOURCE_DIR}/components/campaign/mc_main.cpp)
+target_link_libraries(hydestoc-test-mc PRIVATE hydestoc_registry_with_descent hydestoc_campaign)
 add_executable(hydestoc-test-clock ${PROJECT_SOURCE_DIR}/components/clock/main.cpp)
 target_link_libraries(hydestoc-test-clock PRIVATE hydestoc_registry_with_descent hydestoc_clock)
 
