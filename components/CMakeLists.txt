@@ -6,6 +6,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # the registry's functions, the rule, the live change.
 add_library(hydestoc_guidance STATIC
   guidance/arbiter_change.cpp
+  guidance/arbiter_settings.cpp
   guidance/guidance_rule.cpp
   guidance/source_registry.cpp)
 target_link_libraries(hydestoc_guidance PUBLIC hydestoc_sim)

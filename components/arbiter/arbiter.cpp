@@ -18,16 +18,6 @@ bool usable(const GuidanceCommands& commands, const std::string& source) {
 
 }  // namespace
 
-ArbiterSettings changed(ArbiterSettings s, const ArbiterChange& change) {
-  if (change.rule)
-    s.rule = *change.rule;
-  if (change.h_switch_m)
-    s.h_switch_m = *change.h_switch_m;
-  if (change.tvc)
-    s.tvc = *change.tvc;
-  return s;
-}
-
 Arbiter::Arbiter(const ArbiterSettings& settings, const VehicleConfig& vehicle)
     : configured_(settings),
       settings_(settings),

@@ -20,24 +20,11 @@
 
 #include "components/arbiter/handover_blend.h"
 #include "components/arbiter/side_modulation.h"
-#include "components/guidance/arbiter_change.h"
-#include "components/guidance/guidance_rule.h"
+#include "components/guidance/arbiter_settings.h"
 #include "sim/signals.h"
 #include "sim/vehicle_config.h"
 
 namespace hydestoc {
-
-struct ArbiterSettings {
-  GuidanceRule rule;
-  double h_switch_m = 8.0;
-  bool tvc = true;
-  bool latch = false;
-  int blend_steps = 0;  ///< bumpless handover over this many steps (handover_blend.h)
-  SideModulation side_modulation = SideModulation::kOff;
-};
-
-/// `settings` with `change` applied.
-ArbiterSettings changed(ArbiterSettings settings, const ArbiterChange& change);
 
 /// The guidance commands of one step, by source name; a source that sent
 /// nothing is absent.

@@ -61,20 +61,15 @@ int main(int argc, char** argv) {
         h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
           measurements.start_episode(e.campaign, e.episode);
           commands.start_episode(e.campaign, e.episode);
-          std::optional<GuidanceRule> rule;
+          ArbiterSettings settings;
           try {
-            rule = parse_rule(e.rule, "the episode start's rule");
+            settings = arbiter_settings_of(e);
+            bad_mode = false;
           } catch (const InputError& error) {
             spdlog::error("episode {}: {}", e.episode, error.what());
+            bad_mode = true;
           }
-          bad_mode = !rule || e.side_modulation > 1;
-          if (e.side_modulation > 1)
-            spdlog::error("episode {}: unknown side modulation {}", e.episode, e.side_modulation);
-          arbiter = Arbiter(
-              ArbiterSettings{
-                  rule.value_or(GuidanceRule{}), e.h_switch_m, e.tvc, e.latch, e.blend_steps,
-                  bad_mode ? SideModulation::kOff : static_cast<SideModulation>(e.side_modulation)},
-              config.vehicle);
+          arbiter = Arbiter(settings, config.vehicle);
           changed_at = -1;
         };
         h.step = [&](const hydestoc_msg_Tick& t, const RosterSenders& senders) {

@@ -10,17 +10,9 @@
 // Commands beyond the band pass unchanged and clear the sum, so the
 // thrusters' proportional range is as before. Off: the study's thrusters.
 
-#include <string>
-#include <string_view>
+#include "components/guidance/arbiter_settings.h"
 
 namespace hydestoc {
-
-enum class SideModulation { kOff, kSigmaDelta };
-
-/// "off", "sigma-delta".
-std::string_view side_modulation_name(SideModulation modulation);
-/// Parses a modulation name; an unknown one is refused naming `what`.
-SideModulation parse_side_modulation(const std::string& name, const std::string& what);
 
 /// Copyable; reset() for every episode.
 class SideThrusterModulator {

@@ -162,4 +162,24 @@ ArbiterChange from_msg(const hydestoc_msg_ArbiterChange& m) {
   return c;
 }
 
+void put_arbiter_settings(hydestoc_msg_EpisodeStart& start, const ArbiterSettings& s) {
+  copy_text(start.rule, rule_name(s.rule));
+  start.h_switch_m = s.h_switch_m;
+  start.tvc = s.tvc;
+  start.latch = s.latch;
+  start.blend_steps = s.blend_steps;
+  start.side_modulation = static_cast<std::uint8_t>(s.side_modulation);
+}
+
+ArbiterSettings arbiter_settings_of(const hydestoc_msg_EpisodeStart& start) {
+  if (start.side_modulation > static_cast<std::uint8_t>(SideModulation::kSigmaDelta))
+    throw InputError(fmt::format("unknown side modulation {}", start.side_modulation));
+  return ArbiterSettings{parse_rule(start.rule, "the episode start's rule"),
+                         start.h_switch_m,
+                         start.tvc,
+                         start.latch,
+                         start.blend_steps,
+                         static_cast<SideModulation>(start.side_modulation)};
+}
+
 }  // namespace hydestoc::bus

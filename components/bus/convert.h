@@ -7,6 +7,7 @@
 #include <string>
 
 #include "components/guidance/arbiter_change.h"
+#include "components/guidance/arbiter_settings.h"
 #include "lander.h"
 #include "sim/episode_result.h"
 #include "sim/signals.h"
@@ -66,5 +67,10 @@ EpisodeResult from_msg(const hydestoc_msg_EpisodeResult& m);
 hydestoc_msg_ArbiterChange to_msg(const ArbiterChange& c);
 /// Refuses (InputError) an unknown rule.
 ArbiterChange from_msg(const hydestoc_msg_ArbiterChange& m);
+/// The arbiter's settings into and out of an episode start (the rest of it
+/// is the clock's); reading refuses (InputError) an unknown rule or side
+/// modulation.
+void put_arbiter_settings(hydestoc_msg_EpisodeStart& start, const ArbiterSettings& s);
+ArbiterSettings arbiter_settings_of(const hydestoc_msg_EpisodeStart& start);
 
 }  // namespace hydestoc::bus

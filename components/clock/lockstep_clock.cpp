@@ -291,12 +291,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
   start.base_seed = options_.seed;
   copy_text(start.scenario, options_.scenario);
   copy_text(start.wind, wind_name_);
-  copy_text(start.rule, rule_name(setup_.arbiter.rule));
-  start.h_switch_m = setup_.arbiter.h_switch_m;
-  start.tvc = setup_.arbiter.tvc;
-  start.latch = setup_.arbiter.latch;
-  start.blend_steps = setup_.arbiter.blend_steps;
-  start.side_modulation = static_cast<std::uint8_t>(setup_.arbiter.side_modulation);
+  bus::put_arbiter_settings(start, setup_.arbiter);
   start_writer_.write(start);
 
   const Clock::time_point paced_from = Clock::now();
