@@ -180,7 +180,8 @@ status=0
   bash -euo pipefail "$work/study.sh") > "$work/figures" || status=$?
 [ $status -eq 0 ] || die "study $name failed (exit $status) after $(( $(date +%s) - started )) s; docs/results/$name.md is as it was"
 
-DATE="$(date +%F)" MACHINE="$(machine_row)" BUILD="$(build_row)" FIGURES="$work/figures" \
+today="$(date +%F)"
+DATE="$today" MACHINE="$(machine_row)" BUILD="$(build_row)" FIGURES="$work/figures" \
   BEGIN_MARKER="$begin_marker" END_MARKER="$end_marker" awk '
   function figures(   line, n, i, lines) {
     n = 0
@@ -198,4 +199,9 @@ DATE="$(date +%F)" MACHINE="$(machine_row)" BUILD="$(build_row)" FIGURES="$work/
   $0 == ENVIRON["END_MARKER"] { skipping = 0 }
   !skipping { print }' "$page" > "$page.tmp-$$"
 mv "$page.tmp-$$" "$page"
+# The index's row of the study takes the new date too.
+index="$pages/README.md"
+DATE="$today" NAME="$name" awk -F'|' -v OFS='|' '
+  $0 ~ "\\(" ENVIRON["NAME"] "\\.md\\)" && NF > 3 { $3 = " " ENVIRON["DATE"] " " } { print }
+' "$index" > "$index.tmp-$$" && mv "$index.tmp-$$" "$index"
 echo "study $name: done in $(( $(date +%s) - started )) s; docs/results/$name.md rewritten" >&2
