@@ -10,10 +10,15 @@ rig=222
 flags=(--controller descent/pid --h-switch 4 --descent "$settings" --scenario reference
        --episodes 3 --seed 31)
 
+# The shipped tool knows neither the law's flag nor the law.
 out=$("$bin/hydestoc-mc" "${flags[@]}" --out "$work/shipped" 2>&1) &&
+  fail "the shipped hydestoc-mc took the test law's flag"
+grep -qF -- "not expected: $settings --descent" <<< "$out" ||
+  fail "the shipped hydestoc-mc's refusal does not name --descent: $out"
+out=$("$bin/hydestoc-mc" --controller descent --episodes 1 --out "$work/shipped" 2>&1) &&
   fail "the shipped hydestoc-mc flew the test law"
-grep -q "unknown guidance source 'descent'" <<< "$out" || grep -q -- "--descent" <<< "$out" ||
-  fail "the shipped hydestoc-mc's refusal names neither the law nor its flag: $out"
+grep -qF "unknown guidance source 'descent' (expected one of pid, ddpg, mpc)" <<< "$out" ||
+  fail "the shipped hydestoc-mc's refusal does not name the law: $out"
 
 "$laws/hydestoc-test-mc" "${flags[@]}" --out "$work/local" --log-level warn > /dev/null ||
   fail "the local rig with the descent law exited $?"
