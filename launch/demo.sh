@@ -9,7 +9,7 @@
 # (the same switch, the reference PID, no blend, no modulation); and the
 # MPC guidance alone (config/mpc.yaml, modulated side thrusters). Run
 # folders land under runs/demo-<time>/.
-#   launch/demo.sh [--episodes N] [--seed S] [--scenario SET] [--policy FILE] [--h-switch M]
+#   launch/demo.sh [--episodes N] [--seed S] [--scenario SET] [--policy FILE] [--h-switch-m M]
 #                  [--gains FILE]   (the study's laws' PID gains; default: the reference PID)
 set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
@@ -24,7 +24,7 @@ while [ $# -gt 0 ]; do
     --seed) seed="$2"; shift 2 ;;
     --scenario) scenario="$2"; shift 2 ;;
     --policy) policy="$2"; shift 2 ;;
-    --h-switch) h_switch="$2"; shift 2 ;;
+    --h-switch-m|--h-switch) h_switch="$2"; shift 2 ;;
     --gains) gains=(--gains "$2"); shift 2 ;;
     *) echo "demo.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac
@@ -37,12 +37,12 @@ laws=(ddpg-mpc hydestoc-tuned pid ddpg hydestoc mpc)
 for law in "${laws[@]}"; do
   echo "== $law over DDS: $episodes $scenario episodes from seed $seed"
   case "$law" in
-    pid) members=(pid --controller pid "${gains[@]}") ;;
-    ddpg) members=(hydestoc --policy "$policy" --controller ddpg) ;;
-    hydestoc) members=(hydestoc --policy "$policy" --controller hydestoc --h-switch "$h_switch" "${gains[@]}") ;;
-    hydestoc-tuned) members=(hydestoc --policy "$policy" --controller hydestoc --h-switch "$h_switch" "${tuned[@]}") ;;
-    ddpg-mpc) members=(ddpg-mpc --policy "$policy" --controller ddpg/mpc --h-switch "$h_switch" "${switches[@]}") ;;
-    mpc) members=(mpc --controller mpc --side-modulation sigma-delta) ;;
+    pid) members=(pid --rule pid "${gains[@]}") ;;
+    ddpg) members=(hydestoc --policy "$policy" --rule ddpg) ;;
+    hydestoc) members=(hydestoc --policy "$policy" --rule hydestoc --h-switch-m "$h_switch" "${gains[@]}") ;;
+    hydestoc-tuned) members=(hydestoc --policy "$policy" --rule hydestoc --h-switch-m "$h_switch" "${tuned[@]}") ;;
+    ddpg-mpc) members=(ddpg-mpc --policy "$policy" --rule ddpg/mpc --h-switch-m "$h_switch" "${switches[@]}") ;;
+    mpc) members=(mpc --rule mpc --side-modulation sigma-delta) ;;
   esac
   "$root/launch/montecarlo.sh" "${members[@]}" --scenario "$scenario" \
     --episodes "$episodes" --seed "$seed" --out "$out/$law" --log-level warn

@@ -33,7 +33,7 @@ need_new_out "$out"
 ensure_built
 pidfit="$tuning/hydestoc-pidfit"
 mkdir -p "$out"
-hydestoc=(--controller hydestoc --policy "$policy" --h-switch 8 "${tuned_switches[@]}"
+hydestoc=(--rule hydestoc --policy "$policy" --h-switch-m 8 "${tuned_switches[@]}"
           --jobs "$jobs" --evaluate 200 --eval-seed 7001 --log-level warn)
 stiff_side=(--bound side_thrusters.x_coupling=0:48 --bound side_thrusters.kp=0.5:90)
 stage() {  # N START [hydestoc-pidfit flags...]

@@ -32,7 +32,7 @@ for which in first last; do
     # Two trainings at a time on two cores; each is deterministic on its own.
     ( "$tb" --rsf "$rsf" --episodes "$episodes" --tau 0.005 --seed "$seed" \
         --out "$out/$which-seed-$seed" --log-level warn > /dev/null &&
-      "$mc" --controller ddpg --policy "$out/$which-seed-$seed/policy.json" --scenario reference \
+      "$mc" --rule ddpg --policy "$out/$which-seed-$seed/policy.json" --scenario reference \
         --episodes "$landings" --seed 1 --out "$out/$which-seed-$seed/mc" --log-level warn > /dev/null ) &
     [ "$(jobs -r | wc -l)" -ge 2 ] && wait -n
   done

@@ -2,7 +2,7 @@
 # Brings a component set up, runs a lockstep Monte Carlo campaign over DDS,
 # brings the set down and prints the table. Clock flags as hydestoc-clock
 # (the local rig's hydestoc-mc flags); --out is required.
-#   launch/montecarlo.sh SET [--rig N] --controller pid --scenario reference --episodes 20 --seed 3 --out DIR
+#   launch/montecarlo.sh SET [--rig N] --rule pid --scenario reference --episodes 20 --seed 3 --out DIR
 # The rig runs under DDS Security (launch/up.sh; HYDESTOC_INSECURE=1: without).
 # Without --rig a free rig id in 10..199 is chosen, so campaigns side by side
 # never meet (200..230 are left to the tests, which pick their own).

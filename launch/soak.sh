@@ -25,7 +25,7 @@ done
 out="${out:-runs/soak-$(date +%Y%m%d-%H%M%S)}"
 [ -e "$out" ] && die "$out exists already: choose another --out"
 policy="$root/config/policies/ddpg-reference.json"
-flags=(--controller hydestoc --h-switch 8 --policy "$policy" --scenario reference
+flags=(--rule hydestoc --h-switch-m 8 --policy "$policy" --scenario reference
        --episodes "$episodes" --seed "$seed")
 pick_rig
 dir=$(mktemp -d "${TMPDIR:-/tmp}/hydestoc-soak-XXXXXX")

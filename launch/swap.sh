@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Changes guidance live on a running rig.
-#   launch/swap.sh --rig N --change mode=pid+tvc=off [--at-step K | --from-episode E] [--run-dir DIR]
+#   launch/swap.sh --rig N --change rule=pid+tvc=off [--at-step K | --from-episode E] [--run-dir DIR]
 #       the arbiter's mode, h_switch or TVC: at the next step boundary (and
 #       from then on), at step K of every episode, or from episode E on;
 #   launch/swap.sh --rig N --replace SOURCE [--run-dir DIR] [-- member flags]

@@ -38,16 +38,16 @@ ensure_built
 
 # law name, then its hydestoc-mc flags
 laws=(
-  "hydestoc-tuned|--controller hydestoc --h-switch 8 --policy $policy --gains $tuned $engineered"
-  "pid-tuned|--controller pid --gains $tuned $engineered"
-  "ddpg-modulated|--controller ddpg --policy $policy $engineered"
-  "pid|--controller pid"
-  "pid-fitted|--controller pid --gains $fitted"
-  "ddpg|--controller ddpg --policy $policy"
-  "hydestoc|--controller hydestoc --h-switch 8 --policy $policy"
-  "hydestoc-fitted|--controller hydestoc --h-switch 8 --policy $policy --gains $fitted"
-  "mpc|--controller mpc --side-modulation sigma-delta"
-  "ddpg-mpc|--controller ddpg/mpc --h-switch 8 --policy $policy $engineered"
+  "hydestoc-tuned|--rule hydestoc --h-switch-m 8 --policy $policy --gains $tuned $engineered"
+  "pid-tuned|--rule pid --gains $tuned $engineered"
+  "ddpg-modulated|--rule ddpg --policy $policy $engineered"
+  "pid|--rule pid"
+  "pid-fitted|--rule pid --gains $fitted"
+  "ddpg|--rule ddpg --policy $policy"
+  "hydestoc|--rule hydestoc --h-switch-m 8 --policy $policy"
+  "hydestoc-fitted|--rule hydestoc --h-switch-m 8 --policy $policy --gains $fitted"
+  "mpc|--rule mpc --side-modulation sigma-delta"
+  "ddpg-mpc|--rule ddpg/mpc --h-switch-m 8 --policy $policy $engineered"
 )
 if [ -n "$wanted" ]; then
   chosen=()

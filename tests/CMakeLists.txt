@@ -40,7 +40,7 @@ hydestoc_test(record_tests components/record_test.cpp)
 target_link_libraries(record_tests PRIVATE hydestoc_record)
 hydestoc_test(study_tests tuning/statistics_test.cpp tuning/switching_study_test.cpp)
 target_link_libraries(study_tests PRIVATE hydestoc_study)
-hydestoc_test(clock_tests clock/membership_test.cpp)
+hydestoc_test(clock_tests clock/membership_test.cpp clock/campaign_file_test.cpp)
 target_link_libraries(clock_tests PRIVATE hydestoc_clock)
 hydestoc_test(bus_tests components/listener_delivery_test.cpp)
 target_link_libraries(bus_tests PRIVATE hydestoc_bus)
@@ -51,6 +51,8 @@ add_test(NAME cli.bad_arguments_are_refused
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_arguments_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli.report_is_drawn_and_renders
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh ${PROJECT_BINARY_DIR})
+add_test(NAME campaign.old_spellings_still_read
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign/old_spellings_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli.merge_gives_one_runs_bytes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/merge_test.sh ${PROJECT_BINARY_DIR})
 add_test(NAME cli.ga_over_mpi_is_the_jobs_search

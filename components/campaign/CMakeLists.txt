@@ -3,7 +3,9 @@
 # paired comparison; and their tools.
 add_library(hydestoc_campaign STATIC
   campaign.cpp
+  campaign_options.cpp
   campaign_merge.cpp
+  old_spellings.cpp
   campaign_record.cpp
   paired_comparison.cpp
   progress.cpp

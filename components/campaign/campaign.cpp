@@ -20,64 +20,6 @@ namespace hydestoc {
 
 namespace fs = std::filesystem;
 
-void add_arbiter_options(CLI::App& app, CampaignOptions& o) {
-  app.add_flag("--latch", o.latch, "HYDESTOC: once PID takes over it keeps the vehicle");
-  app.add_option("--blend-steps", o.blend_steps,
-                 "bumpless handover: blend a change of guidance source over N steps (0: none)")
-      ->check(CLI::Range(0, 600))
-      ->capture_default_str();
-  app.add_option("--side-modulation", o.side_modulation,
-                 "side thrusters inside the dead band: off or sigma-delta (pulses whose mean is "
-                 "the command)")
-      ->capture_default_str();
-}
-
-void add_guidance_options(CLI::App& app, CampaignOptions& o) {
-  app.add_option("--controller", o.controller,
-                 fmt::format("guidance rule: a source ({}), hydestoc (ddpg over pid) or "
-                             "UPPER/LOWER (e.g. ddpg/mpc: ddpg above --h-switch, mpc below)",
-                             fmt::join(guidance_source_names(), ", ")))
-      ->capture_default_str();
-  app.add_option("--h-switch", o.h_switch_m,
-                 "switching altitude of an UPPER/LOWER rule, m (lower foot)")
-      ->capture_default_str();
-  app.add_option("--tvc", o.tvc, "thrust vector control: on or off")->capture_default_str();
-  add_arbiter_options(app, o);
-  for (const SourceKind& kind : guidance_source_kinds())
-    app.add_option(kind.settings_flag, o.settings_files[kind.name],
-                   fmt::format("{} (for rules with {})", kind.settings_help, kind.name));
-}
-
-void add_campaign_options(CLI::App& app, CampaignOptions& o) {
-  add_guidance_options(app, o);
-  app.add_option("--scenario", o.scenario, "scenario set of the scenarios file")
-      ->capture_default_str();
-  app.add_option("--episodes", o.episodes, "number of episodes")->capture_default_str();
-  app.add_option("--first-episode", o.first_episode,
-                 "index of the first episode (re-run episode K alone: --first-episode K "
-                 "--episodes 1)")
-      ->capture_default_str();
-  app.add_option("--seed", o.seed, "base seed of the campaign")->capture_default_str();
-  app.add_option("--wind", o.wind, "a wind of the scenarios file, replacing the set's own");
-  app.add_option("--vehicle", o.vehicle_file, "vehicle file (default: the shipped one)");
-  app.add_option("--scenarios", o.scenarios_file, "scenarios file (default: the shipped one)");
-  app.add_option("--gains", o.gains_file, "PID gains file (default: the shipped one)");
-  app.add_option("--switch-at", o.switch_at,
-                 "STEP:CHANGE, a live change at a step of every episode "
-                 "(mode=RULE as --controller, h_switch=M, tvc=on|off, joined by '+')");
-  app.add_option("--trajectories", o.trajectories,
-                 "episode indices whose per-step trajectories to write")
-      ->delimiter(',');
-  app.add_option("--out", o.out, "run folder to write")->required();
-  app.add_flag("--replace", o.replace, "replace the run folder if it exists");
-}
-
-void add_jobs_option(CLI::App& app, CampaignOptions& o) {
-  app.add_option("--jobs", o.jobs, "worker threads over the episodes (the same files for any)")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
-}
-
 namespace {
 
 void check_sources_known(const GuidanceRule& rule, const std::string& what) {
@@ -100,11 +42,11 @@ RigSetup make_rig_setup(const CampaignOptions& o, const std::set<std::string>& f
     setup.scenarios.wind(o.wind);
     setup.wind = o.wind;
   }
-  setup.arbiter.rule = parse_rule(o.controller, "--controller");
-  check_sources_known(setup.arbiter.rule, "--controller");
+  setup.arbiter.rule = parse_rule(o.rule, "--rule");
+  check_sources_known(setup.arbiter.rule, "--rule");
   if (!(o.h_switch_m >= 0.0) || !std::isfinite(o.h_switch_m)) {
     throw InputError(
-        fmt::format("--h-switch: expected a height >= 0 in metres, got {}", o.h_switch_m));
+        fmt::format("--h-switch-m: expected a height >= 0 in metres, got {}", o.h_switch_m));
   }
   setup.arbiter.h_switch_m = o.h_switch_m;
   if (o.tvc != "on" && o.tvc != "off") {
@@ -117,7 +59,7 @@ RigSetup make_rig_setup(const CampaignOptions& o, const std::set<std::string>& f
   for (const std::string& text : o.switch_at) {
     setup.schedule.push_back(parse_scheduled_change(text, "--switch-at"));
     if (setup.schedule.back().change.rule)
-      check_sources_known(*setup.schedule.back().change.rule, "--switch-at mode");
+      check_sources_known(*setup.schedule.back().change.rule, "--switch-at rule");
   }
   const std::set<std::string> needed = needed_sources(setup);
   for (const SourceKind& kind : guidance_source_kinds()) {
@@ -125,9 +67,8 @@ RigSetup make_rig_setup(const CampaignOptions& o, const std::set<std::string>& f
     const bool flown_here = needed.count(kind.name) && !flown_elsewhere.count(kind.name);
     if (flown_here && file.empty() && kind.shipped_file.empty()) {
       // Refuse rather than silently fly PID where this source was asked for.
-      throw InputError(
-          fmt::format("--controller/--switch-at: a rule with {} needs {}: give {} FILE", kind.name,
-                      kind.settings_what, kind.settings_flag));
+      throw InputError(fmt::format("--rule/--switch-at: a rule with {} needs {}: give {} FILE",
+                                   kind.name, kind.settings_what, kind.settings_flag));
     }
     if (file.empty() && !flown_here)
       continue;
@@ -170,24 +111,13 @@ std::string campaign_json(const CampaignOptions& o, const std::string& wind,
     sources[name] = {
         {"file", r.file}, {"shipped", r.shipped}, {"digest", fmt::format("{:016x}", r.digest)}};
   }
-  const nlohmann::ordered_json campaign{
-      {"controller", o.controller},
-      {"scenario", o.scenario},
-      {"episodes", o.episodes},
-      {"first_episode", o.first_episode},
-      {"seed", o.seed},
-      {"h_switch_m", o.h_switch_m},
-      {"tvc", o.tvc},
-      {"latch", o.latch},
-      {"blend_steps", o.blend_steps},
-      {"side_modulation", o.side_modulation},
-      {"wind", wind},
-      {"switch_at", o.switch_at},
-      {"command", o.command},
-      {"config_digest",
-       fmt::format("{:016x}", config_digest(o.vehicle_file, o.scenarios_file, o.gains_file))},
-      {"source_settings", sources},
-      {"version", hydestoc_version()}};
+  nlohmann::ordered_json campaign = recorded_options(o);
+  campaign["wind"] = wind;  // the one flown
+  campaign["command"] = o.command;
+  campaign["config_digest"] =
+      fmt::format("{:016x}", config_digest(o.vehicle_file, o.scenarios_file, o.gains_file));
+  campaign["source_settings"] = sources;
+  campaign["version"] = hydestoc_version();
   return campaign.dump(2) + "\n";
 }
 

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "components/campaign/old_spellings.h"
 #include "components/campaign/results.h"
 #include "sim/base/csv_table.h"
 #include "sim/base/input_error.h"
@@ -17,9 +18,10 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+/// A campaign.json or summary.json, in today's spelling.
 Json read_json(const fs::path& file) {
   try {
-    return Json::parse(read_file(file));
+    return record_in_todays_spelling(Json::parse(read_file(file)));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("{}: not JSON ({})", file.string(), e.what()));
   }
@@ -52,12 +54,11 @@ Part read_part(const fs::path& dir) {
   p.first = p.campaign["first_episode"].get<std::uint64_t>();
   p.episodes = p.campaign["episodes"].get<std::uint64_t>();
   const fs::path csv_file = dir / "episodes.csv";
-  const std::string text = read_file(csv_file);
-  const std::string header = episodes_csv_header();
-  if (text.compare(0, header.size(), header) != 0)
-    throw InputError(
-        fmt::format("{}: its header is not this version's episodes.csv header", csv_file.string()));
-  std::istringstream rows(text.substr(header.size()));
+  const std::optional<std::string> text = episodes_csv_in_todays_spelling(read_file(csv_file));
+  if (!text)
+    throw InputError(fmt::format("{}: its header is not an episodes.csv header this version reads",
+                                 csv_file.string()));
+  std::istringstream rows(text->substr(episodes_csv_header().size()));
   for (std::string line; std::getline(rows, line);)
     p.lines.push_back(line + "\n");
   p.csv = read_csv_table(csv_file);
@@ -79,7 +80,7 @@ Part read_part(const fs::path& dir) {
 CampaignColumns columns_of(const Json& summary, const fs::path& file) {
   try {
     return CampaignColumns{
-        summary.at("controller").get<std::string>(), summary.at("h_switch_m").get<double>(),
+        summary.at("rule").get<std::string>(), summary.at("h_switch_m").get<double>(),
         summary.at("tvc").get<std::string>() == "on", summary.at("wind").get<std::string>()};
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("{}: {}", file.string(), e.what()));

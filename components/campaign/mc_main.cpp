@@ -1,5 +1,5 @@
 // hydestoc-mc: a Monte Carlo campaign on the local rig.
-//   hydestoc-mc --controller pid --scenario reference --episodes 100 --seed 1 --out DIR [--jobs 2]
+//   hydestoc-mc --rule pid --scenario reference --episodes 100 --seed 1 --out DIR [--jobs 2]
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   return hydestoc::run_tool(app, argc, argv, [&] {
     options.command = hydestoc::recorded_command("hydestoc-mc", argc, argv);
     const hydestoc::Summary summary = hydestoc::run_local_campaign(options).summary;
-    fmt::print("{} on {} ({} episodes from seed {}):\n{}", options.controller, options.scenario,
+    fmt::print("{} on {} ({} episodes from seed {}):\n{}", options.rule, options.scenario,
                options.episodes, options.seed, hydestoc::summary_table(summary));
     spdlog::info("wrote {}", options.out.string());
     return 0;

@@ -87,7 +87,7 @@ Stat stat_of(std::vector<double> values) {
 }
 
 std::string episodes_csv_header() {
-  return "episode,seed,scenario,controller,h_switch_m,tvc,wind,outcome,miss_m,td_vx,td_vy,"
+  return "episode,seed,scenario,rule,h_switch_m,tvc,wind,outcome,miss_m,td_vx,td_vy,"
          "td_tilt_deg,max_tilt_deg,fuel_kg,time_s,fitness,steps,fallbacks,td_time_s,"
          "failure_phase,changes\n";
 }
@@ -144,7 +144,7 @@ std::string episodes_csv_row(const EpisodeRow& row) {
   const CampaignColumns& c = row.flown;
   const RowFigures f = row_figures(row);
   return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
-                     row.episode, row.seed, row.scenario, c.controller, c.h_switch_m,
+                     row.episode, row.seed, row.scenario, c.rule, c.h_switch_m,
                      c.tvc ? "on" : "off", c.wind, outcome_name(f.outcome), f.miss_m, f.td_vx_mps,
                      f.td_vy_mps, f.td_tilt_deg, f.max_tilt_deg, f.fuel_kg, f.time_s, f.fitness,
                      r.steps, f.fallbacks, r.touched_down ? fmt::format("{}", r.td_time_s) : "",
@@ -188,7 +188,7 @@ Summary summarise(const std::vector<EpisodeRow>& rows) {
 std::string summary_json(const CampaignColumns& c, const std::string& scenario, std::uint64_t seed,
                          const Summary& s) {
   nlohmann::ordered_json j;
-  j["controller"] = c.controller;
+  j["rule"] = c.rule;
   j["scenario"] = scenario;
   j["seed"] = seed;
   j["h_switch_m"] = c.h_switch_m;

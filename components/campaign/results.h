@@ -18,7 +18,7 @@ namespace hydestoc {
 
 /// The configuration columns of every row, so rows of a sweep tell apart.
 struct CampaignColumns {
-  std::string controller;
+  std::string rule;
   double h_switch_m = 0.0;
   bool tvc = true;
   std::string wind;

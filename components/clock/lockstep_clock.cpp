@@ -444,7 +444,7 @@ int LockstepClock::run() {
   out->commit();
   if (status != 0)
     return status;
-  fmt::print("{} on {} over DDS, rig {} ({} episodes from seed {}):\n{}", options_.controller,
+  fmt::print("{} on {} over DDS, rig {} ({} episodes from seed {}):\n{}", options_.rule,
              options_.scenario, node_.rig(), record.rows().size(), options_.seed,
              summary_table(summary));
   return status;

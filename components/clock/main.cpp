@@ -1,5 +1,5 @@
 // hydestoc-clock: the lockstep clock and campaign runner of the DDS rig.
-//   hydestoc-clock --rig 3 --controller pid --scenario reference --episodes 20 --seed 3 --out DIR
+//   hydestoc-clock --rig 3 --rule pid --scenario reference --episodes 20 --seed 3 --out DIR
 //   hydestoc-clock --rig 3 --campaign FILE --out DIR
 // Same campaign flags and the same files as the local rig's hydestoc-mc.
 
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 230))
       ->capture_default_str();
   app.add_option("--campaign", campaign_file,
-                 "campaign YAML (controller, scenario, episodes, seed, ...); flags given too win");
+                 "campaign YAML (rule, scenario, episodes, seed, ...); flags given too win");
   app.add_option("--startup-timeout", startup_s, "seconds to wait for the members at the start")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

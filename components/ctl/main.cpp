@@ -1,7 +1,7 @@
 // hydestoc-ctl: the operator's tool. Sends a live change to a running rig's
 // clock and reports whether it took effect, or watches the roster.
-//   hydestoc-ctl --rig 3 --change mode=pid+tvc=off                 (next step, from then on)
-//   hydestoc-ctl --rig 3 --change h_switch=5 --at-step 120         (step 120 of every episode)
+//   hydestoc-ctl --rig 3 --change rule=pid+tvc=off                 (next step, from then on)
+//   hydestoc-ctl --rig 3 --change h_switch_m=5 --at-step 120         (step 120 of every episode)
 //   hydestoc-ctl --rig 3 --change tvc=off --from-episode 10
 //   hydestoc-ctl --rig 3 --roster [--wait-member NAME] [--wait-gone NAME]
 // Exit status: 0 taken / found, 1 refused by the clock, 3 no answer in time.
@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
   app.add_option("--rig", rig, "rig id, 0..230")->check(CLI::Range(0, 230))->capture_default_str();
   app.add_option(
       "--change", change_text,
-      "mode=RULE (a source, e.g. pid; hydestoc; UPPER/LOWER), h_switch=M, tvc=on|off, joined by "
+      "rule=RULE (a source, e.g. pid; hydestoc; UPPER/LOWER), h_switch_m=M, tvc=on|off, joined by "
       "'+' (the clock refuses a source its rig lacks)");
   app.add_option("--at-step", at_step, "apply at this step of every episode")
       ->check(CLI::NonNegativeNumber);

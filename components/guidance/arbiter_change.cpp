@@ -19,14 +19,15 @@ ArbiterChange parse_change(const std::string& text, const std::string& what) {
     const auto eq = part.find('=');
     const std::string key = part.substr(0, eq);
     const std::string value = eq == std::string::npos ? "" : part.substr(eq + 1);
-    if (key == "mode") {
-      change.rule = parse_rule(value, what + " mode");
-    } else if (key == "h_switch") {
+    // mode= and h_switch= are the keys' old spellings, still read.
+    if (key == "rule" || key == "mode") {
+      change.rule = parse_rule(value, what + " rule");
+    } else if (key == "h_switch_m" || key == "h_switch") {
       char* end = nullptr;
       const double h = std::strtod(value.c_str(), &end);
       if (value.empty() || *end != '\0' || !std::isfinite(h) || h < 0.0) {
         throw InputError(
-            fmt::format("{}: h_switch: expected a height >= 0 in metres, got '{}'", what, value));
+            fmt::format("{}: h_switch_m: expected a height >= 0 in metres, got '{}'", what, value));
       }
       change.h_switch_m = h;
     } else if (key == "tvc") {
@@ -36,7 +37,7 @@ ArbiterChange parse_change(const std::string& text, const std::string& what) {
       change.tvc = value == "on";
     } else {
       throw InputError(fmt::format(
-          "{}: expected mode=..., h_switch=... or tvc=... joined by '+', got '{}'", what, part));
+          "{}: expected rule=..., h_switch_m=... or tvc=... joined by '+', got '{}'", what, part));
     }
     any = true;
   }
@@ -49,9 +50,9 @@ std::string change_text(const ArbiterChange& c) {
   std::string text;
   const auto part = [&](const std::string& p) { text += (text.empty() ? "" : "+") + p; };
   if (c.rule)
-    part(fmt::format("mode={}", rule_name(*c.rule)));
+    part(fmt::format("rule={}", rule_name(*c.rule)));
   if (c.h_switch_m)
-    part(fmt::format("h_switch={}", *c.h_switch_m));
+    part(fmt::format("h_switch_m={}", *c.h_switch_m));
   if (c.tvc)
     part(fmt::format("tvc={}", *c.tvc ? "on" : "off"));
   return text;

@@ -23,7 +23,7 @@ ScheduledChange parse_scheduled_change(const std::string& text, const std::strin
   const long long parsed = std::strtoll(step.c_str(), &end, 10);
   if (colon == std::string::npos || step.empty() || *end != '\0' || parsed < 0) {
     throw InputError(fmt::format(
-        "{}: expected STEP:CHANGE with STEP >= 0 (e.g. 120:mode=pid), got '{}'", what, text));
+        "{}: expected STEP:CHANGE with STEP >= 0 (e.g. 120:rule=pid), got '{}'", what, text));
   }
   out.step = parsed;
   out.change = parse_change(text.substr(colon + 1), what);

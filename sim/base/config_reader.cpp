@@ -143,9 +143,9 @@ std::string ConfigNode::text(std::string_view key) const {
 }
 
 std::string ConfigNode::choice(std::string_view key,
-                               std::initializer_list<std::string_view> allowed) const {
+                               const std::vector<std::string>& allowed) const {
   std::string names;
-  for (std::string_view name : allowed)
+  for (const std::string& name : allowed)
     names += fmt::format("{}'{}'", names.empty() ? "" : ", ", name);
   const std::string expected = fmt::format("one of {}", names);
   const YAML::Node value = required(key, expected);

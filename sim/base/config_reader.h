@@ -31,7 +31,7 @@ class ConfigNode {
   long long integer(std::string_view key, long long min, long long max) const;
   bool boolean(std::string_view key) const;
   std::string text(std::string_view key) const;
-  std::string choice(std::string_view key, std::initializer_list<std::string_view> allowed) const;
+  std::string choice(std::string_view key, const std::vector<std::string>& allowed) const;
   /// A sequence of exactly `size` numbers, each in [min, max].
   std::vector<double> numbers(std::string_view key, std::size_t size, double min, double max) const;
 

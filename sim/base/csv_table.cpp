@@ -50,6 +50,11 @@ CsvTable read_csv_table(const std::filesystem::path& file) {
   const std::vector<std::string> header = split(line);
   for (std::size_t i = 0; i < header.size(); ++i)
     csv.column[header[i]] = i;
+  // Columns renamed since: files written before are read under today's name.
+  for (const auto& [old_name, name] : {std::pair{"controller", "rule"}}) {
+    if (csv.column.count(old_name) && !csv.column.count(name))
+      csv.column[name] = csv.column[old_name];
+  }
   for (std::size_t n = 2; std::getline(in, line); ++n) {
     if (line.empty())
       continue;

@@ -49,7 +49,7 @@ run() {
   [ "$v" = stepwise ] && per_tick=(--steps-per-tick 1)
   up "$v"
   HYDESTOC_CREDENTIALS="${cred_of[$v]}" role_uri clock
-  CYCLONEDDS_URI="$uri" "$bin/hydestoc-clock" --rig "${rig_of[$v]}" --controller pid \
+  CYCLONEDDS_URI="$uri" "$bin/hydestoc-clock" --rig "${rig_of[$v]}" --rule pid \
     --scenario reference --episodes "$episodes" --seed 1 "${per_tick[@]}" --out "$work/run-$v-$r" \
     --log-file "$log" > /dev/null 2>&1 || die "$v, round $r: the clock failed (its log: $(tail -3 "$log"))"
   stop_pids "$work/pids"; rm -f "$work/pids"

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   CLI::App app("Times the MPC's solves, step by step, on reference episodes.",
                "hydestoc-bench-mpc");
   CampaignOptions o;
-  o.controller = "mpc";
+  o.rule = "mpc";
   o.side_modulation = "sigma-delta";
   o.episodes = 20;
   o.seed = 9101;

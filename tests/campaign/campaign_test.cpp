@@ -86,7 +86,7 @@ TEST(LocalRig, ShippedPolicyLandsAndFittedGainsLandCloserThanTheReference) {
   // fitted gains miss by less than the reference gains on the same seeds.
   const auto flown = [](const CampaignOptions& o) { return fly_episodes(o, 1, 25); };
   CampaignOptions ddpg;
-  ddpg.controller = "ddpg";
+  ddpg.rule = "ddpg";
   ddpg.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / "ddpg-reference.json";
   EXPECT_EQ(flown(ddpg).landed, 25);
   CampaignOptions fitted;
@@ -103,7 +103,7 @@ TEST(LocalRig, ShippedGaPoliciesActEveryFourStepsAndOneLandsSofterThanTheReferen
   // standard errors: wide enough for another build's last bits.
   const auto flown = [](const std::string& policy) {
     CampaignOptions o;
-    o.controller = "ddpg";
+    o.rule = "ddpg";
     o.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / policy;
     return fly_episodes(o, 3, 200);
   };
@@ -124,14 +124,14 @@ TEST(LocalRig, ShippedPulsesPolicyTouchesDownBelowHalfAMetrePerSecondAndSofterTh
   EXPECT_TRUE(pulses.engine_pulses);
   EXPECT_EQ(pulses.action_repeat, 4);
   CampaignOptions o;
-  o.controller = "ddpg";
+  o.rule = "ddpg";
   o.side_modulation = "sigma-delta";
   o.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / "ddpg-pulses.json";
   const Flown soft = fly_episodes(o, 3, 200);
   EXPECT_EQ(soft.landed, 200);
   EXPECT_LT(soft.td_vy, 0.5);
   CampaignOptions ga;
-  ga.controller = "ddpg";
+  ga.rule = "ddpg";
   ga.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / "ddpg-ga15.json";
   EXPECT_LT(soft.td_vy, fly_episodes(ga, 3, 200).td_vy - 0.3);
 }
@@ -144,7 +144,7 @@ TEST(LocalRig, ShippedPrecisePolicyMissesByLessThanThePulsesPolicy) {
   // build's last bits.
   const auto flown = [](const std::string& policy) {
     CampaignOptions o;
-    o.controller = "ddpg";
+    o.rule = "ddpg";
     o.side_modulation = "sigma-delta";
     o.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / policy;
     return fly_episodes(o, 3, 200);
@@ -170,7 +170,7 @@ TEST(LocalRig, ShippedHardStartsPolicyBrakesFromTheFirstStateThatMovesAndLandsAH
   save_policy(late, dir / "late.json");
   const auto flown = [](const std::filesystem::path& policy) {
     CampaignOptions o;
-    o.controller = "ddpg";
+    o.rule = "ddpg";
     o.side_modulation = "sigma-delta";
     o.settings_files[kDdpgSource] = policy;
     o.out = "unused";
@@ -200,8 +200,8 @@ TEST(LocalRig, TunedHydestocLandsAndMissesLessThanEitherOfItsPartsAlone) {
     return fly_episodes(o, 5, 40);
   };
   CampaignOptions hydestoc, pid, ddpg;
-  hydestoc.controller = "hydestoc";
-  ddpg.controller = "ddpg";
+  hydestoc.rule = "hydestoc";
+  ddpg.rule = "ddpg";
   const Flown hybrid = flown(hydestoc);
   EXPECT_EQ(hybrid.landed, 40);
   EXPECT_LT(hybrid.miss, flown(pid).miss);
@@ -222,20 +222,20 @@ TEST(Campaign, TwoRunsOfTheSameCampaignWriteByteIdenticalEpisodes) {
 TEST(Campaign, EachRowSaysWhatFlewItAndTheChangesWithTheirSteps) {
   const std::filesystem::path dir = testing::temp_dir("flown");
   CampaignOptions o = small_campaign(dir / "c", 2);
-  o.switch_at = {"0:tvc=off", "0:h_switch=3", "100:mode=pid+tvc=on", "100:h_switch=5"};
+  o.switch_at = {"0:tvc=off", "0:h_switch_m=3", "100:rule=pid+tvc=on", "100:h_switch_m=5"};
   run_local_campaign(o);
   const CsvTable csv = read_csv_table(dir / "c" / "episodes.csv");
   for (const auto& row : csv.rows) {
     // Step 0's changes are the configuration that flew; later ones are
     // listed, merged per step as the DDS clock sends them.
-    EXPECT_EQ(row[csv.at("controller")], "pid");
+    EXPECT_EQ(row[csv.at("rule")], "pid");
     EXPECT_EQ(row[csv.at("tvc")], "off");
     EXPECT_EQ(row[csv.at("h_switch_m")], "3");
-    EXPECT_EQ(row[csv.at("changes")], "100:mode=pid+h_switch=5+tvc=on");
+    EXPECT_EQ(row[csv.at("changes")], "100:rule=pid+h_switch_m=5+tvc=on");
   }
   // What is listed reads back as the change it was.
-  const ArbiterChange back = parse_change("mode=pid+h_switch=5+tvc=on", "test");
-  EXPECT_EQ(change_text(back), "mode=pid+h_switch=5+tvc=on");
+  const ArbiterChange back = parse_change("rule=pid+h_switch_m=5+tvc=on", "test");
+  EXPECT_EQ(change_text(back), "rule=pid+h_switch_m=5+tvc=on");
   std::filesystem::remove_all(dir);
 }
 
@@ -295,7 +295,7 @@ TEST(Campaign, ScheduledTvcChangeTakesEffectAtItsStep) {
 TEST(Campaign, RecordsTheSettingsFileOfEachSourceItFlies) {
   const std::filesystem::path dir = testing::temp_dir("source-settings");
   CampaignOptions o = small_campaign(dir / "ddpg", 1);
-  o.controller = "ddpg";
+  o.rule = "ddpg";
   const std::filesystem::path policy = shipped_config_dir() / "policies" / "ddpg-reference.json";
   o.settings_files[kDdpgSource] = policy;
   run_local_campaign(o);
@@ -305,8 +305,8 @@ TEST(Campaign, RecordsTheSettingsFileOfEachSourceItFlies) {
   EXPECT_EQ(ddpg["ddpg"]["digest"], fmt::format("{:016x}", fnv1a64(read(policy))));
 
   o = small_campaign(dir / "mpc", 1);
-  o.controller = "pid";
-  o.switch_at = {"30:mode=mpc"};
+  o.rule = "pid";
+  o.switch_at = {"30:rule=mpc"};
   run_local_campaign(o);
   const auto mpc = nlohmann::json::parse(read(dir / "mpc" / "campaign.json"))["source_settings"];
   ASSERT_EQ(mpc.size(), 1u);
@@ -343,7 +343,7 @@ TEST(Campaign, RefusedInputLeavesNoFolderAndAnExistingOneIsKept) {
   bad.scenario = "nowhere";
   EXPECT_THROW(run_local_campaign(bad), InputError);
   bad.scenario = "reference";
-  bad.controller = "lqr";
+  bad.rule = "lqr";
   EXPECT_THROW(run_local_campaign(bad), InputError);
   EXPECT_TRUE(std::filesystem::is_empty(dir));
 
@@ -374,7 +374,8 @@ TEST(EpisodeResult, FailuresAreClassifiedByPhase) {
 TEST(Campaign, EpisodesCarryTheTouchdownTimeAndSummaryCountsFailurePhases) {
   const std::filesystem::path dir = testing::temp_dir("phases");
   CampaignOptions o = small_campaign(dir / "c", 3);
-  o.gains_file = shipped_config_dir() / "pid_gains_fitted.yaml";  // 1000 of 1000 land (docs/results/pid-fitted.md)
+  o.gains_file = shipped_config_dir() /
+                 "pid_gains_fitted.yaml";  // 1000 of 1000 land (docs/results/pid-fitted.md)
   run_local_campaign(o);
   const CsvTable csv = read_csv_table(dir / "c" / "episodes.csv");
   ASSERT_EQ(csv.rows.size(), 3u);

@@ -28,20 +28,20 @@ expect_refused() {  # expect_refused "message fragment" command...
 }
 
 mc="$bin/hydestoc-mc"
-expect_refused "--controller: unknown guidance source 'lqr' (expected one of pid, ddpg, mpc)" "$mc" --controller lqr --episodes 1
-expect_refused "--controller: expected a source" "$mc" --controller pid/pid --episodes 1
+expect_refused "--rule: unknown guidance source 'lqr' (expected one of pid, ddpg, mpc)" "$mc" --rule lqr --episodes 1
+expect_refused "--rule: expected a source" "$mc" --rule pid/pid --episodes 1
 sed 's/^  x: [0-9.]*/  x: -4.0/' "$(dirname "$0")/../../config/mpc.yaml" > "$work/bad_mpc.yaml"
 expect_refused "bad_mpc.yaml: weights.x: expected a number in [0, 1000000], got '-4.0'" "$mc" \
-  --controller mpc --mpc "$work/bad_mpc.yaml" --episodes 1
+  --rule mpc --mpc "$work/bad_mpc.yaml" --episodes 1
 sed 's/^  disturbance_memory_s: [0-9.]*/  disturbance_memory_s: 0/' "$(dirname "$0")/../../config/mpc.yaml" > "$work/bad_memory.yaml"
 expect_refused "bad_memory.yaml: robustness.disturbance_memory_s: expected a number in [0.01, 100], got '0'" "$mc" \
-  --controller mpc --mpc "$work/bad_memory.yaml" --episodes 1
+  --rule mpc --mpc "$work/bad_memory.yaml" --episodes 1
 expect_refused "--scenario: expected one of" "$mc" --scenario windy --episodes 1
 expect_refused "--wind: expected one of" "$mc" --wind gale --episodes 1
 expect_refused "--tvc: expected on or off" "$mc" --tvc maybe --episodes 1
 expect_refused "--blend-steps" "$mc" --blend-steps 700 --episodes 1
 expect_refused "--side-modulation: expected off or sigma-delta, got 'pwm'" "$mc" --side-modulation pwm --episodes 1
-expect_refused "--episodes: expected at least 1" "$mc" --episodes 0
+expect_refused "--episodes: expected a number in [1, 10000000], got '0'" "$mc" --episodes 0
 expect_refused "--jobs" "$mc" --jobs 0 --episodes 1
 expect_refused "--switch-at: expected STEP:CHANGE" "$mc" --switch-at soon --episodes 1
 expect_refused "/no/such/vehicle.yaml: cannot open the file" "$mc" --vehicle /no/such/vehicle.yaml --episodes 1
@@ -52,22 +52,22 @@ printf 'gravity_mps2: [1\n' > "$work/broken.yaml"
 expect_refused "broken.yaml: malformed YAML" "$mc" --vehicle "$work/broken.yaml" --episodes 1
 
 clock="$bin/hydestoc-clock"
-printf 'controller: pid\nepisodez: 3\n' > "$work/campaign.yaml"
+printf 'rule: pid\nepisodez: 3\n' > "$work/campaign.yaml"
 expect_refused "campaign.yaml: episodez: unknown field" "$clock" --campaign "$work/campaign.yaml"
 expect_refused "--trajectories: the clock writes none; record the rig" "$clock" --trajectories 1
-printf 'controller: lqr\n' > "$work/campaign.yaml"
-expect_refused "campaign.yaml: controller: unknown guidance source 'lqr' (expected one of pid, ddpg, mpc)" "$clock" --campaign "$work/campaign.yaml"
+printf 'rule: lqr\n' > "$work/campaign.yaml"
+expect_refused "campaign.yaml: rule: unknown guidance source 'lqr' (expected one of pid, ddpg, mpc)" "$clock" --campaign "$work/campaign.yaml"
 printf 'scenario: windy\n' > "$work/campaign.yaml"
 expect_refused "campaign.yaml: scenario: expected one of" "$clock" --campaign "$work/campaign.yaml"
-printf 'switch_at: {10: "mode=lqr"}\n' > "$work/campaign.yaml"
-expect_refused "campaign.yaml: switch_at mode: unknown guidance source 'lqr'" "$clock" --campaign "$work/campaign.yaml"
+printf 'switch_at: {10: "rule=lqr"}\n' > "$work/campaign.yaml"
+expect_refused "campaign.yaml: switch_at rule: unknown guidance source 'lqr'" "$clock" --campaign "$work/campaign.yaml"
 printf 'side_modulation: pwm\n' > "$work/campaign.yaml"
 expect_refused "campaign.yaml: side_modulation: expected one of" "$clock" --campaign "$work/campaign.yaml"
-expect_refused "--change: expected mode=..." "$bin/hydestoc-ctl" --change speed=3
+expect_refused "--change: expected rule=..." "$bin/hydestoc-ctl" --change speed=3
 
-expect_refused "needs the DDPG policy: give --policy FILE" "$mc" --controller hydestoc --episodes 1
+expect_refused "needs the DDPG policy: give --policy FILE" "$mc" --rule hydestoc --episodes 1
 printf '{"format": "hydestoc-policy", "version": 1' > "$work/cut.json"
-expect_refused "cut.json: not a usable policy: truncated" "$mc" --controller ddpg --policy "$work/cut.json" --episodes 1
+expect_refused "cut.json: not a usable policy: truncated" "$mc" --rule ddpg --policy "$work/cut.json" --episodes 1
 expect_refused "--rig" "$bin/hydestoc-sensor" --rig 300
 expect_refused "/no/such/gains.yaml: cannot open the file" "$bin/hydestoc-pid" --gains /no/such/gains.yaml
 
@@ -105,9 +105,9 @@ expect_refused "takes no arguments, got 'all'" "$launch/deps.sh" all
 expect_refused "--data: expected encrypt or sign, got 'plain'" "$launch/credentials.sh" --out "$work/cred" --data plain
 expect_refused "--metadata: expected none, sign or encrypt, got ''" "$launch/credentials.sh" --out "$work/cred" --metadata
 expect_refused "HYDESTOC_CREDENTIALS: no $work/nocred/clock.xml" env HYDESTOC_CREDENTIALS="$work/nocred" \
-  "$launch/montecarlo.sh" pid --controller pid --episodes 1 --out "$work/mc"
+  "$launch/montecarlo.sh" pid --rule pid --episodes 1 --out "$work/mc"
 expect_refused "--rigs: expected a whole number of rigs >= 1, got 'two'" \
-  "$launch/montecarlo.sh" pid --rigs two --controller pid --episodes 4 --out "$work/mc"
+  "$launch/montecarlo.sh" pid --rigs two --rule pid --episodes 4 --out "$work/mc"
 expect_refused "--rig: not with --rigs" "$launch/montecarlo.sh" pid --rigs 2 --rig 229 --out "$work/mc"
 expect_refused "--rigs 5: more rigs than the 4 episodes" \
   "$launch/montecarlo.sh" pid --rigs 5 --episodes 4 --out "$work/mc"
@@ -180,14 +180,14 @@ expect_refused "--bound: expected GAIN=LO:HI with finite LO < HI" "$pidfit" --bo
 expect_refused "main_engine.kp: the starting gain 10 is not strictly inside the fit's bounds (20, 30)" \
   "$pidfit" --ensemble reference:1 --bound main_engine.kp=20:30
 expect_refused "--side-modulation: expected off or sigma-delta" "$pidfit" --side-modulation on
-expect_refused "needs the DDPG policy: give --policy FILE" "$pidfit" --controller hydestoc
+expect_refused "needs the DDPG policy: give --policy FILE" "$pidfit" --rule hydestoc
 ga="$1/tuning/hydestoc-ga"
 expect_refused "--preset: expected tiny, small or paper, got 'huge'" "$ga" --preset huge
 expect_refused "expected population >= 2" "$ga" --preset tiny --population 1
 expect_refused "--action-repeat: expected 1 to 60, got 0" "$ga" --preset tiny --action-repeat 0
 hswitch="$1/tuning/hydestoc-hswitch"
 policy="$(dirname "$0")/../../config/policies/ddpg-reference.json"
-expect_refused "--h-switch: 2 is given twice" "$hswitch" --policy "$policy" --h-switch 2,2
+expect_refused "--h-switch-m: 2 is given twice" "$hswitch" --policy "$policy" --h-switch-m 2,2
 expect_refused "--tvc: expected on or off, got 'maybe'" "$hswitch" --policy "$policy" --tvc on,maybe
 
 exit $failures

@@ -16,13 +16,13 @@ config="$prefix/share/hydestoc/config"
 
 campaign() {  # MC OUT [env...]: a small HYDESTOC campaign flown from $work/elsewhere
   local mc="$1" out="$2"; shift 2
-  (cd "$work/elsewhere" && env "$@" "$mc" --controller hydestoc --h-switch 8 \
+  (cd "$work/elsewhere" && env "$@" "$mc" --rule hydestoc --h-switch-m 8 \
      --policy "$(dirname "$mc")/../share/hydestoc/config/policies/ddpg-reference.json" \
      --episodes 3 --seed 5 --out "$out" --log-level warn > /dev/null 2> "$work/err")
 }
 mkdir -p "$work/elsewhere"
 # The build tree's tool reads the source tree's config; its own policy path.
-(cd "$work/elsewhere" && "$build/components/hydestoc-mc" --controller hydestoc --h-switch 8 \
+(cd "$work/elsewhere" && "$build/components/hydestoc-mc" --rule hydestoc --h-switch-m 8 \
    --policy "$root/config/policies/ddpg-reference.json" --episodes 3 --seed 5 \
    --out "$work/built" --log-level warn > /dev/null) || fail "build-tree campaign"
 campaign "$prefix/bin/hydestoc-mc" "$work/installed" || { cat "$work/err"; fail "installed campaign"; }
@@ -47,7 +47,7 @@ if [ -d "$build/python" ]; then
 import hydestoc, sys
 assert str(hydestoc.config_dir()) == sys.argv[1], hydestoc.config_dir()
 policy = hydestoc.config_dir() / 'policies' / 'ddpg-reference.json'
-hydestoc.run_campaign(out='python', controller='hydestoc', h_switch=8, policy=policy, episodes=3, seed=5)
+hydestoc.run_campaign(out='python', rule='hydestoc', h_switch_m=8, policy=policy, episodes=3, seed=5)
 " "$config" > /dev/null 2> "$work/err") || { cat "$work/err"; fail "installed python"; }
   cmp -s "$work/built/episodes.csv" "$work/elsewhere/python/episodes.csv" ||
     fail "the installed Python module's campaign differs from the build tree's"
@@ -60,9 +60,9 @@ fi
 grep -q "montecarlo" "$work/help" || fail "hydestoc --help lists no montecarlo"
 "$prefix/bin/hydestoc" build > /dev/null 2> "$work/err"
 [ $? -eq 2 ] && grep -q "unknown command 'build'" "$work/err" || fail "hydestoc build was not refused"
-(cd "$work/elsewhere" && "$prefix/bin/hydestoc" montecarlo pid --controller pid --episodes 2 --seed 4 \
+(cd "$work/elsewhere" && "$prefix/bin/hydestoc" montecarlo pid --rule pid --episodes 2 --seed 4 \
    --out dds > "$work/mc.log" 2>&1) || { cat "$work/mc.log"; fail "installed montecarlo"; }
-(cd "$work/elsewhere" && "$prefix/bin/hydestoc-mc" --controller pid --episodes 2 --seed 4 --out local \
+(cd "$work/elsewhere" && "$prefix/bin/hydestoc-mc" --rule pid --episodes 2 --seed 4 --out local \
    --log-level warn > /dev/null) || fail "installed local campaign"
 cmp -s "$work/elsewhere/dds/episodes.csv" "$work/elsewhere/local/episodes.csv" ||
   fail "the installed DDS campaign differs from the local rig's"

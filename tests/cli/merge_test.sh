@@ -12,7 +12,7 @@ merge="$1/components/hydestoc-merge"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-flags=(--controller hydestoc --policy "$root/config/policies/ddpg-reference.json"
+flags=(--rule hydestoc --policy "$root/config/policies/ddpg-reference.json"
   --scenario wind50 --seed 5 --log-level warn)
 "$mc" "${flags[@]}" --episodes 40 --trajectories 3,25 --out "$work/whole" > /dev/null || fail "whole"
 part() {  # part NAME FIRST COUNT [FLAGS...]

@@ -18,7 +18,7 @@ fi
 echo "ok: find_package(hydestoc) builds a program from the prefix alone"
 
 (cd "$work" && "$work/embed/embed" 5 3 > "$work/embedded.csv") || fail "the embedding program failed"
-"$build/components/hydestoc-mc" --controller pid --episodes 3 --seed 5 --out "$work/mc" \
+"$build/components/hydestoc-mc" --rule pid --episodes 3 --seed 5 --out "$work/mc" \
   --log-level warn > /dev/null || fail "hydestoc-mc"
 tail -n +2 "$work/mc/episodes.csv" | cut -d, -f8,9 > "$work/mc.csv"
 [ "$(wc -l < "$work/embedded.csv")" -eq 3 ] || fail "the embedding program flew no 3 episodes"

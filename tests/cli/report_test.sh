@@ -15,7 +15,7 @@ work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 for law in pid ddpg; do
-  "$mc" --controller "$law" --policy "$root/config/policies/ddpg-reference.json" --episodes 6 \
+  "$mc" --rule "$law" --policy "$root/config/policies/ddpg-reference.json" --episodes 6 \
     --seed 2 --trajectories 1,4 --out "$work/runs/$law" --log-level warn > /dev/null || fail "$law campaign"
 done
 "$root/launch/report.sh" "$work/runs" --check > "$work/out" 2>&1 || { cat "$work/out"; fail "report"; }
@@ -28,14 +28,14 @@ for f in miss_density miss_box miss_cdf tdspeed_density tdspeed_box tdspeed_cdf 
 done
 grep -q "Lyapunov" "$report/index.html" || fail "no Lyapunov table"
 grep -q "n = 6, bandwidth" "$report/miss.gp" || fail "the density does not state n and its bandwidth"
-grep -q '"controller": "ddpg"' "$report/index.html" || fail "the page lacks the campaign's configuration"
+grep -q '"rule": "ddpg"' "$report/index.html" || fail "the page lacks the campaign's configuration"
 # The side-by-side table: each run's seed, command, configuration digest and
 # version, and the page's own command.
 digest=$(grep -o '"config_digest": "[0-9a-f]*"' "$work/runs/pid/campaign.json" | grep -o '[0-9a-f]\{16\}')
 [ -n "$digest" ] || fail "campaign.json records no configuration digest"
 grep -q "Side by side" "$report/index.html" || fail "no side-by-side table"
 grep -q "<code>$digest</code>" "$report/index.html" || fail "the table lacks the configuration digest"
-grep -q "<code>hydestoc-mc --controller ddpg --policy" "$report/index.html" || fail "the table lacks the command"
+grep -q "<code>hydestoc-mc --rule ddpg --policy" "$report/index.html" || fail "the table lacks the command"
 grep -q "Made by <code>hydestoc-report" "$report/index.html" || fail "the page lacks its own command"
 grep -q "$("$mc" --version | cut -d' ' -f2-)" "$report/index.html" || fail "the page lacks the version"
 grep -q "[0-6] of 6</td>" "$report/index.html" || fail "the table lacks the landings"

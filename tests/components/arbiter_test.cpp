@@ -137,18 +137,18 @@ TEST(Arbiter, AltitudeIsTheLowerFootFromTheMeasurement) {
 TEST(Arbiter, LiveChangesParseAndApplyAndBadOnesAreRefused) {
   const VehicleConfig v = testing::shipped_vehicle();
   Arbiter arbiter(ArbiterSettings{}, v);
-  arbiter.apply(parse_change("mode=hydestoc+h_switch=5+tvc=off", "test"));
+  arbiter.apply(parse_change("rule=hydestoc+h_switch_m=5+tvc=off", "test"));
   EXPECT_EQ(rule_name(arbiter.settings().rule), "hydestoc");
   EXPECT_EQ(arbiter.settings().h_switch_m, 5.0);
   EXPECT_FALSE(arbiter.settings().tvc);
   arbiter.reset();
   EXPECT_EQ(rule_name(arbiter.settings().rule), "pid");
-  arbiter.apply(parse_change("mode=ddpg/mpc", "test"));
+  arbiter.apply(parse_change("rule=ddpg/mpc", "test"));
   EXPECT_EQ(arbiter.settings().rule, (GuidanceRule{kDdpgSource, "mpc"}));
   for (const char* bad :
-       {"mode=LQR", "mode=l q", "mode=a-source-name-longer-than-24",
-        "mode=abcdefghijklmnop/qrstuvwxyz123456", "mode=pid/pid", "mode=ddpg/", "mode=/pid",
-        "mode=a/b/c", "h_switch=-1", "h_switch=abc", "tvc=maybe", "gain=3", ""}) {
+       {"rule=LQR", "rule=l q", "rule=a-source-name-longer-than-24",
+        "rule=abcdefghijklmnop/qrstuvwxyz123456", "rule=pid/pid", "rule=ddpg/", "rule=/pid",
+        "rule=a/b/c", "h_switch_m=-1", "h_switch_m=abc", "tvc=maybe", "gain=3", ""}) {
     EXPECT_THROW(parse_change(bad, "test"), InputError) << bad;
   }
 }

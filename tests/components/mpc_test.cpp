@@ -109,7 +109,7 @@ TEST(MpcGuidance, KeepsItsDescentEnvelopeInProportionToTheDisturbanceItMeasures)
 
 CampaignOptions mpc_campaign() {
   CampaignOptions o;
-  o.controller = "mpc";
+  o.rule = "mpc";
   o.side_modulation = "sigma-delta";
   o.out = "unused";
   return o;
@@ -185,7 +185,7 @@ TEST(MpcGuidance, WithNoUsablePlanEveryStepFallsBackToPidAndFliesPidsEpisode) {
                                            {"max_iterations_cold: 50", "max_iterations_cold: 1"},
                                            {"max_iterations_warm: 15", "max_iterations_warm: 1"}});
   LocalRig mpc(make_rig_setup(o));
-  o.controller = "pid";
+  o.rule = "pid";
   LocalRig pid(make_rig_setup(o));
   for (std::uint64_t i = 0; i < 3; ++i) {
     const EpisodeRecord a = mpc.run_episode(7, i);

@@ -8,7 +8,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 # 1. kill -9 the wind (the optional member until DDPG exists) mid-episode.
 rig=202
 up $rig "$work/a" dynamics sensor wind pid arbiter
-"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 2 --seed 4 \
+"$bin/hydestoc-clock" --rig $rig --rule pid --scenario reference --episodes 2 --seed 4 \
   --realtime 3 --step-deadline 2 --out "$work/a/run" --log-file "$work/a/clock.log" \
   > /dev/null 2>&1 &
 clock=$!
@@ -25,7 +25,7 @@ grep -q rig_fault "$work/a/run/episodes.csv" && fail "losing wind made a rig fau
 # from then on say the wind was lost. On rig 202 again, its set gone.
 stop_pids "$work/a/pids"
 up $rig "$work/g" dynamics sensor wind pid arbiter
-"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 60 --seed 4 \
+"$bin/hydestoc-clock" --rig $rig --rule pid --scenario reference --episodes 60 --seed 4 \
   --step-deadline 0.5 --out "$work/g/run" --log-file "$work/g/clock.log" > /dev/null 2>&1 &
 clock=$!
 for _ in $(seq 300); do grep -q "roster v" "$work/g/clock.log" 2>/dev/null && break; sleep 0.1; done
@@ -46,7 +46,7 @@ rig=210
 up $rig "$work/f" dynamics sensor wind pid arbiter
 "$bin/hydestoc-ddpg" --rig $rig --policy "$work/policy.json" > /dev/null 2>&1 &
 echo "$! ddpg" >> "$work/f/pids"
-"$bin/hydestoc-clock" --rig $rig --controller ddpg --scenario reference --episodes 2 --seed 4 \
+"$bin/hydestoc-clock" --rig $rig --rule ddpg --scenario reference --episodes 2 --seed 4 \
   --realtime 1 --step-deadline 2 --out "$work/f/run" --log-file "$work/f/clock.log" \
   > /dev/null 2>&1 &
 clock=$!
@@ -61,7 +61,7 @@ grep -q rig_fault "$work/f/run/episodes.csv" && fail "losing ddpg made a rig fau
 # 2. kill -9 dynamics: a rig fault, a non-zero exit naming dynamics, quickly.
 rig=203
 up $rig "$work/b" dynamics sensor wind pid arbiter
-"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 3 --seed 4 \
+"$bin/hydestoc-clock" --rig $rig --rule pid --scenario reference --episodes 3 --seed 4 \
   --realtime 3 --step-deadline 2 --rejoin-timeout 1 --out "$work/b/run" \
   --log-file "$work/b/clock.log" > /dev/null 2>&1 &
 clock=$!
@@ -78,7 +78,7 @@ grep -q ",rig_fault," "$work/b/run.incomplete/episodes.csv" || fail "no rig_faul
 # 2b. kill -9 the sensor: the sensor is named, not the members waiting on it.
 rig=207
 up $rig "$work/d" dynamics sensor wind pid arbiter
-"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 2 --seed 4 \
+"$bin/hydestoc-clock" --rig $rig --rule pid --scenario reference --episodes 2 --seed 4 \
   --realtime 3 --step-deadline 2 --rejoin-timeout 1 --out "$work/d/run" \
   --log-file "$work/d/clock.log" > /dev/null 2>&1 &
 clock=$!
@@ -92,7 +92,7 @@ grep -q "dropped guidance source" "$work/d/clock.log" && fail "a healthy guidanc
 rig=204
 up $rig "$work/c" dynamics pid arbiter wind
 start=$(date +%s)
-"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 1 \
+"$bin/hydestoc-clock" --rig $rig --rule pid --scenario reference --episodes 1 \
   --startup-timeout 2 --out "$work/c/run" > /dev/null 2> "$work/c/clock.err" &&
   fail "the clock started without a sensor"
 grep -q "missing after 2000 ms: sensor" "$work/c/clock.err" || fail "$(cat "$work/c/clock.err")"
@@ -104,7 +104,7 @@ sed 's/kp: 10.0/kp: 11.0/' "$root/config/pid_gains.yaml" > "$work/gains.yaml"
 up $rig "$work/e" dynamics sensor arbiter wind
 "$bin/hydestoc-pid" --rig $rig --gains "$work/gains.yaml" > /dev/null 2>&1 &
 echo "$! pid" >> "$work/e/pids"
-"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 1 \
+"$bin/hydestoc-clock" --rig $rig --rule pid --scenario reference --episodes 1 \
   --startup-timeout 3 --out "$work/e/run" > /dev/null 2> "$work/e/clock.err" &&
   fail "the clock ran with a member on other gains"
 grep -q "pid-.* loaded other vehicle, scenarios or gains files" "$work/e/clock.err" ||

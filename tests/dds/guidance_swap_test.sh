@@ -11,7 +11,7 @@ policy="$root/build/tuning/hydestoc-policy"
 up $rig "$work/s" dynamics sensor wind pid arbiter
 "$bin/hydestoc-ddpg" --rig $rig --policy "$work/a.json" > /dev/null 2>&1 &
 echo "$! ddpg" >> "$work/s/pids"
-"$bin/hydestoc-clock" --rig $rig --controller hydestoc --h-switch 3 --scenario reference \
+"$bin/hydestoc-clock" --rig $rig --rule hydestoc --h-switch-m 3 --scenario reference \
   --episodes 3 --seed 6 --realtime 1 --out "$work/s/run" --log-file "$work/s/logs/clock.log" \
   > /dev/null 2>&1 &
 clock=$!

@@ -14,7 +14,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 rig=215
 up $rig "$work/a" dynamics sensor wind pid arbiter
 up $rig "$work/a2" dynamics sensor
-flags=(--controller pid --scenario reference --episodes 20 --seed 4)
+flags=(--rule pid --scenario reference --episodes 20 --seed 4)
 "$bin/hydestoc-clock" --rig $rig "${flags[@]}" --out "$work/a/run" --log-file "$work/a/clock.log" \
   > /dev/null 2>&1 || fail "the campaign with second members exited $?"
 local_twin "$work/local" "${flags[@]}"
@@ -32,7 +32,7 @@ grep -q "refused" "$work"/a*/logs/dynamics.log && fail "a waiting member counted
 # after the roll call, at 2 s), then resumed.
 rig=216
 up $rig "$work/b" dynamics sensor wind pid arbiter
-flags=(--controller pid --scenario reference --episodes 4 --seed 5)
+flags=(--rule pid --scenario reference --episodes 4 --seed 5)
 "$bin/hydestoc-clock" --rig $rig "${flags[@]}" --realtime 2 --step-deadline 1 --rejoin-timeout 8 \
   --out "$work/b/run" --log-file "$work/b/clock.log" > /dev/null 2>&1 &
 clock=$!
@@ -59,7 +59,7 @@ diff <(awk -F, -v e="$faulted" '$1 != e' "$work/b/run/episodes.csv") \
 # the clock by that member, which only DDS Security prevents (docs/dds-rig.md, "DDS Security").
 rig=213
 up $rig "$work/c" dynamics sensor wind pid arbiter
-flags=(--controller pid --scenario reference --episodes 6 --seed 6)
+flags=(--rule pid --scenario reference --episodes 6 --seed 6)
 "$bin/hydestoc-clock" --rig $rig "${flags[@]}" --realtime 4 --out "$work/c/run" \
   --log-file "$work/c/clock.log" \
   > /dev/null 2>&1 &

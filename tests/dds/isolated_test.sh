@@ -23,7 +23,7 @@ echo "$open" | grep -q " 0\.0\.0\.0:[0-9]" ||
   fail "expected the members' sockets bound to 0.0.0.0 (the positive control): $open"
 
 # 2. With it.
-flags=(--controller pid --scenario reference --episodes 3 --seed 21)
+flags=(--rule pid --scenario reference --episodes 3 --seed 21)
 "$root/launch/montecarlo.sh" pid --isolated --rig 218 "${flags[@]}" --realtime 4 \
   --out "$work/isolated" --log-level warn > "$work/isolated.out" 2>&1 &
 campaign=$!

@@ -5,7 +5,7 @@
 # thrusters modulated, HYDESTOC with a blended handover, and the MPC source,
 # with a scheduled live swap from pid to mpc.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
-flags=(--controller pid --scenario reference --episodes 3 --seed 21)
+flags=(--rule pid --scenario reference --episodes 3 --seed 21)
 "$root/launch/montecarlo.sh" pid "${flags[@]}" --out "$work/dds" --log-level warn > /dev/null ||
   fail "montecarlo.sh exited $?"
 local_twin "$work/local" "${flags[@]}"
@@ -14,7 +14,7 @@ cmp "$work/dds/summary.json" "$work/local/summary.json" || fail "summary.json di
 
 # With 7 steps per Tick (8 elsewhere): the change at step 90 starts a Tick
 # of its own inside the range 84..90.
-change=(--switch-at 90:tvc=off+h_switch=3)
+change=(--switch-at 90:tvc=off+h_switch_m=3)
 "$root/launch/montecarlo.sh" pid "${flags[@]}" "${change[@]}" --steps-per-tick 7 --out "$work/dds2" \
   --log-level warn > /dev/null || fail "montecarlo.sh with --switch-at exited $?"
 local_twin "$work/local2" "${flags[@]}" "${change[@]}"
@@ -42,8 +42,8 @@ cmp -s "$work/dds/episodes.csv" "$work/dds4/episodes.csv" && fail "the modulatio
 # handing over to PID at step 40, blended over 20 steps.
 "$root/build/tuning/hydestoc-policy" init --seed 3 --hidden 16,16 --action-repeat 3 \
   --out "$work/policy.json" || fail "hydestoc-policy init exited $?"
-hy=(--controller hydestoc --h-switch 8 --scenario reference --episodes 2 --seed 22
-    --policy "$work/policy.json" --switch-at 40:mode=pid --blend-steps 20)
+hy=(--rule hydestoc --h-switch-m 8 --scenario reference --episodes 2 --seed 22
+    --policy "$work/policy.json" --switch-at 40:rule=pid --blend-steps 20)
 "$root/launch/montecarlo.sh" hydestoc "${hy[@]}" --out "$work/dds3" --log-level warn > /dev/null ||
   fail "montecarlo.sh hydestoc exited $?"
 local_twin "$work/local3" "${hy[@]}"
@@ -51,13 +51,13 @@ cmp "$work/dds3/episodes.csv" "$work/local3/episodes.csv" || fail "hydestoc over
 # The MPC with settings of its own (a harder planned touchdown), which
 # montecarlo.sh and up.sh pass to the mpc member by its sets.conf line.
 sed 's/^  touchdown_vy_mps: [-0-9.]*/  touchdown_vy_mps: -0.6/' "$root/config/mpc.yaml" > "$work/mpc.yaml"
-mpc=(--controller pid --scenario reference --episodes 2 --seed 23 --side-modulation sigma-delta
-     --switch-at 30:mode=mpc)
+mpc=(--rule pid --scenario reference --episodes 2 --seed 23 --side-modulation sigma-delta
+     --switch-at 30:rule=mpc)
 "$root/launch/montecarlo.sh" mpc "${mpc[@]}" --mpc "$work/mpc.yaml" --out "$work/dds5" \
   --log-level warn > /dev/null || fail "montecarlo.sh mpc exited $?"
 local_twin "$work/local5" "${mpc[@]}" --mpc "$work/mpc.yaml"
 cmp "$work/dds5/episodes.csv" "$work/local5/episodes.csv" || fail "mpc over DDS differs"
-grep -q "30:mode=mpc" "$work/dds5/episodes.csv" || fail "the swap to mpc is not recorded"
+grep -q "30:rule=mpc" "$work/dds5/episodes.csv" || fail "the swap to mpc is not recorded"
 local_twin "$work/local6" "${mpc[@]}"
 cmp -s "$work/local5/episodes.csv" "$work/local6/episodes.csv" && fail "the --mpc file changed nothing"
 # Both rigs' campaign.json name the MPC's settings by the digest of their bytes.

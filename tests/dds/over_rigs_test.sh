@@ -8,7 +8,7 @@
 # secured montecarlo.sh).
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 export HYDESTOC_INSECURE=1 TMPDIR="$work"  # the rigs' log folders go with the test's
-flags=(--controller pid --scenario reference --seed 8)
+flags=(--rule pid --scenario reference --seed 8)
 
 "$root/launch/montecarlo.sh" pid --rigs 2 "${flags[@]}" --episodes 10 --out "$work/two" \
   > /dev/null 2> "$work/two.err" || fail "--rigs 2 exited $?: $(tail -5 "$work/two.err")"

@@ -8,7 +8,7 @@
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 "$root/build/tuning/hydestoc-policy" init --seed 3 --hidden 16,16 --out "$work/policy.json" ||
   fail "hydestoc-policy init exited $?"
-hy=(--controller hydestoc --h-switch 8 --scenario wind50 --episodes 2 --seed 24
+hy=(--rule hydestoc --h-switch-m 8 --scenario wind50 --episodes 2 --seed 24
     --policy "$work/policy.json" --side-modulation sigma-delta)
 "$root/launch/montecarlo.sh" hydestoc "${hy[@]}" --out "$work/dds" --record "$work/bag" \
   --log-level warn > /dev/null || fail "montecarlo.sh --record exited $?"

@@ -30,7 +30,7 @@ for _ in $(seq 150); do
 done
 [ -f "$work/fast/matched" ] || fail "the Fast DDS reader matched no writer of rt/hydestoc/vehicle_state"
 [ -f "$work/rec/ready" ] || fail "hydestoc-record did not start"
-flags=(--controller pid --scenario reference --episodes 2 --seed 25)
+flags=(--rule pid --scenario reference --episodes 2 --seed 25)
 "$bin/hydestoc-clock" --rig $rig "${flags[@]}" --out "$work/dds" --log-file "$work/clock.log" \
   --log-level warn > /dev/null 2>&1 || fail "the clock exited $?"
 local_twin "$work/local" "${flags[@]}" --trajectories 0,1

@@ -5,10 +5,10 @@ source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 rig=209
 up $rig "$work/set" dynamics sensor wind pid arbiter
 for seed in 41 42; do
-  "$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 2 \
+  "$bin/hydestoc-clock" --rig $rig --rule pid --scenario reference --episodes 2 \
     --seed $seed --out "$work/dds$seed" --log-level warn > /dev/null 2> "$work/clock$seed.err" ||
     fail "campaign with seed $seed exited $?: $(cat "$work/clock$seed.err")"
-  local_twin "$work/local$seed" --controller pid --scenario reference --episodes 2 --seed $seed
+  local_twin "$work/local$seed" --rule pid --scenario reference --episodes 2 --seed $seed
   cmp "$work/dds$seed/episodes.csv" "$work/local$seed/episodes.csv" || fail "seed $seed differs"
 done
 while read -r pid member; do

@@ -18,7 +18,7 @@ rig=214
 export HYDESTOC_CREDENTIALS="$work/cred"
 started+=("$work/set")
 "$root/launch/up.sh" pid --rig $rig --run-dir "$work/set" > /dev/null || fail "up.sh refused"
-flags=(--controller pid --scenario reference --episodes 60 --seed 4)  # long enough for the probes
+flags=(--rule pid --scenario reference --episodes 60 --seed 4)  # long enough for the probes
 role_uri clock
 CYCLONEDDS_URI="$uri" "$bin/hydestoc-clock" --rig $rig "${flags[@]}" --out "$work/dds" \
   --log-level warn > /dev/null 2> "$work/clock.err" &
@@ -58,9 +58,9 @@ probe_roster() {
   CYCLONEDDS_URI="$2" "$bin/hydestoc-ctl" --rig "$1" --roster --wait-member "$member" \
     --timeout 15 > /dev/null 2>&1
 }
-short=(--controller pid --scenario reference --episodes 2 --seed 4 --realtime 2)
+short=(--rule pid --scenario reference --episodes 2 --seed 4 --realtime 2)
 # Long enough (about 18 s) for a probe's secured handshake on a loaded machine.
-secured=(--controller pid --scenario reference --episodes 4 --seed 4 --realtime 2)
+secured=(--rule pid --scenario reference --episodes 4 --seed 4 --realtime 2)
 TMPDIR="$work" "$root/launch/montecarlo.sh" pid --rig 219 "${secured[@]}" --out "$work/default" \
   --log-level warn > /dev/null 2>&1 &
 campaign=$!

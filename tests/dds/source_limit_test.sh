@@ -14,7 +14,7 @@ done
 # Every source announced before the clock starts, so all five meet one
 # admission at the campaign's start.
 sleep 2
-"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 2 --seed 3 \
+"$bin/hydestoc-clock" --rig $rig --rule pid --scenario reference --episodes 2 --seed 3 \
   --out "$work/s/run" --log-file "$work/s/logs/clock.log" > /dev/null 2>&1 ||
   fail "the campaign failed (exit $?)"
 refusals=$(grep -c "not admitted: a Tick carries at most 4 guidance sources" "$work/s/logs/clock.log")

@@ -20,14 +20,14 @@ wait_for() {
   done
   return 1
 }
-flags=(--controller pid --scenario reference --episodes 20 --seed 3)
+flags=(--rule pid --scenario reference --episodes 20 --seed 3)
 "$bin/hydestoc-clock" --rig $rig "${flags[@]}" --startup-timeout 30 --step-deadline 20 \
   --out "$work/first" --log-file "$work/first.log" > /dev/null 2> "$work/first.err" &
 first=$!
 trap 'kill -CONT $first 2> /dev/null; cleanup' EXIT
 wait_for "$work/first.log" "episodes: [0-9]*/20" 30 || fail "the first clock did not run an episode"
 kill -STOP $first
-timeout 60 "$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 2 \
+timeout 60 "$bin/hydestoc-clock" --rig $rig --rule pid --scenario reference --episodes 2 \
   --seed 4 --startup-timeout 30 --out "$work/second" --log-level warn > /dev/null \
   2> "$work/second.err" &
 second=$!
@@ -47,7 +47,7 @@ cmp "$work/first/episodes.csv" "$work/local/episodes.csv" || fail "the first cam
 
 clocks=()
 for seed in 5 6; do
-  "$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 3 --seed $seed \
+  "$bin/hydestoc-clock" --rig $rig --rule pid --scenario reference --episodes 3 --seed $seed \
     --startup-timeout 30 --out "$work/at-once-$seed" --log-level warn > /dev/null \
     2> "$work/at-once-$seed.err" &
   clocks+=($!)
@@ -64,7 +64,7 @@ case "${statuses[*]}" in
   *) fail "clocks started at once exited ${statuses[*]}, expected one 0 and one 1:" \
     "$(cat "$work"/at-once-*.err)" ;;
 esac
-local_twin "$work/local-$winner" --controller pid --scenario reference --episodes 3 --seed $winner
+local_twin "$work/local-$winner" --rule pid --scenario reference --episodes 3 --seed $winner
 cmp "$work/at-once-$winner/episodes.csv" "$work/local-$winner/episodes.csv" ||
   fail "the clock that kept the rig ran another campaign than the local rig's"
 echo "ok: a second clock on a rig is refused, naming the first; the first runs on undisturbed;" \

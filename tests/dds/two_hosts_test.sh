@@ -32,7 +32,7 @@ packets() { ip -n "$ns_a" -s link show "${veth}a" | awk '/RX:/ {getline; print $
 
 # campaign NAME RIG: the two hosts fly a campaign (with the environment's
 # security setting); it must equal the local rig's bytes.
-flags=(--controller pid --scenario reference --episodes 4 --seed 12)
+flags=(--rule pid --scenario reference --episodes 4 --seed 12)
 campaign() {
   local name="$1" rig="$2" before
   before=$(packets)

@@ -17,14 +17,14 @@ POLICY = hydestoc.config_dir() / "policies" / "ddpg-reference.json"
 SEED = 9811
 EPISODES = 3
 # How these episodes fly: DDPG with the side modulation, as the tables do.
-SETUP = {"controller": "ddpg", "side_modulation": "sigma-delta"}
+SETUP = {"rule": "ddpg", "side_modulation": "sigma-delta"}
 
 
 def run_mc(out, *flags):
     """hydestoc-mc's run folder for the test's episodes."""
     subprocess.run(
         [os.environ["HYDESTOC_MC"], "--episodes", str(EPISODES), "--seed", str(SEED),
-         "--controller", "ddpg", "--policy", str(POLICY), "--side-modulation", "sigma-delta",
+         "--rule", "ddpg", "--policy", str(POLICY), "--side-modulation", "sigma-delta",
          "--out", str(out), "--log-level", "warn", *flags],
         check=True, stdout=subprocess.DEVNULL)
     with open(out / "episodes.csv", newline="") as f:
@@ -160,7 +160,7 @@ class BadInputIsRefusedByName(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "'seed' has the wrong type"):
             hydestoc.Rig(seed="one")
         with self.assertRaisesRegex(ValueError, "policy=FILE"):
-            hydestoc.run_episode(1, 0, controller="ddpg")
+            hydestoc.run_episode(1, 0, rule="ddpg")
         with self.assertRaisesRegex(ValueError, "needs seed"):
             hydestoc.LandingEnv().reset()
         with self.assertRaisesRegex(ValueError, "unknown options"):
@@ -176,8 +176,22 @@ class BadInputIsRefusedByName(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "unknown level"):
             hydestoc.set_log_level("loud")
 
+    def test_old_spellings_still_read(self):
+        # controller= and h_switch= were the keywords before the one name.
+        def flown(**kwargs):
+            rig = hydestoc.Rig(**kwargs)
+            rig.begin_episode(3, 0)
+            while not rig.done:
+                rig.step()
+            return rig.record()
+        self.assertEqual(flown(controller="pid", h_switch=5.0), flown(rule="pid", h_switch_m=5.0))
+        with self.assertRaisesRegex(ValueError, "'rule' and 'controller' are one option"):
+            hydestoc.Rig(rule="pid", controller="pid")
+        with self.assertRaisesRegex(ValueError, r"'h_switch_m': expected a number in \[0, 10000\]"):
+            hydestoc.Rig(h_switch=-1.0)
+
     def test_a_rig_flies_its_own_pid_to_the_end(self):
-        rig = hydestoc.Rig(controller="pid", gains=hydestoc.config_dir() / "pid_gains_hydestoc.yaml")
+        rig = hydestoc.Rig(rule="pid", gains=hydestoc.config_dir() / "pid_gains_hydestoc.yaml")
         rig.begin_episode(1, 0)
         while not rig.done:
             rig.step()

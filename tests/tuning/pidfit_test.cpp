@@ -63,7 +63,7 @@ TEST(PidFit, FliesTheSetupsGuidanceAndWeighsByItsScales) {
   const RigSetup pid = shipped_setup();
   CampaignOptions o;
   o.out = "unused";
-  o.controller = "hydestoc";
+  o.rule = "hydestoc";
   o.settings_files[kDdpgSource] = shipped_config_dir() / "policies" / "ddpg-reference.json";
   const RigSetup hydestoc = make_rig_setup(o);
   const std::vector<double> flown_pid = pid_fit_residuals(pid, tiny_fit(), pid.gains);

@@ -3,8 +3,8 @@
 // held-out campaigns (another base seed).
 //   hydestoc-pidfit --ensemble reference:10,dispersed:10 --seed 1 --out DIR
 //                   [--gains START.yaml] [--evaluate 100] [--eval-seed 1001]
-//                   [--controller hydestoc --policy FILE --h-switch 8 ...]
-// With --controller hydestoc the ensemble and the held-out campaigns fly
+//                   [--rule hydestoc --policy FILE --h-switch-m 8 ...]
+// With --rule hydestoc the ensemble and the held-out campaigns fly
 // HYDESTOC, so the PID is fitted on the states it takes over at.
 
 #include <fmt/format.h>

@@ -273,7 +273,7 @@ PYBIND11_MODULE(_hydestoc, m) {
 
   py::class_<LocalRig>(m, "Rig",
                        "the local rig a step at a time; keyword arguments as hydestoc-mc's "
-                       "flags (controller, scenario, wind, gains, policy, ...). A rule with "
+                       "flags (rule, scenario, wind, gains, policy, ...). A rule with "
                        "ddpg and no policy leaves the ddpg source to the caller.")
       .def(py::init([](const py::kwargs& kwargs) {
         return LocalRig(rig_setup_from(options_from(kwargs, "hydestoc.Rig")));

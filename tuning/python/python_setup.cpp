@@ -23,34 +23,47 @@ std::string py_str(const py::handle& value) {
   return py::str(value).cast<std::string>();  // str or os.PathLike
 }
 
+/// A number out of the option's range is refused as the flag and the file
+/// refuse it.
 template <typename T>
-Setter field(T CampaignOptions::*member) {
-  return [member](CampaignOptions& o, const py::handle& value) { o.*member = value.cast<T>(); };
+T in_range(const CampaignOption& option, T value) {
+  if (static_cast<double>(value) < option.min || static_cast<double>(value) > option.max) {
+    throw InputError(fmt::format("argument '{}': expected a number in {}, got {}", option.key,
+                                 range_text(option), value));
+  }
+  return value;
 }
 
-Setter path_field(std::filesystem::path CampaignOptions::*member) {
-  return [member](CampaignOptions& o, const py::handle& value) { o.*member = py_str(value); };
+Setter setter_of(const CampaignOption& option) {
+  return std::visit(
+      [&option](auto member) -> Setter {
+        using Member = decltype(member);
+        return [&option, member](CampaignOptions& o, const py::handle& value) {
+          if constexpr (std::is_same_v<Member, StepChanges>) {
+            o.*member.member = value.cast<std::vector<std::string>>();
+          } else if constexpr (std::is_same_v<Member, std::filesystem::path CampaignOptions::*>) {
+            o.*member = py_str(value);  // str or os.PathLike
+          } else {
+            using Value = std::remove_reference_t<decltype(o.*member)>;
+            if constexpr (std::is_arithmetic_v<Value> && !std::is_same_v<Value, bool>)
+              o.*member = in_range(option, value.cast<Value>());
+            else
+              o.*member = value.cast<Value>();
+          }
+        };
+      },
+      option.member);
 }
 
 std::map<std::string, Setter> make_setters() {
-  std::map<std::string, Setter> table{
-      {"controller", field(&CampaignOptions::controller)},
-      {"scenario", field(&CampaignOptions::scenario)},
-      {"episodes", field(&CampaignOptions::episodes)},
-      {"first_episode", field(&CampaignOptions::first_episode)},
-      {"seed", field(&CampaignOptions::seed)},
-      {"h_switch", field(&CampaignOptions::h_switch_m)},
-      {"tvc", field(&CampaignOptions::tvc)},
-      {"latch", field(&CampaignOptions::latch)},
-      {"blend_steps", field(&CampaignOptions::blend_steps)},
-      {"side_modulation", field(&CampaignOptions::side_modulation)},
-      {"wind", field(&CampaignOptions::wind)},
-      {"vehicle", path_field(&CampaignOptions::vehicle_file)},
-      {"scenarios", path_field(&CampaignOptions::scenarios_file)},
-      {"gains", path_field(&CampaignOptions::gains_file)},
-      {"switch_at", field(&CampaignOptions::switch_at)},
-      {"jobs", field(&CampaignOptions::jobs)},
-  };
+  std::map<std::string, Setter> table;
+  for (const CampaignOption& option : campaign_option_table()) {
+    if (!option.reach.python)
+      continue;
+    table.emplace(option.key, setter_of(option));
+    for (const std::string& old_key : option.old_keys)
+      table.emplace(old_key, setter_of(option));
+  }
   // Each source's settings file, named as its flag: policy=, mpc=, ...
   for (const SourceKind& kind : guidance_source_kinds()) {
     std::string keyword = kind.settings_flag.substr(2);
@@ -63,6 +76,21 @@ std::map<std::string, Setter> make_setters() {
                              " is another option's keyword");
   }
   return table;
+}
+
+/// The keywords a refusal lists: the current spellings only.
+std::vector<std::string> current_keywords(const std::map<std::string, Setter>& table) {
+  std::vector<std::string> names;
+  for (const auto& [name, unused] : table) {
+    const bool old = std::any_of(
+        campaign_option_table().begin(), campaign_option_table().end(), [&](const auto& option) {
+          return std::find(option.old_keys.begin(), option.old_keys.end(), name) !=
+                 option.old_keys.end();
+        });
+    if (!old)
+      names.push_back(name);
+  }
+  return names;
 }
 
 const std::map<std::string, Setter>& setters() {
@@ -79,17 +107,23 @@ CampaignOptions options_from(const py::kwargs& kwargs, const std::string& what) 
     const std::string name = key.cast<std::string>();
     const auto setter = setters().find(name);
     if (setter == setters().end()) {
-      std::vector<std::string> names;
-      for (const auto& [known, unused] : setters())
-        names.push_back(known);
       throw InputError(fmt::format("{}: unknown argument '{}' (expected one of {})", what, name,
-                                   fmt::join(names, ", ")));
+                                   fmt::join(current_keywords(setters()), ", ")));
     }
     try {
       setter->second(o, value);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", what, e.what()));
     } catch (const py::cast_error&) {
       throw InputError(fmt::format("{}: argument '{}' has the wrong type ({})", what, name,
                                    py::str(py::type::of(value)).cast<std::string>()));
+    }
+  }
+  for (const CampaignOption& option : campaign_option_table()) {
+    for (const std::string& old_key : option.old_keys) {
+      if (kwargs.contains(option.key) && kwargs.contains(old_key))
+        throw InputError(fmt::format("{}: arguments '{}' and '{}' are one option: give it once",
+                                     what, option.key, old_key));
     }
   }
   return o;

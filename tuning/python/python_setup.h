@@ -1,10 +1,12 @@
 #pragma once
 
 // What the Python module's keyword arguments mean: the campaign options of
-// the command-line tools under the same names (controller, scenario, seed,
-// h_switch, tvc, latch, blend_steps, side_modulation, wind, vehicle,
-// scenarios, gains, policy, mpc), so that a Python user and a hydestoc-mc
-// user fly the same configuration from the same words.
+// the command-line tools under the same names (campaign_options.h: rule,
+// scenario, seed, h_switch_m, tvc, latch, blend_steps, side_modulation,
+// wind, vehicle, scenarios, gains, ...; and each source's settings: policy,
+// mpc), so that a Python user and a hydestoc-mc user fly the same
+// configuration from the same words. Old spellings (controller, h_switch)
+// still read.
 
 #include <pybind11/pybind11.h>
 

@@ -50,7 +50,7 @@ struct Campaign {
   std::vector<double> miss_m, td_speed_mps;  ///< of the episodes at rest
   std::vector<fs::path> trajectories;
   // For the side-by-side table: from episodes.csv ...
-  std::string controller, scenario;
+  std::string rule, scenario;
   std::size_t episodes = 0, landed = 0;
   double fuel_landed_kg = 0.0;  ///< summed over the landings (outcome landed)
   // ... and from campaign.json, where the campaign has one (the DDS clock's
@@ -65,12 +65,11 @@ Campaign load_campaign(const fs::path& dir) {
   const fs::path file = dir / "episodes.csv";
   const CsvTable csv = read_csv_table(file);
   const std::size_t outcome = csv.at("outcome"), miss = csv.at("miss_m"), td_vy = csv.at("td_vy"),
-                    controller = csv.at("controller"), scenario = csv.at("scenario"),
-                    fuel = csv.at("fuel_kg");
+                    rule = csv.at("rule"), scenario = csv.at("scenario"), fuel = csv.at("fuel_kg");
   if (!csv.rows.empty()) {
-    c.controller = csv.rows.front()[controller];
+    c.rule = csv.rows.front()[rule];
     c.scenario = csv.rows.front()[scenario];
-    c.label = fmt::format("{} ({})", c.label, c.controller);
+    c.label = fmt::format("{} ({})", c.label, c.rule);
   }
   c.episodes = csv.rows.size();
   for (const auto& row : csv.rows) {
@@ -373,7 +372,7 @@ TrajectoryFigures trajectory_figures(const fs::path& file) {
 /// it (seed, command, configuration digest, version).
 std::string comparison_table(const std::vector<Campaign>& campaigns) {
   std::string html =
-      "<h2>Side by side</h2>\n<table><tr><th>campaign</th><th>controller</th><th>scenario</th>"
+      "<h2>Side by side</h2>\n<table><tr><th>campaign</th><th>rule</th><th>scenario</th>"
       "<th>seed</th><th>landed</th><th>mean miss (m)</th><th>mean |td_vy| (m/s)</th>"
       "<th>mean fuel (kg)</th><th>configuration digest</th><th>version</th><th>command</th></tr>\n";
   const auto mean = [](const std::vector<double>& v) {
@@ -387,7 +386,7 @@ std::string comparison_table(const std::vector<Campaign>& campaigns) {
         "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{} of {}</td><td>{}</td><td>{}</td>"
         "<td>{}</td><td><code>{}</code></td><td>{}</td><td style=\"text-align:left\"><code>{}"
         "</code></td></tr>\n",
-        html_escape(c.dir.filename().string()), html_escape(c.controller), html_escape(c.scenario),
+        html_escape(c.dir.filename().string()), html_escape(c.rule), html_escape(c.scenario),
         html_escape(c.seed), c.landed, c.episodes, mean(c.miss_m), mean(c.td_speed_mps),
         c.landed ? fmt::format("{:.3f}", c.fuel_landed_kg / double(c.landed)) : "-",
         html_escape(c.config_digest), html_escape(c.version), html_escape(c.command));

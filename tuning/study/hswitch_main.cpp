@@ -1,7 +1,7 @@
 // hydestoc-hswitch: the switching-altitude study of HYDESTOC on the local
 // rig: campaigns over h_switch values and TVC settings on the same seeds,
 // the tables, the ANOVA with its checks, and the optimum.
-//   hydestoc-hswitch --policy FILE --h-switch 1,2,5,8,10,15 --tvc on,off
+//   hydestoc-hswitch --policy FILE --h-switch-m 1,2,5,8,10,15 --tvc on,off
 //                    --scenario reference --episodes 100 --seed 1 --out DIR
 
 #include <fmt/format.h>
@@ -18,9 +18,12 @@ int main(int argc, char** argv) {
   o.h_switch_m = {1, 2, 5, 8, 10, 15};
   o.tvc = {"on", "off"};
   CampaignOptions& c = o.campaign;
-  app.add_option("--h-switch", o.h_switch_m, "switching altitudes, m, comma-separated")
-      ->delimiter(',')
-      ->capture_default_str();
+  CLI::Option* heights =
+      app.add_option("--h-switch-m", o.h_switch_m, "switching altitudes, m, comma-separated")
+          ->delimiter(',')
+          ->capture_default_str();
+  // The flag's old spelling, still read (campaign_options.h).
+  app.add_option("--h-switch", o.h_switch_m)->delimiter(',')->group("")->excludes(heights);
   app.add_option("--tvc", o.tvc, "TVC settings, comma-separated")
       ->delimiter(',')
       ->capture_default_str();
@@ -41,7 +44,7 @@ int main(int argc, char** argv) {
     if (c.episodes == 0)
       throw InputError("--episodes: expected at least 1");
     // Refuse bad files and names before the first campaign.
-    c.controller = "hydestoc";
+    c.rule = "hydestoc";
     make_rig_setup(c);
     const SwitchingStudy study = run_switching_study(o);
     fmt::print("{}study: {}\n", switching_study_text(study), c.out.string());

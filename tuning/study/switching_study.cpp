@@ -17,13 +17,13 @@ constexpr double kSignificance = 0.05;
 
 void validate(const SwitchingStudyOptions& o) {
   if (o.h_switch_m.empty())
-    throw InputError("--h-switch: expected a list of heights in metres, got none");
+    throw InputError("--h-switch-m: expected a list of heights in metres, got none");
   for (std::size_t i = 0; i < o.h_switch_m.size(); ++i) {
     const double h = o.h_switch_m[i];
     if (!(h >= 0.0) || !std::isfinite(h))
-      throw InputError(fmt::format("--h-switch: expected heights >= 0 in metres, got {}", h));
+      throw InputError(fmt::format("--h-switch-m: expected heights >= 0 in metres, got {}", h));
     if (std::find(o.h_switch_m.begin(), o.h_switch_m.begin() + i, h) != o.h_switch_m.begin() + i)
-      throw InputError(fmt::format("--h-switch: {} is given twice", h));
+      throw InputError(fmt::format("--h-switch-m: {} is given twice", h));
   }
   if (o.tvc.empty())
     throw InputError("--tvc: expected on, off or on,off, got none");
@@ -121,7 +121,7 @@ SwitchingStudy run_switching_study(const SwitchingStudyOptions& o) {
   for (const std::string& tvc : o.tvc) {
     for (double h : o.h_switch_m) {
       CampaignOptions c = o.campaign;
-      c.controller = "hydestoc";
+      c.rule = "hydestoc";
       c.tvc = tvc;
       c.h_switch_m = h;
       c.replace = false;

@@ -7,7 +7,7 @@ source "$(dirname "${BASH_SOURCE[0]}")/../../dds/lib.sh"
 laws="${1:?usage: descent_test.sh BUILD_DIR_OF_tests/laws/descent}"
 settings="$root/tests/laws/descent/descent.yaml"
 rig=222
-flags=(--controller descent/pid --h-switch 4 --descent "$settings" --scenario reference
+flags=(--rule descent/pid --h-switch-m 4 --descent "$settings" --scenario reference
        --episodes 3 --seed 31)
 
 # The shipped tool knows neither the law's flag nor the law.
@@ -15,7 +15,7 @@ out=$("$bin/hydestoc-mc" "${flags[@]}" --out "$work/shipped" 2>&1) &&
   fail "the shipped hydestoc-mc took the test law's flag"
 grep -qF -- "not expected: $settings --descent" <<< "$out" ||
   fail "the shipped hydestoc-mc's refusal does not name --descent: $out"
-out=$("$bin/hydestoc-mc" --controller descent --episodes 1 --out "$work/shipped" 2>&1) &&
+out=$("$bin/hydestoc-mc" --rule descent --episodes 1 --out "$work/shipped" 2>&1) &&
   fail "the shipped hydestoc-mc flew the test law"
 grep -qF "unknown guidance source 'descent' (expected one of pid, ddpg, mpc)" <<< "$out" ||
   fail "the shipped hydestoc-mc's refusal does not name the law: $out"

@@ -6,8 +6,8 @@ a Gymnasium-style environment, on the same C++ as the command-line tools.
     obs, info = env.reset(seed=9811)
     obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
 
-Keyword arguments name what hydestoc-mc's flags name (controller, scenario,
-wind, h_switch, blend_steps, side_modulation, gains, policy, ...); a refusal
+Keyword arguments name what hydestoc-mc's flags name (rule, scenario,
+wind, h_switch_m, blend_steps, side_modulation, gains, policy, ...); a refusal
 (hydestoc.InputError, a ValueError) names the flag.
 """
 
