@@ -108,7 +108,8 @@ add_library(hydestoc_clock STATIC
   clock/lockstep_clock.cpp
   clock/membership.cpp
   clock/membership_transport.cpp
-  clock/operator_desk.cpp)
+  clock/operator_desk.cpp
+  clock/tick_planner.cpp)
 target_link_libraries(hydestoc_clock PUBLIC hydestoc_bus hydestoc_campaign)
 add_executable(hydestoc-clock clock/main.cpp)
 target_link_libraries(hydestoc-clock PRIVATE hydestoc_clock)
