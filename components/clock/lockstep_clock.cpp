@@ -38,7 +38,12 @@ LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, Cl
       start_writer_(node.participant()),
       tick_writer_(node.participant()),
       result_reader_(node.participant()),
-      rival_roster_reader_(node.participant(), /*others_only=*/true) {
+      rival_roster_reader_(node.participant(), /*others_only=*/true),
+      planner_({.step_s = setup_.vehicle.step_s,
+                .realtime_factor = timing_.realtime_factor,
+                .steps_per_tick = timing_.steps_per_tick,
+                .max_more_steps = hydestoc_msg_kMaxMoreSteps},
+               [this](std::int64_t step) { return schedule_.at(episode_, step); }) {
   const WindSpec& wind = setup_.wind ? setup_.scenarios.wind(*setup_.wind)
                                      : setup_.scenarios.set(setup_.scenario_set).wind;
   wind_name_ = wind.name;
@@ -101,7 +106,7 @@ void LockstepClock::drain() {
     result_ = r.sample;
   }
   desk_.answer([this](const ArbiterChange& c) { return refusal(c); }, schedule_, episode_,
-               next_step_);
+               planner_.next_step());
 }
 
 bool LockstepClock::wait_until(const std::function<bool()>& ready, Clock::time_point deadline) {
@@ -142,15 +147,14 @@ std::string LockstepClock::refusal(const ArbiterChange& change) const {
   return "";
 }
 
-void LockstepClock::publish_tick(std::int64_t step, std::uint32_t more_steps, std::uint32_t attempt,
-                                 bool roll_call) {
+void LockstepClock::publish_tick(const PlannedTick& tick, std::uint32_t attempt, bool roll_call) {
   hydestoc_msg_Tick t{};
   t.roll_call = roll_call;
   t.rig = node_.rig();
   t.campaign = campaign_;
   t.episode = episode_;
-  t.step = step;
-  t.more_steps = more_steps;
+  t.step = tick.step;
+  t.more_steps = tick.more_steps;
   t.attempt = attempt;
   // Membership admits at most kMaxSources, refusing a further one by name.
   for (const auto& [source, member] : members_->sources()) {
@@ -161,39 +165,22 @@ void LockstepClock::publish_tick(std::int64_t step, std::uint32_t more_steps, st
     ++t.source_count;
   }
   t.wind_active = members_->member_of(kWind).has_value();
-  if (const std::optional<ArbiterChange> change = change_at(step)) {
+  if (tick.change) {
     t.has_change = true;
-    t.change = bus::to_msg(*change);
-    sent_changes_[step] = *change;
+    t.change = bus::to_msg(*tick.change);
   }
   tick_writer_.write(t);
 }
 
-std::optional<ArbiterChange> LockstepClock::change_at(std::int64_t step) const {
-  // A step ticked keeps the change it was ticked with: the schedule may
-  // gain one for it (an operator's) before it is flown.
-  if (step < next_step_) {
-    const auto sent = sent_changes_.find(step);
-    return sent == sent_changes_.end() ? std::nullopt : std::optional(sent->second);
-  }
-  return schedule_.at(episode_, step);
-}
-
-void LockstepClock::publish_ticks(std::int64_t first, std::int64_t last, std::uint32_t attempt,
+void LockstepClock::publish_ticks(const std::vector<PlannedTick>& ticks, std::uint32_t attempt,
                                   bool roll_call) {
-  // A live change goes with the Tick whose first step it applies before.
-  std::int64_t from = first;
-  for (std::int64_t step = first + 1; step <= last + 1; ++step) {
-    if (step > last || change_at(step) || step - from > hydestoc_msg_kMaxMoreSteps) {
-      publish_tick(from, static_cast<std::uint32_t>(step - 1 - from), attempt, roll_call);
-      from = step;
-    }
-  }
+  for (const PlannedTick& tick : ticks)
+    publish_tick(tick, attempt, roll_call);
 }
 
 void LockstepClock::note_change(std::int64_t step) {
   // A step ticked ahead may never be flown (the episode ended before it).
-  if (const std::optional<ArbiterChange> change = change_at(step)) {
+  if (const std::optional<ArbiterChange> change = planner_.change_at(step)) {
     if (step == 0)
       flown_ = changed(flown_, *change);
     else
@@ -201,37 +188,18 @@ void LockstepClock::note_change(std::int64_t step) {
   }
 }
 
-std::int64_t LockstepClock::tick_through(std::int64_t step, std::int64_t ticked,
-                                         Clock::time_point paced_from) {
-  const bool paced = timing_.realtime_factor > 0.0;
-  const std::int64_t per_tick = paced ? 1 : timing_.steps_per_tick;
-  if (ticked < step) {
+void LockstepClock::tick_through(std::int64_t step) {
+  if (planner_.awaits_go(step)) {
     // Nothing is ticked ahead: the roster may change at this boundary.
     admit(false);
-    if (paced) {
-      const auto due =
-          paced_from +
-          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-              static_cast<double>(step) * setup_.vehicle.step_s / timing_.realtime_factor));
-      wait_until([] { return false; }, due);
-    }
-    publish_ticks(step, step + per_tick - 1, 0, /*roll_call=*/false);
-    ticked = step + per_tick - 1;
+    if (const std::optional<Clock::time_point> due = planner_.release_time(step))
+      wait_until([] { return false; }, *due);
+    publish_ticks(planner_.tick(step), 0, /*roll_call=*/false);
   }
-  // The next steps' Tick goes out while the steps ticked before them run:
-  // the dynamics reports only each Tick's last step, and holds the next
-  // Tick by then, so each step starts on the dynamics' state rather than on
-  // a Tick from here (one hop less per step); one Tick and one StepDone
-  // for several steps are fewer samples. Not while a member waits to join
-  // (it joins at a boundary with nothing ticked ahead, so that no member
-  // leaves a ticked step undone), nor past the end, nor when paced.
-  if (ticked < step + per_tick && !paced && !members_->episode_over(episode_, step) &&
-      !members_->admission_pending(episode_)) {
-    publish_ticks(ticked + 1, ticked + per_tick, 0, /*roll_call=*/false);
-    ticked += per_tick;
-  }
-  next_step_ = ticked + 1;  // where an operator's change can still go
-  return ticked;
+  publish_ticks(
+      planner_.tick_ahead(step, {.episode_over = members_->episode_over(episode_, step),
+                                 .admission_pending = members_->admission_pending(episode_)}),
+      0, /*roll_call=*/false);
 }
 
 void LockstepClock::note_barrier(std::int64_t step) {
@@ -278,8 +246,6 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
   flown_ = setup_.arbiter;
   changes_.clear();
   result_.reset();
-  next_step_ = 0;
-  sent_changes_.clear();
   admit(/*episode_boundary=*/true);
   if (!members_->missing(false).empty())
     return std::nullopt;
@@ -294,12 +260,11 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
   bus::put_arbiter_settings(start, setup_.arbiter);
   start_writer_.write(start);
 
-  const Clock::time_point paced_from = Clock::now();
-  std::int64_t ticked = -1;  // the last step ticked
+  planner_.start_episode(Clock::now());  // paced steps are released from here
   for (std::int64_t step = -1;; ++step) {
     std::uint32_t attempt = 0;
     if (step >= 0) {
-      ticked = tick_through(step, ticked, paced_from);
+      tick_through(step);
       note_change(step);
     }
     // Members still in the campaign of a clock that was killed come over
@@ -333,7 +298,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
         spdlog::info("step {} of episode {}: not done within {} ms: roll call", step, episode_,
                      deadline.count());
         roll_call = true;
-        publish_ticks(step, ticked, ++attempt, roll_call);
+        publish_ticks(planner_.retick(step), ++attempt, roll_call);
         continue;
       }
       const std::string fault = members_->drop_late(episode_, step, deadline, wind_lost_);
@@ -343,7 +308,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
         return rig_fault_row(index, std::max<std::int64_t>(step, 0), fault);
       }
       if (step >= 0)
-        publish_ticks(step, ticked, ++attempt, roll_call);  // with the new roster
+        publish_ticks(planner_.retick(step), ++attempt, roll_call);  // with the new roster
     }
     if (step >= 0 && members_->episode_over(episode_, step))
       break;

@@ -26,7 +26,6 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +38,7 @@
 #include "components/clock/latency_histogram.h"
 #include "components/clock/membership.h"
 #include "components/clock/operator_desk.h"
+#include "components/clock/tick_planner.h"
 
 namespace hydestoc {
 
@@ -69,18 +69,13 @@ class LockstepClock {
   void publish_roster();
   /// Why a live change is refused ("" if it is not).
   std::string refusal(const ArbiterChange& change) const;
-  /// Tick(step .. step + more_steps); on a roll call every member reports
-  /// its StepDone.
-  void publish_tick(std::int64_t step, std::uint32_t more_steps, std::uint32_t attempt,
-                    bool roll_call);
-  /// Ticks steps first .. last: a new Tick from each step with a live
-  /// change, and after kMaxMoreSteps more.
-  void publish_ticks(std::int64_t first, std::int64_t last, std::uint32_t attempt, bool roll_call);
-  /// Ticks what may be ticked while `step` is awaited (`ticked`: the last
-  /// step ticked so far); returns the last step ticked.
-  std::int64_t tick_through(std::int64_t step, std::int64_t ticked, Clock::time_point paced_from);
-  /// The live change the arbiter applies before `step`, if any.
-  std::optional<ArbiterChange> change_at(std::int64_t step) const;
+  /// Writes the Tick (the Ticks, in order); on a roll call every member
+  /// reports its StepDone.
+  void publish_tick(const PlannedTick& tick, std::uint32_t attempt, bool roll_call);
+  void publish_ticks(const std::vector<PlannedTick>& ticks, std::uint32_t attempt, bool roll_call);
+  /// Ticks what may be ticked while `step` is awaited (tick_planner.h),
+  /// waiting for its release time when paced.
+  void tick_through(std::int64_t step);
   /// Step `step`'s barrier is passed: its latency is recorded.
   void note_barrier(std::int64_t step);
   /// Records the change flown from `step` on, once the step is reached.
@@ -118,8 +113,7 @@ class LockstepClock {
 
   bool wind_lost_ = false;
   std::optional<hydestoc_msg_EpisodeResult> result_;
-  std::int64_t next_step_ = 0;  ///< the first step of this episode not ticked yet
-  std::map<std::int64_t, ArbiterChange> sent_changes_;  ///< by step, this episode's
+  TickPlanner planner_;            ///< this episode's Ticks, and the changes they carry
   LatencyHistogram step_latency_;  ///< the time each step took, barrier to barrier
   struct Barrier {
     std::int64_t step = -1;
