@@ -3,8 +3,12 @@
 every #include "..." of a project header must point to a lower layer or to
 the including file's own folder. Folders of one layer are peers and include
 none of each other (a law includes no other law), and only the middleware
-and above see the generated wire types (lander.h). Prints each include that
-goes up or sideways, as FILE:LINE, and exits 1; exits 0 when there is none.
+and above see the generated wire types (lander.h). The CMake link graph
+goes down too: no target_link_libraries() in the CMakeLists.txt of
+components/, sim/ and tuning/ links a library of a higher layer than the
+linking target's. Prints each include and link that goes up (an include
+also sideways), as FILE:LINE (a link's: the line naming the library), and
+exits 1; exits 0 when there is none.
 
     tests/structure/check_layers.py [ROOT]   (ROOT: the repository, default ..)
 """
@@ -37,6 +41,15 @@ PLACED = ("components", "tuning")
 WIRE_HEADERS = {"lander.h": "bus", "lander_ros.h": "bus"}
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
 SOURCES = ("*.h", "*.cpp")
+# The link graph: the folders whose CMakeLists.txt are read, the commands
+# that make a target of source files, and what names a source file.
+LINKED = ("sim", "components", "tuning")
+DEFINES = ("add_library", "add_executable", "pybind11_add_module", "target_sources")
+SOURCE_FILE = re.compile(r"\.(cpp|cc|c|h)$")
+LINK_KEYWORDS = {"PUBLIC", "PRIVATE", "INTERFACE"}
+BLOCK_ENDS = {"foreach": "endforeach", "function": "endfunction", "macro": "endmacro"}
+CMAKE_TOKEN = re.compile(r'#[^\n]*|"(?:\\.|[^"\\])*"|[()]|[^\s()#"]+')
+VARIABLE = re.compile(r"\$\{(\w+)\}")
 
 
 def folder_of(path):
@@ -101,6 +114,126 @@ def file_violations(root, f, rel, own):
     return out
 
 
+def cmake_commands(text):
+    """A CMake file's commands in order, each (name, [(argument, line)]):
+    comments dropped, a quoted argument kept whole with its quotes."""
+    commands, name, args, depth, word = [], None, [], 0, None
+    for m in CMAKE_TOKEN.finditer(text):
+        token = m.group()
+        if token.startswith("#"):
+            continue
+        if depth == 0:
+            if token == "(" and word:
+                name, args, depth = word.lower(), [], 1
+            word = token if token not in ("(", ")") else None
+            continue
+        if token in ("(", ")"):
+            depth += 1 if token == "(" else -1
+            if depth == 0:
+                commands.append((name, args))
+            continue
+        args.append((token, text.count("\n", 0, m.start()) + 1))
+    return commands
+
+
+def block_end(commands, start):
+    """The index of the command closing the block that commands[start] opens."""
+    opening = commands[start][0]
+    depth = 0
+    for i in range(start, len(commands)):
+        if commands[i][0] == opening:
+            depth += 1
+        elif commands[i][0] == BLOCK_ENDS[opening]:
+            depth -= 1
+            if depth == 0:
+                return i
+    raise ValueError(f"{opening}() without its {BLOCK_ENDS[opening]}()")
+
+
+def expanded(args, variables):
+    """The arguments with ${VAR} of `variables` replaced (others kept as
+    written), an unquoted one split into the list it becomes."""
+    out = []
+    for arg, line in args:
+        text = VARIABLE.sub(lambda m: variables.get(m.group(1), m.group(0)), arg)
+        if text.startswith('"'):
+            out.append((text.strip('"'), line))
+        else:
+            out += [(item, line) for item in re.split(r"[;\s]+", text) if item]
+    return out
+
+
+def unrolled(commands, variables):
+    """The commands as CMake runs them, near enough for targets and links:
+    set() variables expanded, foreach() loops unrolled, both branches of an
+    if() kept, and the bodies of function() and macro() left out (the
+    targets they make are named by their callers: not checked)."""
+    out, i = [], 0
+    while i < len(commands):
+        name, args = commands[i]
+        if name in BLOCK_ENDS:
+            end = block_end(commands, i)
+            if name == "foreach":
+                (var, _), *items = expanded(args, variables)
+                for item, _ in items:
+                    out += unrolled(commands[i + 1:end], {**variables, var: item})
+            i = end + 1
+            continue
+        args = expanded(args, variables)
+        if name == "set" and args:
+            variables[args[0][0]] = ";".join(a for a, _ in args[1:] if a != "PARENT_SCOPE")
+        out.append((name, args))
+        i += 1
+    return out
+
+
+def link_graph(root):
+    """The targets of components/, sim/ and tuning/, each with the layer
+    indices of its source files (of those in a layer folder), and every
+    link: (CMakeLists.txt, line, target, library)."""
+    layers_of, links = {}, []
+    for top in LINKED:
+        for f in sorted((root / top).rglob("CMakeLists.txt")):
+            rel = f.relative_to(root).as_posix()
+            folder = f.parent.relative_to(root)
+            try:
+                commands = unrolled(cmake_commands(f.read_text()), {})
+            except ValueError as e:
+                sys.exit(f"{rel}: {e}")
+            for name, args in commands:
+                if not args or "${" in args[0][0]:
+                    continue
+                target = args[0][0]
+                if name in DEFINES:
+                    for source, _ in args[1:]:
+                        place = folder_of((folder / source).as_posix())
+                        if SOURCE_FILE.search(source) and place:
+                            layers_of.setdefault(target, set()).add(layer_index(place))
+                elif name == "target_link_libraries":
+                    links += [(rel, line, target, library) for library, line in args[1:]
+                              if library not in LINK_KEYWORDS]
+    return layers_of, links
+
+
+def link_violations(root):
+    """Each link up, and how many links were checked: a link goes up when
+    the linked library's lowest source layer is above the linking target's
+    highest (a library of several folders, such as hydestoc_components of
+    the plant and the arbiter, may be linked from its lowest up). A link to
+    or from a target none of whose sources is placed (another package's, or
+    one of generated sources only, such as the source registry) is not
+    checked."""
+    layers_of, links = link_graph(root)
+    checked = [link for link in links if link[2] in layers_of and link[3] in layers_of]
+    found = []
+    for rel, line, target, library in checked:
+        mine, theirs = max(layers_of[target]), min(layers_of[library])
+        if theirs > mine:
+            found.append(f"{rel}:{line}: {target} ({LAYERS[mine][0]}) links {library} "
+                         f"({LAYERS[theirs][0]}), a library of a higher layer")
+    return found, len(checked)
+
+
 def guidance_laws(root):
     """The laws of the build's list (components/CMakeLists.txt), each a
     folder of components/."""
@@ -120,6 +253,8 @@ def main(argv):
                       for d in (root / top).iterdir()
                       if d.is_dir() and folder_of(d.relative_to(root).as_posix()) is None)
     found = violations(root)
+    ups, links = link_violations(root)
+    found += ups
     for v in found:
         print(v)
     for d in unplaced:
@@ -128,7 +263,8 @@ def main(argv):
     if found or unplaced:
         print(f"{len(found) + len(unplaced)} layer violation(s)", file=sys.stderr)
         return 1
-    print(f"ok: every include goes down the {len(LAYERS)} layers")
+    print(f"ok: every include, and each of the {links} links between the project's targets, goes "
+          f"down the {len(LAYERS)} layers")
     return 0
 
 
