@@ -40,7 +40,10 @@ hydestoc_test(record_tests components/record_test.cpp)
 target_link_libraries(record_tests PRIVATE hydestoc_record)
 hydestoc_test(study_tests tuning/statistics_test.cpp tuning/switching_study_test.cpp)
 target_link_libraries(study_tests PRIVATE hydestoc_study)
-hydestoc_test(clock_tests clock/membership_test.cpp clock/campaign_file_test.cpp)
+hydestoc_test(clock_tests
+  clock/campaign_file_test.cpp
+  clock/membership_test.cpp
+  clock/tick_planner_test.cpp)
 target_link_libraries(clock_tests PRIVATE hydestoc_clock)
 hydestoc_test(bus_tests components/listener_delivery_test.cpp)
 target_link_libraries(bus_tests PRIVATE hydestoc_bus)
