@@ -88,6 +88,7 @@ add_library(hydestoc_bus STATIC
   bus/listener_delivery.cpp
   bus/lockstep_member.cpp
   bus/node_setup.cpp
+  bus/real_time.cpp
   bus/ros_names.cpp
   bus/roster_senders.cpp
   bus/stop_signal.cpp)
@@ -104,7 +105,6 @@ endforeach()
 add_library(hydestoc_clock STATIC
   clock/campaign_file.cpp
   clock/change_schedule.cpp
-  clock/latency_histogram.cpp
   clock/lockstep_clock.cpp
   clock/membership.cpp
   clock/membership_transport.cpp

@@ -2,6 +2,7 @@ add_library(hydestoc_base STATIC
   base/config_dir.cpp
   base/config_reader.cpp
   base/csv_table.cpp
+  base/duration_text.cpp
   base/eigen_blocking.cpp
   base/parallel_for.cpp
   base/plain_name.cpp

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "components/bus/real_time.h"
 #include "sim/base/config_dir.h"
 #include "sim/base/input_error.h"
 #include "sim/base/tool_main.h"
@@ -32,10 +33,13 @@ int run_node(int argc, char** argv, const char* name, const char* description,
   CLI::App app(description, name);
   NodeOptions options;
   add_node_options(app, options);
+  RealTimeOptions real_time;
+  add_real_time_options(app, real_time, kMemberPriority);
   if (add_options)
     add_options(app);
   return run_tool(app, argc, argv, [&] {
     const NodeConfig config = load_node_config(options);
+    enter_real_time(real_time);  // before the participant: its threads inherit it
     NodeRuntime node(options.rig);
     return body(config, node);
   });

@@ -38,9 +38,10 @@ struct NodeConfig {
 /// none is given, and digests all three files.
 NodeConfig load_node_config(const NodeOptions& options);
 
-/// The frame of every node's main: the command line (--rig, the files, and
-/// what `add_options` adds), the logger, the files loaded, the runtime (stop
-/// signal, participant, waitset), then `body`. Returns the exit status.
+/// The frame of every node's main: the command line (--rig, the files, the
+/// real-time mode's --rt flags, and what `add_options` adds), the logger,
+/// the files loaded, the real-time mode if asked, the runtime (stop signal,
+/// participant, waitset), then `body`. Returns the exit status.
 int run_node(int argc, char** argv, const char* name, const char* description,
              const std::function<void(CLI::App&)>& add_options,
              const std::function<int(const NodeConfig&, NodeRuntime&)>& body);

@@ -5,11 +5,13 @@ add_library(hydestoc_campaign STATIC
   campaign.cpp
   campaign_options.cpp
   campaign_merge.cpp
+  latency_histogram.cpp
   old_spellings.cpp
   campaign_record.cpp
   paired_comparison.cpp
   progress.cpp
   results.cpp
+  step_timing.cpp
   trajectory_csv.cpp)
 target_link_libraries(hydestoc_campaign PUBLIC hydestoc_rig hydestoc_source_registry hydestoc_tool
   nlohmann_json::nlohmann_json)

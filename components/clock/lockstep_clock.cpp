@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <thread>
 
 #include "components/bus/convert.h"
 #include "components/bus/node_setup.h"
@@ -26,6 +27,7 @@ namespace {
 constexpr const char* kDynamics = bus::kDynamicsRole;
 constexpr const char* kWind = bus::kWindRole;
 constexpr const char* kGuidance = bus::kGuidanceRole;
+constexpr auto kReleaseSlack = std::chrono::microseconds(500);
 
 }  // namespace
 
@@ -54,6 +56,19 @@ LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, Cl
   }
   if (options_.first_episode + options_.episodes > (1ULL << 31)) {
     throw InputError("--first-episode/--episodes: episode indices must stay below 2^31");
+  }
+  if (timing_.realtime_factor > 0.0) {
+    const auto slot = std::chrono::duration_cast<std::chrono::microseconds>(
+        std::chrono::duration<double>(setup_.vehicle.step_s / timing_.realtime_factor));
+    if (timing_.budget > slot) {
+      throw InputError(fmt::format("--budget: {} us is longer than the step's slot, {} us at {}x",
+                                   timing_.budget.count(), slot.count(), timing_.realtime_factor));
+    }
+    step_timing_.emplace(timing_.budget.count() > 0 ? timing_.budget : slot);
+    if (timing_.step_timing_rows)
+      step_timing_->keep_rows();
+  } else if (timing_.budget.count() > 0 || timing_.step_timing_rows) {
+    throw InputError("--budget/--step-timing: a budget is a paced campaign's (--realtime F)");
   }
   membership_transport_.emplace(node_);
   members_.emplace(
@@ -192,9 +207,16 @@ void LockstepClock::tick_through(std::int64_t step) {
   if (planner_.awaits_go(step)) {
     // Nothing is ticked ahead: the roster may change at this boundary.
     admit(false);
-    if (const std::optional<Clock::time_point> due = planner_.release_time(step))
-      wait_until([] { return false; }, *due);
+    const std::optional<Clock::time_point> due = planner_.release_time(step);
+    if (due) {
+      // Serve the bus until just before the release, then sleep to it: a
+      // wait set's timeout wakes late by its own slack.
+      wait_until([] { return false; }, *due - kReleaseSlack);
+      std::this_thread::sleep_until(*due);
+    }
     publish_ticks(planner_.tick(step), 0, /*roll_call=*/false);
+    if (due && step_timing_)
+      step_timing_->released(episode_, step, *due, Clock::now());
   }
   publish_ticks(
       planner_.tick_ahead(step, {.episode_over = members_->episode_over(episode_, step),
@@ -210,6 +232,8 @@ void LockstepClock::note_barrier(std::int64_t step) {
       !members_->episode_over(episode_, step))
     return;  // the next step's barrier is seen already: one share for both
   const Clock::time_point now = Clock::now();
+  if (step_timing_ && step_timing_->completed(now))
+    spdlog::debug("episode {} step {}: an overrun", episode_, step);
   const auto steps = static_cast<std::uint64_t>(step - last_barrier_.step);
   step_latency_.add(std::chrono::duration<double, std::micro>(now - last_barrier_.at).count() /
                         static_cast<double>(steps),
@@ -260,7 +284,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
   bus::put_arbiter_settings(start, setup_.arbiter);
   start_writer_.write(start);
 
-  planner_.start_episode(Clock::now());  // paced steps are released from here
+  planner_.start_episode();
   for (std::int64_t step = -1;; ++step) {
     std::uint32_t attempt = 0;
     if (step >= 0) {
@@ -289,6 +313,8 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
           note_barrier(step);
         else
           last_barrier_ = {-1, Clock::now()};
+        if (step < 0)
+          planner_.release_from(last_barrier_.at);  // so that no episode opens late
         break;
       }
       if (node_.stop().requested())
@@ -333,6 +359,8 @@ void LockstepClock::report_rate(Clock::duration elapsed) {
       "{:.0f} us, p99 {:.0f} us",
       step_latency_.count(), seconds, rate, rate * setup_.vehicle.step_s,
       step_latency_.quantile(0.5), step_latency_.quantile(0.99));
+  if (step_timing_)
+    spdlog::info("real time: {}", step_timing_->text());
 }
 
 int LockstepClock::run() {
@@ -359,6 +387,7 @@ int LockstepClock::run() {
   CampaignRecord record(options_, flown_columns(setup_.arbiter, wind_name_),
                         setup_.source_settings);
   Progress progress("episodes", options_.episodes);
+  std::string step_timing_rows = StepTiming::rows_header();
   int status = 0;
   const Clock::time_point campaign_start = Clock::now();
   for (std::uint64_t i = 0; i < options_.episodes; ++i) {
@@ -376,7 +405,11 @@ int LockstepClock::run() {
     }
     const bool fault = row->result.outcome == Outcome::kRigFault;
     record.add(std::move(*row));
-    progress.update(i + 1, fmt::format("{} landed", record.landed()));
+    progress.update(i + 1, step_timing_ ? fmt::format("{} landed; {} overruns", record.landed(),
+                                                      step_timing_->overruns())
+                                        : fmt::format("{} landed", record.landed()));
+    if (step_timing_ && timing_.step_timing_rows)
+      step_timing_rows += step_timing_->take_rows();
     if (fault) {
       const std::vector<std::string> missing = members_->missing(false);
       if (!missing.empty() &&
@@ -406,6 +439,12 @@ int LockstepClock::run() {
                   options_.out.string(), record.rows().size(), partial.string());
   }
   const Summary summary = record.write(out->path());
+  if (step_timing_) {
+    write_file_atomically(out->path() / "timing.json",
+                          step_timing_->json(timing_.realtime_factor, "wait").dump(2) + "\n");
+    if (timing_.step_timing_rows)
+      write_file_atomically(out->path() / "step_timing.csv", step_timing_rows);
+  }
   out->commit();
   if (status != 0)
     return status;

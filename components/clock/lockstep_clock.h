@@ -33,9 +33,10 @@
 #include "components/bus/node_runtime.h"
 #include "components/bus/topic_traits.h"
 #include "components/campaign/campaign.h"
+#include "components/campaign/latency_histogram.h"
 #include "components/campaign/results.h"
+#include "components/campaign/step_timing.h"
 #include "components/clock/change_schedule.h"
-#include "components/clock/latency_histogram.h"
 #include "components/clock/membership.h"
 #include "components/clock/operator_desk.h"
 #include "components/clock/tick_planner.h"
@@ -49,6 +50,11 @@ struct ClockTiming {
   double realtime_factor = 0.0;  ///< 0: as fast as possible
   /// The steps one Tick is a go for (1 when paced): fewer samples per step.
   int steps_per_tick = 8;
+  /// Paced: the time a step's chain may take from its release (0: the slot,
+  /// dt / realtime_factor); a step complete later is an overrun.
+  std::chrono::microseconds budget{0};
+  /// Paced: also write each step's timing (step_timing.csv).
+  bool step_timing_rows = false;
 };
 
 class LockstepClock {
@@ -113,8 +119,9 @@ class LockstepClock {
 
   bool wind_lost_ = false;
   std::optional<hydestoc_msg_EpisodeResult> result_;
-  TickPlanner planner_;            ///< this episode's Ticks, and the changes they carry
-  LatencyHistogram step_latency_;  ///< the time each step took, barrier to barrier
+  TickPlanner planner_;                    ///< this episode's Ticks, and the changes they carry
+  LatencyHistogram step_latency_;          ///< the time each step took, barrier to barrier
+  std::optional<StepTiming> step_timing_;  ///< paced campaigns': release and completion
   struct Barrier {
     std::int64_t step = -1;
     Clock::time_point at;

@@ -6,9 +6,11 @@
 #include <spdlog/spdlog.h>
 
 #include "components/bus/node_runtime.h"
+#include "components/bus/real_time.h"
 #include "components/clock/campaign_file.h"
 #include "components/clock/lockstep_clock.h"
 #include "lander.h"
+#include "sim/base/duration_text.h"
 #include "sim/base/input_error.h"
 #include "sim/base/tool_main.h"
 
@@ -23,6 +25,10 @@ int main(int argc, char** argv) {
   std::string campaign_file;
   double startup_s = 20.0, deadline_s = 5.0, rejoin_s = 3.0, realtime = 0.0;
   int steps_per_tick = hydestoc::ClockTiming{}.steps_per_tick;
+  std::string budget;
+  bool step_timing_rows = false;
+  hydestoc::bus::RealTimeOptions real_time;
+  hydestoc::bus::add_real_time_options(app, real_time, hydestoc::bus::kClockPriority);
   app.add_option("--rig", rig, "rig id (its own DDS domain), 0..230")
       ->check(CLI::Range(0, 230))
       ->capture_default_str();
@@ -46,6 +52,12 @@ int main(int argc, char** argv) {
                  "steps one Tick is the go for (1 when paced by --realtime)")
       ->check(CLI::Range(1, hydestoc_msg_kMaxMoreSteps + 1))
       ->capture_default_str();
+  app.add_option("--budget", budget,
+                 "paced: the time a step's chain may take from its release, e.g. 4ms or 500us "
+                 "(default: the step's slot); later is an overrun (not --step-deadline's loss)");
+  app.add_flag("--step-timing", step_timing_rows,
+               "paced: also write each step's release jitter and completion latency "
+               "(step_timing.csv)");
   return hydestoc::run_tool(app, argc, argv, [&] {
     if (!options.trajectories.empty()) {
       throw hydestoc::InputError(
@@ -56,13 +68,17 @@ int main(int argc, char** argv) {
     if (!campaign_file.empty())
       hydestoc::apply_campaign_file(campaign_file, app, options);
     options.command = hydestoc::recorded_command("hydestoc-clock", argc, argv);
-    hydestoc::bus::NodeRuntime node(rig);
     auto ms = [](double s) {
       return std::chrono::milliseconds(static_cast<long long>(s * 1000.0));
     };
-    hydestoc::LockstepClock clock(node, options,
-                                  hydestoc::ClockTiming{ms(startup_s), ms(deadline_s), ms(rejoin_s),
-                                                        realtime, steps_per_tick});
+    hydestoc::ClockTiming timing{ms(startup_s), ms(deadline_s), ms(rejoin_s), realtime,
+                                 steps_per_tick};
+    if (!budget.empty())
+      timing.budget = hydestoc::parse_duration_us(budget, "--budget");
+    timing.step_timing_rows = step_timing_rows;
+    hydestoc::bus::enter_real_time(real_time);  // before the participant: its threads inherit it
+    hydestoc::bus::NodeRuntime node(rig);
+    hydestoc::LockstepClock clock(node, options, timing);
     return clock.run();
   });
 }

@@ -12,10 +12,13 @@ TickPlanner::TickPlanner(TickPacing pacing, ScheduledChange scheduled_change)
     throw std::invalid_argument("steps_per_tick: a Tick is the go for one step at least");
 }
 
-void TickPlanner::start_episode(Clock::time_point start) {
-  start_ = start;
+void TickPlanner::start_episode() {
   next_step_ = 0;
   sent_changes_.clear();
+}
+
+void TickPlanner::release_from(Clock::time_point start) {
+  start_ = start;
 }
 
 std::optional<TickPlanner::Clock::time_point> TickPlanner::release_time(std::int64_t step) const {

@@ -49,9 +49,11 @@ class TickPlanner {
 
   TickPlanner(TickPacing pacing, ScheduledChange scheduled_change);
 
-  /// A new episode: nothing is ticked, and paced steps are released on the
-  /// clock from `start`.
-  void start_episode(Clock::time_point start);
+  /// A new episode: nothing is ticked.
+  void start_episode();
+  /// Paced steps are released from `start` on (the episode's step -1
+  /// barrier, so that no episode opens late).
+  void release_from(Clock::time_point start);
 
   /// When step `step` is released: `start` + step * step_s / realtime_factor
   /// when paced; nullopt when not (a step goes once the one before is done).

@@ -58,7 +58,8 @@ class TickPlannerTest : public ::testing::Test {
       const auto c = scheduled.find(step);
       return c == scheduled.end() ? std::nullopt : std::optional(c->second);
     });
-    p.start_episode(episode_start);
+    p.start_episode();
+    p.release_from(episode_start);
     return p;
   }
 
@@ -99,8 +100,9 @@ TEST_F(TickPlannerTest, PacedStepsAreReleasedOnTimeOneTickEach) {
   EXPECT_TRUE(p.tick_ahead(0, {}).empty()) << "a paced step waits for its release time";
   EXPECT_TRUE(p.awaits_go(1));
   EXPECT_EQ(described(p.tick(1)), (Ticks{"1..1"}));
-  // The next episode's steps are released from its own start.
-  p.start_episode(episode_start + 1min);
+  // The next episode's steps are released from its own step -1 barrier.
+  p.start_episode();
+  p.release_from(episode_start + 1min);
   EXPECT_EQ(p.release_time(2), episode_start + 1min + 500ms);
   // Flat out, a step goes once the one before is done.
   EXPECT_FALSE(planner(kFlatOut).release_time(2).has_value());
@@ -136,7 +138,7 @@ TEST_F(TickPlannerTest, ATickedStepKeepsItsChangeWhenTheScheduleGainsOneForIt) {
   EXPECT_EQ(described(p.tick_ahead(0, {})), (Ticks{"8..11", "12..15 tvc=off"}));
   EXPECT_EQ(described(p.retick(3)), (Ticks{"3..11", "12..15 tvc=off"}));
   // The next episode forgets what was ticked.
-  p.start_episode(episode_start + 1min);
+  p.start_episode();
   EXPECT_EQ(change_text(p.change_at(2).value()), "h_switch=9");
 }
 
@@ -150,7 +152,7 @@ TEST_F(TickPlannerTest, NextStepIsTheFirstStepNotTicked) {
   EXPECT_EQ(p.next_step(), 16);
   p.retick(3);
   EXPECT_EQ(p.next_step(), 16) << "a roll call ticks nothing new";
-  p.start_episode(episode_start + 1min);
+  p.start_episode();
   EXPECT_EQ(p.next_step(), 0);
 }
 
