@@ -26,6 +26,11 @@ NodeConfig load_node_config(const NodeOptions& o) {
   return c;
 }
 
+Scenario plan_of(const NodeConfig& config, const hydestoc_msg_EpisodeStart& start) {
+  return plan_episode(config.scenarios, start.scenario, start.wind, config.vehicle, start.base_seed,
+                      start.episode);
+}
+
 int run_node(int argc, char** argv, const char* name, const char* description,
              const std::function<void(CLI::App&)>& add_options,
              const std::function<int(const NodeConfig&, NodeRuntime&)>& body) {

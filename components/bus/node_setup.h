@@ -9,6 +9,7 @@
 #include <functional>
 
 #include "components/bus/node_runtime.h"
+#include "lander.h"
 #include "sim/scenario.h"
 #include "sim/vehicle_config.h"
 
@@ -37,6 +38,10 @@ struct NodeConfig {
 /// Loads (and validates) the vehicle and scenarios, the shipped ones where
 /// none is given, and digests all three files.
 NodeConfig load_node_config(const NodeOptions& options);
+
+/// The plan of the episode `start` names, drawn from the node's files as
+/// every member draws it (the same start gives the same plan everywhere).
+Scenario plan_of(const NodeConfig& config, const hydestoc_msg_EpisodeStart& start);
 
 /// The frame of every node's main: the command line (--rig, the files, and
 /// what `add_options` adds), the logger, the files loaded, the runtime (stop

@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <string>
+#include <utility>
 
 #include "components/bus/convert.h"
 #include "components/bus/lockstep_member.h"
@@ -15,12 +16,11 @@
 
 namespace hydestoc::bus {
 
-/// Runs a member of `role`: `reset` at each episode start, `output` on each
-/// step's state (the node stamps and publishes it). Returns the exit status.
+/// The member of `role` that run_state_node runs, on `node`.
 template <typename Out>
-int run_state_node(const NodeConfig& config, NodeRuntime& node, const std::string& role,
-                   std::function<void(const hydestoc_msg_EpisodeStart&)> reset,
-                   std::function<Out(const VehicleState&)> output) {
+int run_state_member(const NodeConfig& config, NodeRuntime& node, const std::string& role,
+                     const std::function<void(const Scenario&)>& reset,
+                     const std::function<Out(const VehicleState&)>& output) {
   Reader<hydestoc_msg_VehicleState> state_reader(node.participant());
   Writer<Out> writer(node.participant());
   node.waitset().attach(state_reader.condition());
@@ -32,7 +32,7 @@ int run_state_node(const NodeConfig& config, NodeRuntime& node, const std::strin
   };
   h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
     states.start_episode(e.campaign, e.episode);
-    reset(e);
+    reset(plan_of(config, e));
   };
   h.step = [&](const hydestoc_msg_Tick& t, const RosterSenders& senders) {
     const hydestoc_msg_VehicleState* s = states.find(step_key(t), senders.of_role(kDynamicsRole));
@@ -50,6 +50,23 @@ int run_state_node(const NodeConfig& config, NodeRuntime& node, const std::strin
   h.foreign = [&] { return states.foreign(); };
   LockstepMember member(node.participant(), node.waitset(), {role, ""}, config.digest, h);
   return member.run(node.stop());
+}
+
+/// The main of the node `name` (run_node), a member of `role` flying a
+/// Component: reset with each episode's plan, and `sample` of each step's
+/// state sent as the step's Out (the node stamps and publishes it).
+/// Returns the exit status.
+template <typename Component, typename Sample>
+int run_state_node(int argc, char** argv, const char* name, const char* description,
+                   const std::string& role, Sample (Component::*sample)(const VehicleState&)) {
+  using Out = decltype(to_msg(std::declval<Sample>()));
+  return run_node(argc, argv, name, description, nullptr,
+                  [&](const NodeConfig& config, NodeRuntime& node) {
+                    Component component;
+                    return run_state_member<Out>(
+                        config, node, role, [&](const Scenario& plan) { component.reset(plan); },
+                        [&](const VehicleState& s) { return to_msg((component.*sample)(s)); });
+                  });
 }
 
 }  // namespace hydestoc::bus

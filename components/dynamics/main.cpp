@@ -75,8 +75,7 @@ int main(int argc, char** argv) {
           episode = e;
           commands.clear();
           winds.clear();
-          dynamics.reset(plan_episode(config.scenarios, e.scenario, e.wind, config.vehicle,
-                                      e.base_seed, e.episode));
+          dynamics.reset(plan_of(config, e));
           publish_state(e);
         };
         h.step = [&](const hydestoc_msg_Tick& t, const RosterSenders& senders) {

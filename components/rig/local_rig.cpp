@@ -57,8 +57,8 @@ const Measurement& LocalRig::begin_episode(std::uint64_t base_seed, std::uint64_
   const Scenario& sc = record_.scenario;
 
   state_ = dynamics_.reset(sc);
-  sensor_.reset(sc.sensor, sc.streams.sensor);
-  wind_.reset(sc.wind, sc.streams.wind);
+  sensor_.reset(sc);
+  wind_.reset(sc);
   for (auto& [name, source] : sources_)
     source.reset();
   arbiter_.reset();

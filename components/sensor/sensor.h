@@ -17,6 +17,8 @@ namespace hydestoc {
 class Sensor {
  public:
   void reset(const SensorSpec& spec, std::uint64_t stream);
+  /// Resets to the episode plan's sensor and stream (both rigs start so).
+  void reset(const Scenario& plan) { reset(plan.sensor, plan.streams.sensor); }
   Measurement measure(const VehicleState& truth);
 
  private:

@@ -27,6 +27,8 @@ namespace hydestoc {
 class Wind {
  public:
   void reset(const WindSpec& spec, std::uint64_t stream);
+  /// Resets to the episode plan's wind and stream (both rigs start so).
+  void reset(const Scenario& plan) { reset(plan.wind, plan.streams.wind); }
   WindForce force(const VehicleState& state);
   const std::string& name() const { return spec_.name; }
 
