@@ -4,43 +4,29 @@
 
 #include "components/bus/convert.h"
 #include "components/bus/lockstep_member.h"
+#include "components/bus/one_input.h"
 #include "components/bus/roles.h"
-#include "components/bus/step_cache.h"
 #include "sim/base/config_dir.h"
 
 namespace hydestoc::bus {
 
 int run_guidance_node(const NodeConfig& config, NodeRuntime& node, const std::string& source,
                       GuidanceSource law) {
-  Reader<hydestoc_msg_Measurement> measurement_reader(node.participant());
+  OneInput<hydestoc_msg_Measurement> measurements(node, kSensorRole);
   Writer<hydestoc_msg_GuidanceCommand> command_writer(node.participant());
-  node.waitset().attach(measurement_reader.condition());
-  StepCache<hydestoc_msg_Measurement> measurements;
   std::string member_name;
-  LockstepMember::Handlers h;
-  h.drain = [&](bool /*acting: cached either way*/) {
-    measurements.take_from(measurement_reader, node.rig(), step_key<hydestoc_msg_Measurement>,
-                           [](const auto& m) { return usable(m); });
-  };
-  h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
-    measurements.start_episode(e.campaign, e.episode);
-    law.reset();
-  };
-  h.step = [&](const hydestoc_msg_Tick& t, const RosterSenders& senders) {
-    const hydestoc_msg_Measurement* m =
-        measurements.find(step_key(t), senders.of_role(kSensorRole));
-    if (!m)
-      return StepStatus::kWaiting;
-    const std::optional<ActuatorCommand> c = law.command(from_msg(*m));
-    hydestoc_msg_GuidanceCommand out{};
-    stamp_step(out, t);
-    copy_text(out.source, source);
-    copy_text(out.member, member_name);
-    put_command(out, c);
-    command_writer.write(out);
-    return StepStatus::kDone;
-  };
-  h.foreign = [&] { return measurements.foreign(); };
+  LockstepMember::Handlers h =
+      measurements.handlers([&](const hydestoc_msg_EpisodeStart&) { law.reset(); },
+                            [&](const hydestoc_msg_Tick& t, const hydestoc_msg_Measurement& m) {
+                              const std::optional<ActuatorCommand> c = law.command(from_msg(m));
+                              hydestoc_msg_GuidanceCommand out{};
+                              stamp_step(out, t);
+                              copy_text(out.source, source);
+                              copy_text(out.member, member_name);
+                              put_command(out, c);
+                              command_writer.write(out);
+                              return StepStatus::kDone;
+                            });
   LockstepMember member(node.participant(), node.waitset(), {kGuidanceRole, source}, config.digest,
                         h);
   member_name = member.name();

@@ -11,8 +11,8 @@
 #include "components/bus/lockstep_member.h"
 #include "components/bus/node_runtime.h"
 #include "components/bus/node_setup.h"
+#include "components/bus/one_input.h"
 #include "components/bus/roles.h"
-#include "components/bus/step_cache.h"
 
 namespace hydestoc::bus {
 
@@ -21,33 +21,20 @@ template <typename Out>
 int run_state_member(const NodeConfig& config, NodeRuntime& node, const std::string& role,
                      const std::function<void(const Scenario&)>& reset,
                      const std::function<Out(const VehicleState&)>& output) {
-  Reader<hydestoc_msg_VehicleState> state_reader(node.participant());
+  OneInput<hydestoc_msg_VehicleState> states(node, kDynamicsRole);
   Writer<Out> writer(node.participant());
-  node.waitset().attach(state_reader.condition());
-  StepCache<hydestoc_msg_VehicleState> states;
-  LockstepMember::Handlers h;
-  h.drain = [&](bool /*acting: cached either way*/) {
-    states.take_from(state_reader, node.rig(), step_key<hydestoc_msg_VehicleState>,
-                     [](const auto& m) { return usable(m); });
-  };
-  h.reset = [&](const hydestoc_msg_EpisodeStart& e) {
-    states.start_episode(e.campaign, e.episode);
-    reset(plan_of(config, e));
-  };
-  h.step = [&](const hydestoc_msg_Tick& t, const RosterSenders& senders) {
-    const hydestoc_msg_VehicleState* s = states.find(step_key(t), senders.of_role(kDynamicsRole));
-    if (!s)
-      return StepStatus::kWaiting;
-    // The state after the last step ends the chain: nothing is made of it
-    // (the clock ticks ahead, past the end it cannot foresee).
-    if (s->done)
-      return StepStatus::kEpisodeOver;
-    Out out = output(from_msg(*s));
-    stamp_step(out, t);
-    writer.write(out);
-    return StepStatus::kDone;
-  };
-  h.foreign = [&] { return states.foreign(); };
+  LockstepMember::Handlers h =
+      states.handlers([&](const hydestoc_msg_EpisodeStart& e) { reset(plan_of(config, e)); },
+                      [&](const hydestoc_msg_Tick& t, const hydestoc_msg_VehicleState& s) {
+                        // The state after the last step ends the chain: nothing is made of
+                        // it (the clock ticks ahead, past the end it cannot foresee).
+                        if (s.done)
+                          return StepStatus::kEpisodeOver;
+                        Out out = output(from_msg(s));
+                        stamp_step(out, t);
+                        writer.write(out);
+                        return StepStatus::kDone;
+                      });
   LockstepMember member(node.participant(), node.waitset(), {role, ""}, config.digest, h);
   return member.run(node.stop());
 }
