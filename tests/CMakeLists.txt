@@ -47,24 +47,22 @@ target_link_libraries(bus_tests PRIVATE hydestoc_bus)
 
 add_subdirectory(bench)
 
-add_test(NAME cli.bad_arguments_are_refused
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_arguments_test.sh ${PROJECT_BINARY_DIR})
-add_test(NAME cli.report_is_drawn_and_renders
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_test.sh ${PROJECT_BINARY_DIR})
-add_test(NAME cli.merge_gives_one_runs_bytes
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/merge_test.sh ${PROJECT_BINARY_DIR})
-add_test(NAME cli.ga_over_mpi_is_the_jobs_search
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/ga_mpi_test.sh ${PROJECT_BINARY_DIR})
-add_test(NAME cli.ga_resumes_after_a_kill
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/ga_resume_test.sh ${PROJECT_BINARY_DIR})
-add_test(NAME cli.train_resumes_after_a_kill
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/train_resume_test.sh ${PROJECT_BINARY_DIR})
-add_test(NAME cli.install_and_deb_find_their_configuration
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_test.sh ${PROJECT_BINARY_DIR})
+# hydestoc_cli_test(NAME SCRIPT): cli.NAME runs tests/cli/SCRIPT_test.sh on
+# the build tree.
+function(hydestoc_cli_test name script)
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}_test.sh ${PROJECT_BINARY_DIR})
+endfunction()
+hydestoc_cli_test(bad_arguments_are_refused bad_arguments)
+hydestoc_cli_test(report_is_drawn_and_renders report)
+hydestoc_cli_test(merge_gives_one_runs_bytes merge)
+hydestoc_cli_test(ga_over_mpi_is_the_jobs_search ga_mpi)
+hydestoc_cli_test(ga_resumes_after_a_kill ga_resume)
+hydestoc_cli_test(train_resumes_after_a_kill train_resume)
+hydestoc_cli_test(install_and_deb_find_their_configuration install)
 add_test(NAME cli.ros_messages_are_the_idls
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/ros_messages_test.sh)
-add_test(NAME cli.package_config_embeds_the_rig
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/package_test.sh ${PROJECT_BINARY_DIR})
+hydestoc_cli_test(package_config_embeds_the_rig package)
 
 # The Python module against the tools, with Debian's python3 (its numpy).
 if(HYDESTOC_BUILD_PYTHON)
