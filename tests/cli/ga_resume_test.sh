@@ -4,26 +4,16 @@
 # a resume with other options and a fresh start over the interrupted search
 # are refused (exit 2).
 #   ga_resume_test.sh BUILD_DIR
-set -uo pipefail
+# shellcheck source=tests/cli/resume_lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/resume_lib.sh"
 ga="$1/tuning/hydestoc-ga"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/whole" "$work/killed"
 common=(--preset tiny --population 5 --generations 4 --episodes 30 --log-level warn --out run)
 args=("${common[@]}" --seed 3)
-fail() { echo "FAIL: $*"; exit 1; }
 
-(cd "$work/whole" && "$ga" "${args[@]}" > /dev/null) || fail "uninterrupted run"
-
-cd "$work/killed"
-"$ga" "${args[@]}" > /dev/null 2>&1 &
-pid=$!
-for _ in $(seq 600); do  # until at least three evaluations are logged
-  [ -f run.partial/evaluations.csv ] && [ "$(wc -l < run.partial/evaluations.csv)" -ge 4 ] && break
-  sleep 0.05
-done
-kill -KILL $pid 2> /dev/null
-wait $pid 2> /dev/null
+three_logged() {  # at least three evaluations
+  [ -f run.partial/evaluations.csv ] && [ "$(wc -l < run.partial/evaluations.csv)" -ge 4 ]
+}
+run_whole_then_kill three_logged "$ga" "${args[@]}"
 [ -f run.partial/evaluations.csv ] || fail "no evaluation was logged"
 [ -e run ] && fail "the search finished before the kill; make it longer"
 done_before=$(($(wc -l < run.partial/evaluations.csv) - 1))
@@ -35,7 +25,5 @@ done_before=$(($(wc -l < run.partial/evaluations.csv) - 1))
 echo "ok: refusals"
 
 "$ga" "${args[@]}" --resume > /dev/null 2> "$work/stderr" || { cat "$work/stderr"; fail "resume"; }
-for f in individuals.csv best_rsf.yaml best_policy.json; do
-  cmp "$work/whole/run/$f" "run/$f" || fail "$f differs after kill and resume"
-done
+same_as_whole individuals.csv best_rsf.yaml best_policy.json
 echo "ok: killed after $done_before evaluations and resumed = uninterrupted, bit for bit"

@@ -4,27 +4,15 @@
 # options, a corrupted checkpoint, and a fresh start over an interrupted run
 # are refused (exit 2) without touching the interrupted run.
 #   train_resume_test.sh BUILD_DIR
-set -uo pipefail
+# shellcheck source=tests/cli/resume_lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/resume_lib.sh"
 train="$1/tuning/hydestoc-train"
-work="$(mktemp -d)"
-trap 'rm -rf "$work"' EXIT
-mkdir -p "$work/whole" "$work/killed"
 common=(--episodes 160 --max-steps 150 --validate-every 4 --validation-episodes 2
         --log-level warn --out run)
 args=("${common[@]}" --seed 3)
-fail() { echo "FAIL: $*"; exit 1; }
 
-(cd "$work/whole" && "$train" "${args[@]}" > /dev/null) || fail "uninterrupted run"
-
-cd "$work/killed"
-"$train" "${args[@]}" > /dev/null 2>&1 &
-pid=$!
-for _ in $(seq 600); do
-  [ -f run.partial/checkpoint.bin ] && break
-  sleep 0.05
-done
-kill -KILL $pid 2> /dev/null
-wait $pid 2> /dev/null
+checkpointed() { [ -f run.partial/checkpoint.bin ]; }
+run_whole_then_kill checkpointed "$train" "${args[@]}"
 [ -f run.partial/checkpoint.bin ] || fail "no checkpoint was written"
 [ -e run ] && fail "the run finished before the kill; make it longer"
 cp run.partial/checkpoint.bin "$work/checkpoint.good"
@@ -47,9 +35,7 @@ echo "ok: a cut checkpoint is refused"
 cp "$work/checkpoint.good" run.partial/checkpoint.bin
 
 "$train" "${args[@]}" --resume > /dev/null 2> "$work/stderr" || { cat "$work/stderr"; fail "resume"; }
-for f in policy.json train.csv validation.csv; do
-  cmp "$work/whole/run/$f" "run/$f" || fail "$f differs after kill and resume"
-done
+same_as_whole policy.json train.csv validation.csv
 [ -e run.partial ] && fail "run.partial left behind"
 [ -f run/learning_curve.png ] || fail "no learning curve"
 echo "ok: killed and resumed = uninterrupted, bit for bit"
