@@ -5,15 +5,23 @@
 # member missing at the start is named at the start-up deadline.
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
+# kill_mid_campaign DIR MEMBER AFTER CLOCK_FLAGS...: a campaign of the
+# reference set (seed 4, 2 s step deadline) on $rig with the members of DIR,
+# in the background ($clock), its run and clock.log in DIR; MEMBER killed -9
+# AFTER seconds into it.
+kill_mid_campaign() {
+  local dir="$1" member="$2" after="$3"; shift 3
+  "$bin/hydestoc-clock" --rig "$rig" --scenario reference --seed 4 --step-deadline 2 "$@" \
+    --out "$dir/run" --log-file "$dir/clock.log" > /dev/null 2>&1 &
+  clock=$!
+  sleep "$after"
+  kill -9 "$(pid_of "$dir" "$member")"
+}
+
 # 1. kill -9 the wind (the optional member until DDPG exists) mid-episode.
 rig=202
 up $rig "$work/a" dynamics sensor wind pid arbiter
-"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 2 --seed 4 \
-  --realtime 3 --step-deadline 2 --out "$work/a/run" --log-file "$work/a/clock.log" \
-  > /dev/null 2>&1 &
-clock=$!
-sleep 2
-kill -9 "$(pid_of "$work/a" wind)"
+kill_mid_campaign "$work/a" wind 2 --controller pid --episodes 2 --realtime 3
 wait $clock || fail "the campaign did not complete after losing wind (exit $?)"
 grep -q "dropped optional member wind" "$work/a/clock.log" || fail "no drop logged"
 [ "$(awk -F, 'NR > 1 && $8 != "rig_fault"' "$work/a/run/episodes.csv" | wc -l)" -eq 2 ] ||
@@ -46,12 +54,7 @@ rig=210
 up $rig "$work/f" dynamics sensor wind pid arbiter
 "$bin/hydestoc-ddpg" --rig $rig --policy "$work/policy.json" > /dev/null 2>&1 &
 echo "$! ddpg" >> "$work/f/pids"
-"$bin/hydestoc-clock" --rig $rig --controller ddpg --scenario reference --episodes 2 --seed 4 \
-  --realtime 1 --step-deadline 2 --out "$work/f/run" --log-file "$work/f/clock.log" \
-  > /dev/null 2>&1 &
-clock=$!
-sleep 1.5
-kill -9 "$(pid_of "$work/f" ddpg)"
+kill_mid_campaign "$work/f" ddpg 1.5 --controller ddpg --episodes 2 --realtime 1
 wait $clock || fail "the campaign did not complete after losing ddpg (exit $?)"
 grep -q "dropped guidance source 'ddpg'" "$work/f/clock.log" || fail "no ddpg drop logged"
 [ "$(awk -F, 'NR > 1 && $18 > 0' "$work/f/run/episodes.csv" | wc -l)" -ge 1 ] ||
@@ -61,12 +64,7 @@ grep -q rig_fault "$work/f/run/episodes.csv" && fail "losing ddpg made a rig fau
 # 2. kill -9 dynamics: a rig fault, a non-zero exit naming dynamics, quickly.
 rig=203
 up $rig "$work/b" dynamics sensor wind pid arbiter
-"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 3 --seed 4 \
-  --realtime 3 --step-deadline 2 --rejoin-timeout 1 --out "$work/b/run" \
-  --log-file "$work/b/clock.log" > /dev/null 2>&1 &
-clock=$!
-sleep 2
-kill -9 "$(pid_of "$work/b" dynamics)"
+kill_mid_campaign "$work/b" dynamics 2 --controller pid --episodes 3 --realtime 3 --rejoin-timeout 1
 killed_at=$(date +%s)
 wait $clock && fail "the clock exited 0 after losing dynamics"
 took=$(( $(date +%s) - killed_at ))
@@ -78,12 +76,7 @@ grep -q ",rig_fault," "$work/b/run.incomplete/episodes.csv" || fail "no rig_faul
 # 2b. kill -9 the sensor: the sensor is named, not the members waiting on it.
 rig=207
 up $rig "$work/d" dynamics sensor wind pid arbiter
-"$bin/hydestoc-clock" --rig $rig --controller pid --scenario reference --episodes 2 --seed 4 \
-  --realtime 3 --step-deadline 2 --rejoin-timeout 1 --out "$work/d/run" \
-  --log-file "$work/d/clock.log" > /dev/null 2>&1 &
-clock=$!
-sleep 2
-kill -9 "$(pid_of "$work/d" sensor)"
+kill_mid_campaign "$work/d" sensor 2 --controller pid --episodes 2 --realtime 3 --rejoin-timeout 1
 wait $clock && fail "the clock exited 0 after losing the sensor"
 grep -q "rig fault.*lost sensor" "$work/d/clock.log" || fail "the sensor was not named"
 grep -q "dropped guidance source" "$work/d/clock.log" && fail "a healthy guidance source was blamed"
