@@ -43,6 +43,33 @@ usage_on_help() {
   done
 }
 
+# value_flags --FLAG=VAR... -- "$@": each --FLAG VALUE of the script's
+# arguments sets $VAR to VALUE (a FLAG without its VALUE stops the script,
+# as set -u does). The other arguments are left in $rest, in order; a --
+# ends the flags, and it and all after it are left there too.
+value_flags() {
+  local specs=() spec
+  while [ "$1" != -- ]; do specs+=("$1"); shift; done
+  shift
+  rest=()
+  while [ $# -gt 0 ] && [ "$1" != -- ]; do
+    for spec in "${specs[@]}"; do
+      if [ "$1" = "${spec%%=*}" ]; then
+        printf -v "${spec#*=}" '%s' "$2"
+        shift 2
+        continue 2
+      fi
+    done
+    rest+=("$1"); shift
+  done
+  rest+=("$@")
+}
+
+# no_rest: refuses the first argument value_flags left (none: nothing).
+no_rest() {
+  if [ ${#rest[@]} -gt 0 ]; then die "unknown argument '${rest[0]}'"; fi
+}
+
 # role_uri ROLE: sets $uri to the Cyclone configuration a process of ROLE
 # runs with: its role's secured one from HYDESTOC_CREDENTIALS
 # (launch/credentials.sh) when that is set, else the loopback one. A role

@@ -15,20 +15,13 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 usage_on_help "$@"
 episodes=30; seed=1; scenario=reference; h_switch=8
-policy="$root/config/policies/ddpg-reference.json"; gains=()
+policy="$root/config/policies/ddpg-reference.json"; gains_file=""; gains=()
 switches=("${tuned_switches[@]}")
 tuned=(--gains "$tuned_gains" "${switches[@]}")
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --episodes) episodes="$2"; shift 2 ;;
-    --seed) seed="$2"; shift 2 ;;
-    --scenario) scenario="$2"; shift 2 ;;
-    --policy) policy="$2"; shift 2 ;;
-    --h-switch) h_switch="$2"; shift 2 ;;
-    --gains) gains=(--gains "$2"); shift 2 ;;
-    *) echo "demo.sh: unknown argument '$1'" >&2; exit 2 ;;
-  esac
-done
+value_flags --episodes=episodes --seed=seed --scenario=scenario --policy=policy \
+  --h-switch=h_switch --gains=gains_file -- "$@"
+no_rest
+if [ -n "$gains_file" ]; then gains=(--gains "$gains_file"); fi
 if in_source_tree; then "$root/launch/deps.sh"; fi
 ensure_built
 out="$runs/demo-$(date +%Y%m%d-%H%M%S)"

@@ -5,12 +5,7 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 usage_on_help "$@"
 rig=0; dir=""
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --rig) rig="$2"; shift 2 ;;
-    --run-dir) dir="$2"; shift 2 ;;
-    *) die "unknown argument '$1'" ;;
-  esac
-done
+value_flags --rig=rig --run-dir=dir -- "$@"
+no_rest
 dir="${dir:-$runs/rig-$rig}"
 stop_pids "$dir/pids"

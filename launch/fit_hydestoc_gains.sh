@@ -20,14 +20,8 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 usage_on_help "$@"
 out=""; jobs=2; policy="$root/config/policies/ddpg-reference.json"
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --out) out="$2"; shift 2 ;;
-    --policy) policy="$2"; shift 2 ;;
-    --jobs) jobs="$2"; shift 2 ;;
-    *) die "unknown argument '$1'" ;;
-  esac
-done
+value_flags --out=out --policy=policy --jobs=jobs -- "$@"
+no_rest
 need_new_out "$out"
 [ -f "$policy" ] || die "--policy: $policy: no such file"
 ensure_built

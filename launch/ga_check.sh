@@ -8,14 +8,11 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 usage_on_help "$@"
 ga=""; out=""; seeds="101,102,103"; episodes=600; landings=100
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --out) out="$2"; shift 2 ;;
-    --seeds) seeds="$2"; shift 2 ;;
-    --episodes) episodes="$2"; shift 2 ;;
-    --landings) landings="$2"; shift 2 ;;
-    -*) die "unknown option '$1'" ;;
-    *) ga="$1"; shift ;;
+value_flags --out=out --seeds=seeds --episodes=episodes --landings=landings -- "$@"
+for a in "${rest[@]}"; do
+  case "$a" in
+    -*) die "unknown option '$a'" ;;
+    *) ga="$a" ;;
   esac
 done
 [ -n "$ga" ] && [ -n "$out" ] || die "usage: launch/ga_check.sh GA_DIR --out DIR [--seeds S,S] [--episodes E]"

@@ -21,17 +21,9 @@ policy="$root/config/policies/ddpg-reference.json"
 fitted="$root/config/pid_gains_fitted.yaml"
 tuned="$tuned_gains"
 engineered="${tuned_switches[*]}"
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --out) out="$2"; shift 2 ;;
-    --episodes) episodes="$2"; shift 2 ;;
-    --seed) seed="$2"; shift 2 ;;
-    --policy) policy="$2"; shift 2 ;;
-    --sets) sets="$2"; shift 2 ;;
-    --laws) wanted="$2"; shift 2 ;;
-    *) die "unknown argument '$1'" ;;
-  esac
-done
+value_flags --out=out --episodes=episodes --seed=seed --policy=policy --sets=sets --laws=wanted \
+  -- "$@"
+no_rest
 need_new_out "$out"
 [ -f "$policy" ] || die "--policy: $policy: no such file"
 ensure_built

@@ -9,14 +9,11 @@ set -euo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 usage_on_help "$@"
 seeds=10; out=""
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --out) out="$2"; shift 2 ;;
-    --seeds) seeds="$2"; shift 2 ;;
-    --) shift; break ;;
-    *) die "unknown argument '$1' (hydestoc-train's flags go after --)" ;;
-  esac
-done
+value_flags --out=out --seeds=seeds -- "$@"
+if [ ${#rest[@]} -gt 0 ] && [ "${rest[0]}" != -- ]; then
+  die "unknown argument '${rest[0]}' (hydestoc-train's flags go after --)"
+fi
+set -- "${rest[@]:1}"  # hydestoc-train's flags
 need_new_out "$out"
 [[ "$seeds" =~ ^[1-9][0-9]*$ ]] || die "--seeds: expected a positive whole number, got '$seeds'"
 ensure_built
