@@ -76,6 +76,26 @@ void ConfigNode::fail(std::string_view key, std::string_view expected,
       fmt::format("{}: {}: expected {}, got {}", origin_, path_of(key), expected, describe(got)));
 }
 
+template <typename T>
+T ConfigNode::scalar_as(std::string_view key, std::string_view expected,
+                        const YAML::Node& got) const {
+  if (!got.IsScalar())
+    fail(key, expected, got);
+  try {
+    return got.as<T>();
+  } catch (const YAML::Exception&) {
+    fail(key, expected, got);
+  }
+}
+
+double ConfigNode::number_in(std::string_view key, std::string_view expected, const YAML::Node& got,
+                             double min, double max) const {
+  const double parsed = scalar_as<double>(key, expected, got);
+  if (!std::isfinite(parsed) || parsed < min || parsed > max)
+    fail(key, expected, got);
+  return parsed;
+}
+
 YAML::Node ConfigNode::required(std::string_view key, std::string_view expected) const {
   const YAML::Node& self = node_;
   YAML::Node value = self[std::string(key)];
@@ -92,47 +112,20 @@ bool ConfigNode::has(std::string_view key) const {
 
 double ConfigNode::number(std::string_view key, double min, double max) const {
   const std::string range = fmt::format("a number in [{}, {}]", min, max);
-  const YAML::Node value = required(key, range);
-  double parsed = 0.0;
-  if (!value.IsScalar())
-    fail(key, range, value);
-  try {
-    parsed = value.as<double>();
-  } catch (const YAML::Exception&) {
-    fail(key, range, value);
-  }
-  if (!std::isfinite(parsed) || parsed < min || parsed > max)
-    fail(key, range, value);
-  return parsed;
+  return number_in(key, range, required(key, range), min, max);
 }
 
 long long ConfigNode::integer(std::string_view key, long long min, long long max) const {
   const std::string range = fmt::format("an integer in [{}, {}]", min, max);
   const YAML::Node value = required(key, range);
-  long long parsed = 0;
-  if (!value.IsScalar())
-    fail(key, range, value);
-  try {
-    parsed = value.as<long long>();
-  } catch (const YAML::Exception&) {
-    fail(key, range, value);
-  }
+  const long long parsed = scalar_as<long long>(key, range, value);
   if (parsed < min || parsed > max)
     fail(key, range, value);
   return parsed;
 }
 
 bool ConfigNode::boolean(std::string_view key) const {
-  const YAML::Node value = required(key, "true or false");
-  bool parsed = false;
-  if (!value.IsScalar())
-    fail(key, "true or false", value);
-  try {
-    parsed = value.as<bool>();
-  } catch (const YAML::Exception&) {
-    fail(key, "true or false", value);
-  }
-  return parsed;
+  return scalar_as<bool>(key, "true or false", required(key, "true or false"));
 }
 
 std::string ConfigNode::text(std::string_view key) const {
@@ -164,17 +157,8 @@ std::vector<double> ConfigNode::numbers(std::string_view key, std::size_t size, 
   if (!value.IsSequence() || value.size() != size)
     fail(key, expected, value);
   std::vector<double> out;
-  for (const YAML::Node& item : value) {
-    double parsed = 0.0;
-    try {
-      parsed = item.as<double>();
-    } catch (const YAML::Exception&) {
-      fail(key, expected, item);
-    }
-    if (!std::isfinite(parsed) || parsed < min || parsed > max)
-      fail(key, expected, item);
-    out.push_back(parsed);
-  }
+  for (const YAML::Node& item : value)
+    out.push_back(number_in(key, expected, item, min, max));
   return out;
 }
 

@@ -56,6 +56,13 @@ class ConfigNode {
   YAML::Node required(std::string_view key, std::string_view expected) const;
   [[noreturn]] void fail(std::string_view key, std::string_view expected,
                          const YAML::Node& got) const;
+  /// `got` as a T, where it is a scalar that YAML reads as one; else
+  /// refused as not `expected` (at `key`).
+  template <typename T>
+  T scalar_as(std::string_view key, std::string_view expected, const YAML::Node& got) const;
+  /// `got` as a finite number in [min, max]; else refused as not `expected`.
+  double number_in(std::string_view key, std::string_view expected, const YAML::Node& got,
+                   double min, double max) const;
   void collect_unknown(const YAML::Node& node, const std::string& path) const;
 
   YAML::Node node_;
