@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace hydestoc {
 
@@ -11,6 +12,13 @@ namespace hydestoc {
 /// refused input (InputError) into one clear message and exit status 2, and
 /// any other failure into exit status 1. Returns the exit status.
 int run_tool(CLI::App& app, int argc, char** argv, const std::function<int()>& body);
+
+/// Adds an option of comma-separated values, its help saying so.
+template <typename T>
+CLI::Option* add_list_option(CLI::App& app, const std::string& name, std::vector<T>& values,
+                             const std::string& help) {
+  return app.add_option(name, values, help + ", comma-separated")->delimiter(',');
+}
 
 /// "VERSION (BUILD)": the project's version and the build (compiler, type,
 /// instruction set), as --version prints them.

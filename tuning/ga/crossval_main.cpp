@@ -16,12 +16,8 @@ int main(int argc, char** argv) {
   CrossvalOptions o;
   CampaignOptions campaign;
   std::string tvc = "on";
-  app.add_option("--policies", o.policies, "policy files, comma-separated")
-      ->delimiter(',')
-      ->required();
-  app.add_option("--rsf", o.rsfs, "reward-shaping files, comma-separated")
-      ->delimiter(',')
-      ->required();
+  add_list_option(app, "--policies", o.policies, "policy files")->required();
+  add_list_option(app, "--rsf", o.rsfs, "reward-shaping files")->required();
   app.add_option("--landings", o.landings, "test landings per cell")->capture_default_str();
   app.add_option("--seed", o.seed, "the test landings' seed")->capture_default_str();
   app.add_option("--scenario", campaign.scenario, "scenario set")->capture_default_str();

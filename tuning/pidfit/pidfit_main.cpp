@@ -66,9 +66,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--evaluate", evaluate, "held-out episodes per set (0: none)")
       ->capture_default_str();
-  app.add_option("--eval-sets", eval_sets, "held-out scenario sets, comma-separated")
-      ->delimiter(',')
-      ->capture_default_str();
+  add_list_option(app, "--eval-sets", eval_sets, "held-out scenario sets")->capture_default_str();
   app.add_option("--eval-seed", eval_seed, "held-out campaigns' seed")->capture_default_str();
   add_guidance_options(app, campaign);
   app.add_option("--gains", campaign.gains_file, "starting gains (default: the shipped ones)");

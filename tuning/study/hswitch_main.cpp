@@ -18,12 +18,8 @@ int main(int argc, char** argv) {
   o.h_switch_m = {1, 2, 5, 8, 10, 15};
   o.tvc = {"on", "off"};
   CampaignOptions& c = o.campaign;
-  app.add_option("--h-switch", o.h_switch_m, "switching altitudes, m, comma-separated")
-      ->delimiter(',')
-      ->capture_default_str();
-  app.add_option("--tvc", o.tvc, "TVC settings, comma-separated")
-      ->delimiter(',')
-      ->capture_default_str();
+  add_list_option(app, "--h-switch", o.h_switch_m, "switching altitudes, m")->capture_default_str();
+  add_list_option(app, "--tvc", o.tvc, "TVC settings")->capture_default_str();
   app.add_option("--scenario", c.scenario, "scenario set")->capture_default_str();
   app.add_option("--episodes", c.episodes, "episodes per configuration")->capture_default_str();
   app.add_option("--seed", c.seed, "campaign seed (the same for every configuration)")
