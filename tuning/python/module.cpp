@@ -191,6 +191,18 @@ py::dict run_campaign(const py::kwargs& kwargs) {
   return d;
 }
 
+/// x, y, their rates, the tilt and its rate: the attributes a Measurement
+/// and a VehicleState share (of the same names), in that order.
+template <typename T>
+py::class_<T>& def_pose_and_rates(py::class_<T>& c) {
+  return c.def_readonly("x_m", &T::x_m)
+      .def_readonly("y_m", &T::y_m)
+      .def_readonly("vx_mps", &T::vx_mps)
+      .def_readonly("vy_mps", &T::vy_mps)
+      .def_readonly("theta_rad", &T::theta_rad)
+      .def_readonly("omega_radps", &T::omega_radps);
+}
+
 /// A reward-shaping individual by name (the shipped rsf/NAME.yaml) or path.
 RewardShaping reward_shaping_named(const std::string& rsf) {
   const std::filesystem::path file(rsf);
@@ -218,26 +230,15 @@ PYBIND11_MODULE(_hydestoc, m) {
       py::arg("level"));
   m.def("config_dir", &shipped_config_dir, "the folder of the shipped configuration files");
 
-  py::class_<Measurement>(m, "Measurement", "what the sensor reports of a state")
-      .def_readonly("step", &Measurement::step)
-      .def_readonly("x_m", &Measurement::x_m)
-      .def_readonly("y_m", &Measurement::y_m)
-      .def_readonly("vx_mps", &Measurement::vx_mps)
-      .def_readonly("vy_mps", &Measurement::vy_mps)
-      .def_readonly("theta_rad", &Measurement::theta_rad)
-      .def_readonly("omega_radps", &Measurement::omega_radps)
+  py::class_<Measurement> measurement(m, "Measurement", "what the sensor reports of a state");
+  measurement.def_readonly("step", &Measurement::step);
+  def_pose_and_rates(measurement)
       .def_readonly("foot_contact", &Measurement::foot_contact)
       .def_readonly("propellant_kg", &Measurement::propellant_kg);
 
-  py::class_<VehicleState>(m, "VehicleState", "the true state")
-      .def_readonly("step", &VehicleState::step)
-      .def_readonly("t_s", &VehicleState::t_s)
-      .def_readonly("x_m", &VehicleState::x_m)
-      .def_readonly("y_m", &VehicleState::y_m)
-      .def_readonly("vx_mps", &VehicleState::vx_mps)
-      .def_readonly("vy_mps", &VehicleState::vy_mps)
-      .def_readonly("theta_rad", &VehicleState::theta_rad)
-      .def_readonly("omega_radps", &VehicleState::omega_radps)
+  py::class_<VehicleState> state(m, "VehicleState", "the true state");
+  state.def_readonly("step", &VehicleState::step).def_readonly("t_s", &VehicleState::t_s);
+  def_pose_and_rates(state)
       .def_readonly("propellant_kg", &VehicleState::propellant_kg)
       .def_readonly("nozzle_rad", &VehicleState::nozzle_rad)
       .def_readonly("foot_contact", &VehicleState::foot_contact)
