@@ -75,6 +75,15 @@ std::string refusal(const std::filesystem::path& f) {
   return "";
 }
 
+/// The policy file `good` with `key` set to `bad` is refused, saying `why`.
+void expect_refused(const std::filesystem::path& dir, const std::string& good,
+                    const std::string& key, const nlohmann::ordered_json& bad,
+                    const std::string& why) {
+  write(dir / "bad.json", edited(good, [&](nlohmann::ordered_json& j) { j[key] = bad; }));
+  const std::string m = refusal(dir / "bad.json");
+  EXPECT_NE(m.find("bad.json: not a usable policy: " + why), std::string::npos) << m;
+}
+
 Measurement random_measurement(Rng& rng) {
   Measurement m;
   m.x_m = rng.uniform(-5, 5);
@@ -164,14 +173,9 @@ TEST(PolicyFile, VersionThreeFileFliesTheEngineOffBelowItsMinimum) {
   EXPECT_FALSE(load_policy(dir / "v3.json").engine_pulses);
   for (const nlohmann::ordered_json& bad :
        {nlohmann::ordered_json("on"), nlohmann::ordered_json(1)}) {
-    write(dir / "bad.json", edited(read(dir / "p.json"), [&bad](nlohmann::ordered_json& j) {
-            j["below_minimum"] = bad;
-          }));
     const std::string why = bad.is_string() ? "below_minimum: expected off or pulses, got 'on'"
                                             : "below_minimum must be off or pulses, got 1";
-    EXPECT_NE(refusal(dir / "bad.json").find("bad.json: not a usable policy: " + why),
-              std::string::npos)
-        << refusal(dir / "bad.json");
+    expect_refused(dir, read(dir / "p.json"), "below_minimum", bad, why);
   }
   std::filesystem::remove_all(dir);
 }
@@ -182,14 +186,10 @@ TEST(PolicyFile, AnActionRepeatOutOfRangeIsRefused) {
   const std::string good = read(dir / "p.json");
   for (const nlohmann::ordered_json& bad :
        {nlohmann::ordered_json(0), nlohmann::ordered_json(61), nlohmann::ordered_json(2.5)}) {
-    write(dir / "bad.json",
-          edited(good, [&bad](nlohmann::ordered_json& j) { j["action_repeat"] = bad; }));
     const std::string why = bad.is_number_integer()
                                 ? "action_repeat: expected 1 to 60, got " + bad.dump()
                                 : "action_repeat must be a whole number, got " + bad.dump();
-    EXPECT_NE(refusal(dir / "bad.json").find("bad.json: not a usable policy: " + why),
-              std::string::npos)
-        << refusal(dir / "bad.json");
+    expect_refused(dir, good, "action_repeat", bad, why);
   }
   std::filesystem::remove_all(dir);
 }
@@ -210,15 +210,11 @@ TEST(PolicyFile, AFirstHoldIsKeptAndOneOutOfRangeIsRefused) {
   EXPECT_EQ(load_policy(dir / "v4.json").first_hold, 0);
   for (const nlohmann::ordered_json& bad :
        {nlohmann::ordered_json(-1), nlohmann::ordered_json(5), nlohmann::ordered_json(1.5)}) {
-    write(dir / "bad.json",
-          edited(good, [&bad](nlohmann::ordered_json& j) { j["first_hold"] = bad; }));
     const std::string why =
         bad.is_number_integer()
             ? "first_hold: expected 0 (the action repeat) to 4, got " + bad.dump()
             : "first_hold must be a whole number, got " + bad.dump();
-    EXPECT_NE(refusal(dir / "bad.json").find("bad.json: not a usable policy: " + why),
-              std::string::npos)
-        << refusal(dir / "bad.json");
+    expect_refused(dir, good, "first_hold", bad, why);
   }
   std::filesystem::remove_all(dir);
 }

@@ -45,6 +45,12 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text.replace(at, from.size(), to);
 }
 
+/// The refusal of the shipped scenarios.yaml with `from` replaced by `to`.
+std::string scenarios_refusal(const std::string& from, const std::string& to) {
+  const std::string text = replaced(shipped_text("scenarios.yaml"), from, to);
+  return refusal([&] { parse_scenario_file(ConfigNode::load_string(text, "scenarios.yaml")); });
+}
+
 TEST(Config, ShippedFilesLoad) {
   EXPECT_NO_THROW(testing::shipped_vehicle());
   EXPECT_NO_THROW(testing::shipped_scenarios());
@@ -108,28 +114,17 @@ TEST(Config, UnknownScenarioSetAndWindAreRefusedListingTheKnown) {
 }
 
 TEST(Config, UnknownWindDirectionAndNonBooleanOnGroundAreRefusedByName) {
-  std::string m = refusal([] {
-    parse_scenario_file(ConfigNode::load_string(
-        replaced(shipped_text("scenarios.yaml"), "direction: random", "direction: sideways"),
-        "scenarios.yaml"));
-  });
+  std::string m = scenarios_refusal("direction: random", "direction: sideways");
   EXPECT_NE(m.find("winds.gusts_eps50_dir.wind.direction"), std::string::npos) << m;
   EXPECT_NE(m.find("sideways"), std::string::npos) << m;
-  m = refusal([] {
-    parse_scenario_file(ConfigNode::load_string(
-        replaced(shipped_text("scenarios.yaml"), "on_ground: true", "on_ground: 3"),
-        "scenarios.yaml"));
-  });
+  m = scenarios_refusal("on_ground: true", "on_ground: 3");
   EXPECT_NE(m.find("winds.gusts_eps50_ground.wind.on_ground: expected true or false"),
             std::string::npos)
       << m;
 }
 
 TEST(Config, ScenarioNamingAnUnknownWindIsRefused) {
-  const std::string text =
-      replaced(shipped_text("scenarios.yaml"), "    wind: gusts_eps50", "    wind: gale");
-  const std::string m =
-      refusal([&] { parse_scenario_file(ConfigNode::load_string(text, "scenarios.yaml")); });
+  const std::string m = scenarios_refusal("    wind: gusts_eps50", "    wind: gale");
   EXPECT_NE(m.find("scenarios.yaml: sets.wind50.wind: expected one of"), std::string::npos) << m;
 }
 
@@ -139,9 +134,7 @@ TEST(Config, NamesThatWouldBreakACsvRowAreRefused) {
            {"  wind50:  ", "  \"wind,50\":  ", "scenarios.yaml: sets: expected a name of"},
            {"  gusts:  ", "  \"gu\\\"sts\":  ", "scenarios.yaml: winds: expected a name of"},
            {"  perfect:", "  \"per fect\":", "scenarios.yaml: sensors: expected a name of"}}) {
-    const std::string text = replaced(shipped_text("scenarios.yaml"), from, to);
-    const std::string m =
-        refusal([&] { parse_scenario_file(ConfigNode::load_string(text, "scenarios.yaml")); });
+    const std::string m = scenarios_refusal(from, to);
     EXPECT_NE(m.find(where), std::string::npos) << m;
   }
   EXPECT_TRUE(is_plain_name("gusts_eps50_dir"));
@@ -153,11 +146,7 @@ TEST(Config, NamesThatWouldBreakACsvRowAreRefused) {
 
 TEST(Config, AKeyThatIsAMapOrAListIsRefusedNamingWhereItIs) {
   // YAML allows `? {a: 1}` or `? [a]` as a key (found by fuzz-scenarios).
-  std::string m = refusal([] {
-    parse_scenario_file(ConfigNode::load_string(
-        replaced(shipped_text("scenarios.yaml"), "  wind50:  ", "  ? {wind: 50}\n  :  "),
-        "scenarios.yaml"));
-  });
+  std::string m = scenarios_refusal("  wind50:  ", "  ? {wind: 50}\n  :  ");
   EXPECT_NE(m.find("scenarios.yaml: sets: expected a name as a key, got a map"), std::string::npos)
       << m;
   m = vehicle_refusal(replaced(shipped_text("vehicle.yaml"), "  width_m: 0.667",
@@ -168,10 +157,7 @@ TEST(Config, AKeyThatIsAMapOrAListIsRefusedNamingWhereItIs) {
 }
 
 TEST(Config, InvertedRangeIsRefused) {
-  const std::string text =
-      replaced(shipped_text("scenarios.yaml"), "vy_mps: [-12.0, -5.0]", "vy_mps: [-5.0, -12.0]");
-  const std::string m =
-      refusal([&] { parse_scenario_file(ConfigNode::load_string(text, "scenarios.yaml")); });
+  const std::string m = scenarios_refusal("vy_mps: [-12.0, -5.0]", "vy_mps: [-5.0, -12.0]");
   EXPECT_NE(m.find("sets.dispersed.start.vy_mps: expected [low, high]"), std::string::npos) << m;
 }
 

@@ -50,6 +50,15 @@ class VehiclePhysics : public ::testing::Test {
     p.y_m = y;
     return p;
   }
+  /// The first step's acceleration under `command` from rest at 10 m with
+  /// full tanks, the nozzle centred and no actuator noise.
+  RigidAcceleration start_acceleration(const ActuatorCommand& command) const {
+    VehicleModel model(v);
+    model.reset(at_height(10.0), v.propellant_kg);
+    double nozzle = 0.0;
+    const VehicleInputs in = actuator_inputs(v, command, ActuatorNoise{}, nozzle);
+    return model.advance_to(v.step_s, in).start_acceleration;
+  }
 };
 
 TEST_F(VehiclePhysics, WholeVehicleMassPropertiesMatchTheReferenceFigures) {
@@ -111,12 +120,7 @@ TEST_F(VehiclePhysics, LongVerticalBurnMatchesTheRocketEquation) {
 
 TEST_F(VehiclePhysics, SideThrusterPushesTowardItsSignAndTurnsTheBodyClockwise) {
   const MassProperties2d m = vehicle_mass_properties(v, v.propellant_kg);
-  VehicleModel model(v);
-  model.reset(at_height(10.0), v.propellant_kg);
-  double nozzle = 0.0;
-  const VehicleInputs in =
-      actuator_inputs(v, ActuatorCommand{0.0, 1.0, 0.0}, ActuatorNoise{}, nozzle);
-  const RigidAcceleration a = model.advance_to(v.step_s, in).start_acceleration;
+  const RigidAcceleration a = start_acceleration(ActuatorCommand{0.0, 1.0, 0.0});
   const double force = v.side_force_per_power_n;
   // Centre-of-mass acceleration: the bottom's plus alpha x r_com (at rest).
   const double com_ax = a.ax_mps2 - a.alpha_radps2 * m.com_height_m;
@@ -128,12 +132,7 @@ TEST_F(VehiclePhysics, SideThrusterPushesTowardItsSignAndTurnsTheBodyClockwise) 
 
 TEST_F(VehiclePhysics, GimballedBurnPushesAgainstTheNozzleAngleAndTurnsClockwise) {
   const MassProperties2d m = vehicle_mass_properties(v, v.propellant_kg);
-  VehicleModel model(v);
-  model.reset(at_height(10.0), v.propellant_kg);
-  double nozzle = 0.0;
-  const VehicleInputs in =
-      actuator_inputs(v, ActuatorCommand{1.0, 0.0, 10.0 * kDeg}, ActuatorNoise{}, nozzle);
-  const RigidAcceleration a = model.advance_to(v.step_s, in).start_acceleration;
+  const RigidAcceleration a = start_acceleration(ActuatorCommand{1.0, 0.0, 10.0 * kDeg});
   const double fx = -max_thrust * std::sin(10.0 * kDeg);
   const double com_ax = a.ax_mps2 - a.alpha_radps2 * m.com_height_m;
   EXPECT_NEAR(com_ax, fx / m.mass_kg, 0.01 * std::abs(fx / m.mass_kg));
