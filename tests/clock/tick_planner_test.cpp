@@ -72,8 +72,8 @@ TEST_F(TickPlannerTest, ATickStartsAtEachStepWithALiveChange) {
   scheduled[3] = h_switch(5);
   scheduled[8] = h_switch(7);
   TickPlanner p = planner(kFlatOut);
-  EXPECT_EQ(described(p.tick(0)), (Ticks{"0..2 tvc=off", "3..7 h_switch=5"}));
-  EXPECT_EQ(described(p.tick_ahead(0, {})), (Ticks{"8..15 h_switch=7"}));
+  EXPECT_EQ(described(p.tick(0)), (Ticks{"0..2 tvc=off", "3..7 h_switch_m=5"}));
+  EXPECT_EQ(described(p.tick_ahead(0, {})), (Ticks{"8..15 h_switch_m=7"}));
 }
 
 TEST_F(TickPlannerTest, ATickIsTheGoForAtMostMaxMoreStepsAfterItsFirst) {
@@ -82,7 +82,7 @@ TEST_F(TickPlannerTest, ATickIsTheGoForAtMostMaxMoreStepsAfterItsFirst) {
   EXPECT_EQ(described(planner(pacing).tick(0)), (Ticks{"0..2", "3..5", "6..7"}));
   // A change starts a Tick, and the count over.
   scheduled[2] = h_switch(5);
-  EXPECT_EQ(described(planner(pacing).tick(0)), (Ticks{"0..1", "2..4 h_switch=5", "5..7"}));
+  EXPECT_EQ(described(planner(pacing).tick(0)), (Ticks{"0..1", "2..4 h_switch_m=5", "5..7"}));
   // The wire's limit: one Tick is the go for 64 steps, and the next for the next 64.
   scheduled.clear();
   pacing = {.step_s = 0.5, .realtime_factor = 0.0, .steps_per_tick = 64, .max_more_steps = 63};
@@ -125,21 +125,21 @@ TEST_F(TickPlannerTest, TicksAheadOnlyWhileTheEpisodeGoesOnAndNoMemberWaitsToJoi
 TEST_F(TickPlannerTest, ATickedStepKeepsItsChangeWhenTheScheduleGainsOneForIt) {
   scheduled[2] = h_switch(5);
   TickPlanner p = planner(kFlatOut);
-  EXPECT_EQ(described(p.tick(0)), (Ticks{"0..1", "2..7 h_switch=5"}));
+  EXPECT_EQ(described(p.tick(0)), (Ticks{"0..1", "2..7 h_switch_m=5"}));
   // An operator's changes, scheduled after steps 0..7 were ticked.
   scheduled[2] = h_switch(9);
   scheduled[5] = tvc_off();
   scheduled[12] = tvc_off();
-  EXPECT_EQ(change_text(p.change_at(2).value()), "h_switch=5");
+  EXPECT_EQ(change_text(p.change_at(2).value()), "h_switch_m=5");
   EXPECT_FALSE(p.change_at(5).has_value());
   EXPECT_EQ(change_text(p.change_at(12).value()), "tvc=off") << "step 12 is not ticked yet";
   // A roll call sends the Ticks again as they were.
-  EXPECT_EQ(described(p.retick(0)), (Ticks{"0..1", "2..7 h_switch=5"}));
+  EXPECT_EQ(described(p.retick(0)), (Ticks{"0..1", "2..7 h_switch_m=5"}));
   EXPECT_EQ(described(p.tick_ahead(0, {})), (Ticks{"8..11", "12..15 tvc=off"}));
   EXPECT_EQ(described(p.retick(3)), (Ticks{"3..11", "12..15 tvc=off"}));
   // The next episode forgets what was ticked.
   p.start_episode();
-  EXPECT_EQ(change_text(p.change_at(2).value()), "h_switch=9");
+  EXPECT_EQ(change_text(p.change_at(2).value()), "h_switch_m=9");
 }
 
 TEST_F(TickPlannerTest, NextStepIsTheFirstStepNotTicked) {
