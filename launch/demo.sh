@@ -19,7 +19,7 @@ policy="$root/config/policies/ddpg-reference.json"; gains_file=""; gains=()
 switches=("${tuned_switches[@]}")
 tuned=(--gains "$tuned_gains" "${switches[@]}")
 value_flags --episodes=episodes --seed=seed --scenario=scenario --policy=policy \
-  --h-switch-m=h_switch --h-switch-m=h_switch --gains=gains_file -- "$@"
+  --h-switch-m=h_switch --h-switch=h_switch --gains=gains_file -- "$@"
 no_rest
 if [ -n "$gains_file" ]; then gains=(--gains "$gains_file"); fi
 if in_source_tree; then "$root/launch/deps.sh"; fi

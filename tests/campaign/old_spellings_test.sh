@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Run folders and commands from before the guidance selection had one name
 # still read: two parts written by e26f77f's hydestoc-mc (fixtures/e26f77f,
-# `--rule hydestoc --h-switch-m 8 --switch-at 40:rule=pid+h_switch_m=5`)
+# `--controller hydestoc --h-switch 8 --switch-at 40:mode=pid+h_switch=5`)
 # merge into the bytes today's tools write for the same campaign; the old
 # flags fly the same bytes as the new; hydestoc-compare and launch/report.sh
 # read the old folders; an option given under both spellings is refused.
@@ -32,14 +32,14 @@ grep -q '"40:rule=pid+h_switch_m=5"' "$work/merged/campaign.json" ||
   fail "merged campaign.json's switch_at is not respelled"
 
 # The old flags, and the old live-change keys, fly the same bytes.
-"$bin/hydestoc-mc" --rule hydestoc --policy "$policy" --h-switch-m 8 \
-  --switch-at 40:rule=pid+h_switch_m=5 --seed 5 --log-level warn --episodes 4 --out "$work/old_flags" \
+"$bin/hydestoc-mc" --controller hydestoc --policy "$policy" --h-switch 8 \
+  --switch-at 40:mode=pid+h_switch=5 --seed 5 --log-level warn --episodes 4 --out "$work/old_flags" \
   > /dev/null || fail "the old flags are refused"
 cmp "$work/today/episodes.csv" "$work/old_flags/episodes.csv" || fail "the old flags fly otherwise"
 
-out=$("$bin/hydestoc-mc" --rule pid --rule pid --episodes 1 --out "$work/both" 2>&1)
-[ $? -eq 2 ] || fail "--rule with --rule was not refused with exit 2: $out"
-grep -q -- "--rule.*excludes.*--rule\|--rule.*excludes.*--rule" <<< "$out" ||
+out=$("$bin/hydestoc-mc" --rule pid --controller pid --episodes 1 --out "$work/both" 2>&1)
+[ $? -eq 2 ] || fail "--rule with --controller was not refused with exit 2: $out"
+grep -q -- "--rule.*excludes.*--controller\|--controller.*excludes.*--rule" <<< "$out" ||
   fail "the refusal does not name both flags: $out"
 [ ! -e "$work/both" ] || fail "a refused run wrote its folder"
 

@@ -38,7 +38,7 @@ TEST_F(CampaignFileTest, OldKeysReadAsTodays) {
   const CampaignOptions today =
       read("rule: hydestoc\nh_switch_m: 5\nswitch_at: {40: \"rule=pid+h_switch_m=3\"}\n");
   const CampaignOptions old =
-      read("controller: hydestoc\nh_switch: 5\nswitch_at: {40: \"rule=pid+h_switch_m=3\"}\n");
+      read("controller: hydestoc\nh_switch: 5\nswitch_at: {40: \"mode=pid+h_switch=3\"}\n");
   EXPECT_EQ(today.rule, "hydestoc");
   EXPECT_EQ(old.rule, today.rule);
   EXPECT_EQ(old.h_switch_m, 5.0);
@@ -48,7 +48,7 @@ TEST_F(CampaignFileTest, OldKeysReadAsTodays) {
 
 TEST_F(CampaignFileTest, AFlagGivenTooWinsUnderEitherSpelling) {
   EXPECT_EQ(read("controller: hydestoc\n", {"--rule", "pid"}).rule, "pid");
-  EXPECT_EQ(read("rule: hydestoc\n", {"--rule", "mpc"}).rule, "mpc");
+  EXPECT_EQ(read("rule: hydestoc\n", {"--controller", "mpc"}).rule, "mpc");
 }
 
 TEST_F(CampaignFileTest, RefusalsNameTheFileAndTheKey) {

@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
       add_list_option(app, "--h-switch-m", o.h_switch_m, "switching altitudes, m")
           ->capture_default_str();
   // The flag's old spelling, still read (campaign_options.h).
-  app.add_option("--h-switch-m", o.h_switch_m)->delimiter(',')->group("")->excludes(heights);
+  app.add_option("--h-switch", o.h_switch_m)->delimiter(',')->group("")->excludes(heights);
   add_list_option(app, "--tvc", o.tvc, "TVC settings")->capture_default_str();
   app.add_option("--scenario", c.scenario, "scenario set")->capture_default_str();
   app.add_option("--episodes", c.episodes, "episodes per configuration")->capture_default_str();
