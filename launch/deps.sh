@@ -22,6 +22,7 @@ packages=(
   libopenmpi-dev openmpi-bin  # mpirun -np N hydestoc-ga (tuning/ga/ga_farm.h)
   iproute2  # network namespaces of the isolated and two-host DDS tests
   graphviz  # docs/make_architecture.py draws docs/architecture.svg
+  rt-tests stress-ng  # tests/bench/real_time_bench.sh: the machine's floor and its load
 )
 
 missing=()

@@ -17,6 +17,9 @@
 #   rig writes; one progress line for all; a rig lost mid-campaign has its
 #   episodes flown again on another, said in DIR/rigs.txt (beside the
 #   merged files, never in them).
+#   --rt: the clock and every member in the real-time mode (SCHED_FIFO,
+#   memory locked; docs/real-time.md), refused by name where the system
+#   does not allow it.
 #   --record BAG: hydestoc-record takes every topic of the rig, from before
 #   the clock starts to its end, into BAG (rosbag2's sqlite3 layout; read it
 #   back with hydestoc-replay).
@@ -37,7 +40,7 @@ done
 set_name="$1"; shift
 set_members "$set_name" > /dev/null
 all_args=("$@")
-rig=""; rigs=1; record=""; flags=(); files=(); sources=()  # sources' settings: for the members too
+rig=""; rigs=1; record=""; flags=(); files=(); sources=(); rt=()  # sources' settings: for the members too
 only=()
 while [ $# -gt 0 ]; do
   if [ $# -ge 2 ] && peer_flags "$1" "$2"; then shift 2; continue; fi
@@ -46,6 +49,7 @@ while [ $# -gt 0 ]; do
     --rigs) rigs="$2"; shift 2 ;;
     --record) record="$2"; shift 2 ;;
     --only) only=(--only "$2"); shift 2 ;;
+    --rt) rt=(--rt); flags+=("$1"); shift ;;  # the clock's and every member's
     --vehicle|--scenarios|--gains) files+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
     --isolated) shift ;;  # done above
     *)
@@ -75,7 +79,7 @@ secure_rig "$dir"  # the set and the clock: one rig's credentials
 role_uri clock
 "$root/launch/up.sh" "$set_name" --rig "$rig" --run-dir "$dir" ${sources[@]+"${sources[@]}"} \
   ${only[@]+"${only[@]}"} \
-  -- ${files[@]+"${files[@]}"} > /dev/null
+  -- ${files[@]+"${files[@]}"} ${rt[@]+"${rt[@]}"} > /dev/null
 # Down, the rig's own keys go (the logs stay for a look).
 trap '"$root/launch/down.sh" --run-dir "$dir"; forget_rig_credentials "$dir"
   release_rig' EXIT

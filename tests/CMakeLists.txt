@@ -25,7 +25,8 @@ hydestoc_test(component_tests
   components/sensor_wind_test.cpp
   components/side_modulation_test.cpp)
 hydestoc_test(campaign_tests
-  campaign/campaign_test.cpp)
+  campaign/campaign_test.cpp
+  campaign/step_timing_test.cpp)
 hydestoc_test(mpc_tests components/mpc_test.cpp)
 hydestoc_test(ddpg_tests
   components/ddpg_test.cpp
@@ -93,7 +94,7 @@ if(fastrtps_FOUND)
 endif()
 foreach(t matches_local_rig operator_change faults two_rigs guidance_swap second_campaign
     two_clocks security integrity isolated over_rigs two_hosts record_replay ros_names
-    source_limit)
+    source_limit real_time)
   add_test(NAME dds.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}_test.sh)
   set_tests_properties(dds.${t} PROPERTIES TIMEOUT 240)
 endforeach()

@@ -8,6 +8,7 @@
 
 #include "components/campaign/old_spellings.h"
 #include "components/campaign/results.h"
+#include "components/campaign/step_timing.h"
 #include "sim/base/csv_table.h"
 #include "sim/base/input_error.h"
 #include "sim/base/staged_dir.h"
@@ -87,6 +88,27 @@ CampaignColumns columns_of(const Json& summary, const fs::path& file) {
   }
 }
 
+/// The parts' timing.json (paced campaigns) as one account; nullopt where
+/// no part has one, refused where some have and some have not.
+std::optional<Json> merged_timing(const std::vector<Part>& parts) {
+  std::vector<fs::path> files;
+  for (const Part& p : parts) {
+    if (fs::exists(p.dir / "timing.json"))
+      files.push_back(p.dir / "timing.json");
+  }
+  if (files.empty())
+    return std::nullopt;
+  if (files.size() != parts.size())
+    throw InputError(fmt::format("{}: only {} of the {} parts have a timing.json: not one campaign",
+                                 files.front().string(), files.size(), parts.size()));
+  const Json first = read_json(files.front());
+  StepTiming timing(
+      std::chrono::microseconds(static_cast<std::int64_t>(first.value("budget_us", 0.0))));
+  for (const fs::path& file : files)
+    timing.merge(read_json(file), file);
+  return timing.json(first.value("realtime_factor", 0.0), first.value("policy", ""));
+}
+
 }  // namespace
 
 void merge_campaigns(const MergeOptions& o) {
@@ -133,6 +155,7 @@ void merge_campaigns(const MergeOptions& o) {
   Json campaign = parts.front().campaign;
   campaign["episodes"] = parts.back().first + parts.back().episodes - parts.front().first;
   campaign["command"] = o.command;
+  const std::optional<Json> timing = merged_timing(parts);
 
   StagedDir out(o.out, o.replace);
   write_file_atomically(out.path() / "episodes.csv", csv);
@@ -141,6 +164,8 @@ void merge_campaigns(const MergeOptions& o) {
                                      first_summary.value("seed", std::uint64_t{0}), summary));
   write_file_atomically(out.path() / "summary.txt", summary_table(summary));
   write_file_atomically(out.path() / "campaign.json", campaign.dump(2) + "\n");
+  if (timing)
+    write_file_atomically(out.path() / "timing.json", timing->dump(2) + "\n");
   for (const Part& p : parts) {
     if (!fs::is_directory(p.dir / "trajectories"))
       continue;

@@ -1,5 +1,7 @@
 #include "components/campaign/old_spellings.h"
 
+#include <fmt/format.h>
+
 #include <sstream>
 
 #include "components/campaign/results.h"
@@ -19,7 +21,7 @@ std::string old_episodes_csv_header() {
 /// One change, "STEP:CHANGE", as today's tools write it.
 std::string respelled(const std::string& scheduled) {
   const ScheduledChange c = parse_scheduled_change(scheduled, "a recorded change");
-  return std::to_string(c.step) + ":" + change_text(c.change);
+  return fmt::format("{}:{}", c.step, change_text(c.change));
 }
 
 }  // namespace
@@ -28,7 +30,7 @@ std::string changes_in_todays_spelling(const std::string& changes) {
   std::string out;
   std::stringstream parts(changes);
   for (std::string part; std::getline(parts, part, ';');)
-    out += (out.empty() ? "" : ";") + respelled(part);
+    out += fmt::format("{}{}", out.empty() ? "" : ";", respelled(part));
   return out;
 }
 

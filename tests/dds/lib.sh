@@ -25,12 +25,15 @@ trap cleanup EXIT
 fail() { echo "FAIL: $*" >&2; for f in "$work"/*/logs/*.log; do [ -f "$f" ] && { echo "== $f" >&2; tail -5 "$f" >&2; }; done; exit 1; }
 
 # up RIG DIR MEMBER...: starts the members on RIG, logs and pids under DIR.
+# Each member also takes ${member_flags[@]} (e.g. --rt).
+member_flags=()
 up() {
   local rig="$1" dir="$2"; shift 2
   mkdir -p "$dir/logs"
   started+=("$dir")
   for m in "$@"; do
-    "$bin/hydestoc-$m" --rig "$rig" --log-file "$dir/logs/$m.log" > /dev/null 2>&1 &
+    "$bin/hydestoc-$m" --rig "$rig" --log-file "$dir/logs/$m.log" ${member_flags[@]+"${member_flags[@]}"} \
+      > /dev/null 2>&1 &
     echo "$! $m" >> "$dir/pids"
   done
 }
