@@ -9,7 +9,8 @@
 # headroom: per --realtime F the overruns of a step's slot, the highest F
 # with none, and the overrun rate at 20x. Everything it starts is stopped.
 #   tests/bench/real_time_bench.sh [--steps N] [--budget 4ms] [--factors 1,2,5,10,20] [--out DIR]
-# N is rounded up to whole episodes (about 500 steps each); the figures
+# N is rounded up to whole episodes (a reference episode is 300 to 350
+# steps, so a run has N steps or somewhat more); the figures
 # and each run's files are kept in DIR (default runs/real-time-TIME).
 set -euo pipefail
 source "$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)/launch/common.sh"
@@ -25,7 +26,7 @@ mkdir -p "$out"
 stress=""
 trap '[ -n "$stress" ] && kill "$stress" 2> /dev/null; wait 2> /dev/null || true' EXIT
 policy="$root/config/policies/ddpg-reference.json"
-episodes=$(( (steps + 499) / 500 ))
+episodes=$(( (steps + 299) / 300 ))
 period_us=16667
 
 # rig NAME F [FLAGS...]: the tuned HYDESTOC set paced at F; its run folder NAME.
@@ -104,7 +105,9 @@ for f in factors:
     for is_rt, t in ((False, plain), (True, rt)):
         if t["overruns"] == 0:
             best[is_rt] = f
-print(f"highest F with 0 overruns of the slot: {best[False]}x, with --rt {best[True]}x")
+def label(f):
+    return f"{f}x" if f else "none"
+print(f"highest F with 0 overruns of the slot: {label(best[False])}, with --rt {label(best[True])}")
 if "20" in factors:
     for is_rt, name in ((False, "headroom-20x"), (True, "headroom-rt-20x")):
         t = timing(name)
