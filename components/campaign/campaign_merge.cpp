@@ -55,7 +55,12 @@ Part read_part(const fs::path& dir) {
   p.first = p.campaign["first_episode"].get<std::uint64_t>();
   p.episodes = p.campaign["episodes"].get<std::uint64_t>();
   const fs::path csv_file = dir / "episodes.csv";
-  const std::optional<std::string> text = episodes_csv_in_todays_spelling(read_file(csv_file));
+  std::optional<std::string> text;
+  try {
+    text = episodes_csv_in_todays_spelling(read_file(csv_file));
+  } catch (const InputError& e) {  // an old row's change that does not parse
+    throw InputError(fmt::format("{}: {}", csv_file.string(), e.what()));
+  }
   if (!text)
     throw InputError(fmt::format("{}: its header is not an episodes.csv header this version reads",
                                  csv_file.string()));

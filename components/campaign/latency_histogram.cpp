@@ -48,9 +48,10 @@ nlohmann::ordered_json LatencyHistogram::json() const {
 LatencyHistogram LatencyHistogram::from_json(const nlohmann::json& j) {
   LatencyHistogram h;
   for (const auto& bin : j.at("bins")) {
-    const auto index = static_cast<std::size_t>(bin.at(0).get<double>() / kBinUs);
-    if (index >= h.bins_.size())
-      throw std::out_of_range("a latency bin beyond the histogram's");
+    const double edge_us = bin.at(0).get<double>();
+    if (!(edge_us >= 0.0) || edge_us / kBinUs >= static_cast<double>(h.bins_.size()))
+      throw std::out_of_range("a latency bin outside the histogram's");
+    const auto index = static_cast<std::size_t>(edge_us / kBinUs);
     h.bins_[index] += bin.at(1).get<std::uint64_t>();
   }
   h.count_ = j.at("n").get<std::uint64_t>();

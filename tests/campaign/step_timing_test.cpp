@@ -56,6 +56,9 @@ TEST(StepTiming, RigsMergeIntoOneAccount) {
   nlohmann::json cut = second.json(1.0, "wait");
   cut["release_jitter"]["n"] = 7;
   EXPECT_THROW(first.merge(cut, "cut/timing.json"), InputError);
+  nlohmann::json below = second.json(1.0, "wait");
+  below["completion_latency"]["bins"][0][0] = -10.0;
+  EXPECT_THROW(first.merge(below, "below/timing.json"), InputError);
 }
 
 }  // namespace
