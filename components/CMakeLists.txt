@@ -85,6 +85,7 @@ add_library(hydestoc_bus STATIC
   bus/convert.cpp
   bus/dds.cpp
   bus/guidance_node.cpp
+  bus/host_clock.cpp
   bus/listener_delivery.cpp
   bus/lockstep_member.cpp
   bus/node_setup.cpp

@@ -20,6 +20,9 @@
 #   --rt: the clock and every member in the real-time mode (SCHED_FIFO,
 #   memory locked; docs/real-time.md), refused by name where the system
 #   does not allow it.
+#   --overrun hold (paced, with --budget): the arbiter flies a step without
+#   the guidance that is late; drops.csv lists each (docs/real-time.md).
+#   One host only: refused with --peers.
 #   --record BAG: hydestoc-record takes every topic of the rig, from before
 #   the clock starts to its end, into BAG (rosbag2's sqlite3 layout; read it
 #   back with hydestoc-replay).
@@ -41,7 +44,7 @@ set_name="$1"; shift
 set_members "$set_name" > /dev/null
 all_args=("$@")
 rig=""; rigs=1; record=""; flags=(); files=(); sources=(); rt=()  # sources' settings: for the members too
-only=()
+only=(); hold=""
 while [ $# -gt 0 ]; do
   if [ $# -ge 2 ] && peer_flags "$1" "$2"; then shift 2; continue; fi
   case "$1" in
@@ -50,6 +53,10 @@ while [ $# -gt 0 ]; do
     --record) record="$2"; shift 2 ;;
     --only) only=(--only "$2"); shift 2 ;;
     --rt) rt=(--rt); flags+=("$1"); shift ;;  # the clock's and every member's
+    --overrun)  # the clock's; hold needs the whole set on this host
+      [ $# -ge 2 ] || die "--overrun: expected wait or hold"
+      [ "$2" = hold ] && hold=1
+      flags+=("$1" "$2"); shift 2 ;;
     --vehicle|--scenarios|--gains) files+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
     --isolated) shift ;;  # done above
     *)
@@ -70,6 +77,9 @@ if [ "$rigs" != 1 ]; then
   exit $?
 fi
 need_peer_pair
+if [ -n "$hold" ] && [ -n "${HYDESTOC_PEERS:-}" ]; then
+  die "--overrun hold: the arbiter holds at a time the clock gives on this host's monotonic clock; not with --peers (a rig across hosts)"
+fi
 [ -n "$rig" ] || pick_rig
 need_ros_domain
 HYDESTOC_PEERS="" role_uri clock  # refused before anything starts

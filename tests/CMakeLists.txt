@@ -94,7 +94,7 @@ if(fastrtps_FOUND)
 endif()
 foreach(t matches_local_rig operator_change faults two_rigs guidance_swap second_campaign
     two_clocks security integrity isolated over_rigs two_hosts record_replay ros_names
-    source_limit real_time)
+    source_limit real_time hold)
   add_test(NAME dds.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds/${t}_test.sh)
   set_tests_properties(dds.${t} PROPERTIES TIMEOUT 240)
 endforeach()

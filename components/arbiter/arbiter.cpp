@@ -32,6 +32,7 @@ void Arbiter::reset() {
   blend_.reset();
   modulator_.reset();
   fallbacks_ = 0;
+  last_ = Selection{};
 }
 
 void Arbiter::apply(const ArbiterChange& change) {
@@ -88,6 +89,17 @@ Selection Arbiter::select(const Measurement& m, const GuidanceCommands& commands
       blend_.blend(s.source, clamp(commands.at(s.source)), has_old ? &old_command : nullptr);
   s.fs_commanded = s.command->fs;
   s.command->fs = modulator_.modulate(s.command->fs);
+  last_ = s;
+  return s;
+}
+
+Selection Arbiter::select_or_hold(const Measurement& m, const GuidanceCommands& commands) {
+  Selection s = select(m, commands);
+  if (s.command || !last_.command)
+    return s;
+  s = last_;
+  s.fell_back = true;
+  ++fallbacks_;
   return s;
 }
 

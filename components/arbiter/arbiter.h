@@ -11,7 +11,8 @@
 // clamped to its range, and with TVC off the nozzle is held at zero. With
 // blend_steps > 0 a change of source is blended over that many steps
 // (handover_blend.h), and the side command is modulated through the dead
-// band (side_modulation.h) last of all.
+// band (side_modulation.h) last of all. A step flown without late commands
+// (select_or_hold) with none usable flies the last command again.
 
 #include <cstdint>
 #include <map>
@@ -47,6 +48,10 @@ class Arbiter {
   void reset();
   void apply(const ArbiterChange& change);
   Selection select(const Measurement& m, const GuidanceCommands& commands);
+  /// select() for a step flown without late commands (the overrun policy
+  /// hold): where no source is usable, the last command flown is flown
+  /// again, a counted fallback; with none flown yet, a rig fault.
+  Selection select_or_hold(const Measurement& m, const GuidanceCommands& commands);
 
   const ArbiterSettings& settings() const { return settings_; }
   std::int64_t fallbacks() const { return fallbacks_; }
@@ -62,6 +67,7 @@ class Arbiter {
   HandoverBlend blend_;
   SideThrusterModulator modulator_;
   std::int64_t fallbacks_ = 0;
+  Selection last_;  ///< the last step's, for select_or_hold()
 };
 
 }  // namespace hydestoc

@@ -127,8 +127,10 @@ std::optional<ParticipantKey> matched_participant(dds_entity_t reader,
 
 WaitSet::WaitSet(const Participant& participant)
     : waitset_(check(dds_create_waitset(participant.get()), "dds_create_waitset")),
-      guard_(check(dds_create_guardcondition(participant.get()), "dds_create_guardcondition")) {
+      guard_(check(dds_create_guardcondition(participant.get()), "dds_create_guardcondition")),
+      wake_(check(dds_create_guardcondition(participant.get()), "dds_create_guardcondition")) {
   check(dds_waitset_attach(waitset_.get(), guard_.get(), guard_.get()), "dds_waitset_attach");
+  check(dds_waitset_attach(waitset_.get(), wake_.get(), wake_.get()), "dds_waitset_attach");
 }
 
 void WaitSet::attach(dds_entity_t condition) {
@@ -145,11 +147,17 @@ bool WaitSet::wait(std::chrono::nanoseconds timeout) {
   dds_attach_t triggered[8];
   const dds_return_t n =
       check(dds_waitset_wait(waitset_.get(), triggered, 8, timeout.count()), "dds_waitset_wait");
+  bool woken = false;
+  check(dds_take_guardcondition(wake_.get(), &woken), "dds_take_guardcondition");
   return n > 0;
 }
 
 void WaitSet::stop() {
   dds_set_guardcondition(guard_.get(), true);
+}
+
+void WaitSet::wake() {
+  dds_set_guardcondition(wake_.get(), true);
 }
 
 }  // namespace hydestoc::bus

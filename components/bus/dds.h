@@ -142,10 +142,13 @@ class WaitSet {
  public:
   explicit WaitSet(const Participant& participant);
   void attach(dds_entity_t condition);
-  /// Blocks until something is attached has data, stop() is called, or
-  /// `timeout` passes. Returns false on timeout.
+  /// Blocks until something is attached has data, stop() or wake() is
+  /// called, or `timeout` passes. Returns false on timeout.
   bool wait(std::chrono::nanoseconds timeout);
   void stop();
+  /// Ends the wait in progress (or the next) once, so that the waiter
+  /// looks at its timeout again; unlike stop(), it is cleared by the wait.
+  void wake();
   dds_entity_t guard() const { return guard_.get(); }
   /// The conditions attached (besides the guard), in order.
   const std::vector<dds_entity_t>& conditions() const { return conditions_; }
@@ -155,6 +158,7 @@ class WaitSet {
  private:
   Entity waitset_;
   Entity guard_;
+  Entity wake_;
   std::vector<dds_entity_t> conditions_;
 };
 

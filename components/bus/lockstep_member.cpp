@@ -3,9 +3,11 @@
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 
 #include "components/bus/convert.h"
+#include "components/bus/host_clock.h"
 #include "components/bus/listener_delivery.h"
 #include "components/bus/roles.h"
 #include "components/bus/wire_counts.h"
@@ -40,6 +42,7 @@ void LockstepMember::say_hello(bool leaving) {
   copy_text(hello.role, identity_.role);
   copy_text(hello.source, identity_.source);
   hello.config_digest = config_digest_;
+  copy_text(hello.host, host_id());
   hello.leaving = leaving;
   hello_.write(hello);
 }
@@ -256,6 +259,16 @@ void LockstepMember::on_wake() {
       take_tick(tick);
     }
   }
+  run_ticked_steps();
+  if (handlers_.wake_at) {
+    const std::optional<std::chrono::steady_clock::time_point> at = handlers_.wake_at();
+    const std::int64_t ticks = at ? at->time_since_epoch().count() : 0;
+    if (wake_at_.exchange(ticks) != ticks)
+      waitset_.wake();
+  }
+}
+
+void LockstepMember::run_ticked_steps() {
   static const RosterSenders kNone;
   // The ticked steps in order, each once its inputs are there.
   while (!ahead_.empty()) {
@@ -276,6 +289,16 @@ void LockstepMember::on_wake() {
   }
 }
 
+std::chrono::nanoseconds LockstepMember::time_to_wait() const {
+  constexpr std::chrono::nanoseconds kLongest = std::chrono::seconds(1);
+  const std::int64_t at = wake_at_.load();
+  if (at == 0)
+    return kLongest;
+  const auto left = std::chrono::steady_clock::time_point(std::chrono::steady_clock::duration(at)) -
+                    std::chrono::steady_clock::now();
+  return std::clamp<std::chrono::nanoseconds>(left, std::chrono::nanoseconds(0), kLongest);
+}
+
 int LockstepMember::run(const StopSignal& stop) {
   say_hello(false);
   spdlog::info("{}: joined rig {} as {}", name_, participant_.rig(), identity_.role);
@@ -290,8 +313,9 @@ int LockstepMember::run(const StopSignal& stop) {
     delivery.deliver();  // what came before the listeners
     while (!stop.requested() && !retired_) {
       // Bounded, so that a stop is never missed; on a timeout, what
-      // depends on time alone is looked at again (another clock gone).
-      if (!waitset_.wait(std::chrono::seconds(1)))
+      // depends on time alone is looked at again (another clock gone, a
+      // hold's time come).
+      if (!waitset_.wait(time_to_wait()))
         delivery.deliver();
       delivery.rethrow_failure();
     }

@@ -27,6 +27,7 @@
 // (listener_delivery.h); nothing sleeps.
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -64,6 +65,10 @@ class LockstepMember {
     /// How many inputs came from another participant than their sender's
     /// so far (the node's StepCache::foreign()); reported at episode starts.
     std::function<std::int64_t()> foreign;
+    /// Optional: when the step the node waits for is to be tried again
+    /// though no sample came (the arbiter's hold: lockstep_clock.h); none:
+    /// only when one comes.
+    std::function<std::optional<std::chrono::steady_clock::time_point>()> wake_at;
   };
 
   /// `waitset` must have the node's input readers attached; `config_digest`
@@ -91,6 +96,11 @@ class LockstepMember {
   void take_tick(const hydestoc_msg_Tick& tick);
   void say_hello(bool leaving);
   void on_wake();
+  /// Runs the ticked steps in order while their inputs are there.
+  void run_ticked_steps();
+  /// How long run() may wait for a sample: a second at most, less where
+  /// the node asked to be woken sooner.
+  std::chrono::nanoseconds time_to_wait() const;
   void begin_episode(const hydestoc_msg_EpisodeStart& start, dds_instance_handle_t clock);
   /// Whether a sample of `campaign` must wait: this member is in another
   /// campaign whose clock still runs.
@@ -141,6 +151,9 @@ class LockstepMember {
   };
   std::map<std::uint32_t, RosterPlace> places_;  ///< by campaign, of live clocks
   std::atomic<bool> retired_{false};             ///< set where samples are handled, read by run()
+  /// handlers_.wake_at(), steady-clock ticks (0: none): set where samples
+  /// are handled, waited for by run().
+  std::atomic<std::int64_t> wake_at_{0};
   std::int64_t foreign_reported_ = 0;
   std::int64_t foreign_clock_ = 0;  ///< rosters, starts and ticks from another participant
 };

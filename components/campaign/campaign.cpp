@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "components/campaign/campaign_record.h"
+#include "components/campaign/drops_csv.h"
 #include "components/campaign/progress.h"
 #include "components/campaign/trajectory_csv.h"
 #include "sim/base/fnv.h"
@@ -27,6 +28,30 @@ void check_sources_known(const GuidanceRule& rule, const std::string& what) {
     if (name != kPidSource)
       guidance_source_kind(name, what);  // refuses an unknown one
   }
+}
+
+/// --drops: the file's drops, each in the campaign's episodes and of a
+/// source there is.
+DroppedCommands drops_in_campaign(const CampaignOptions& o) {
+  DroppedCommands drops = read_drops_csv(o.drops);
+  const std::set<std::string> sources = all_source_names();
+  for (const auto& [episode, steps] : drops) {
+    if (episode < o.first_episode || episode >= o.first_episode + o.episodes) {
+      throw InputError(fmt::format(
+          "--drops: {} drops commands in episode {}, not in this campaign "
+          "({}..{})",
+          o.drops.string(), episode, o.first_episode, o.first_episode + o.episodes - 1));
+    }
+    for (const auto& [step, names] : steps) {
+      for (const std::string& name : names) {
+        if (!sources.count(name)) {
+          throw InputError(fmt::format("--drops: {}: episode {} step {}: no guidance source '{}'",
+                                       o.drops.string(), episode, step, name));
+        }
+      }
+    }
+  }
+  return drops;
 }
 
 }  // namespace
@@ -61,6 +86,8 @@ RigSetup make_rig_setup(const CampaignOptions& o, const std::set<std::string>& f
     if (setup.schedule.back().change.rule)
       check_sources_known(*setup.schedule.back().change.rule, "--switch-at rule");
   }
+  if (!o.drops.empty())
+    setup.drops = drops_in_campaign(o);
   const std::set<std::string> needed = needed_sources(setup);
   for (const SourceKind& kind : guidance_source_kinds()) {
     const fs::path file = settings_file(o, kind.name);

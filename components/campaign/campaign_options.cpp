@@ -138,6 +138,12 @@ std::vector<CampaignOption> make_table() {
        .reach = kFlagAndPython,
        .min = 1,
        .max = 256},
+      {.key = "drops",
+       .help = "drops.csv of a campaign flown under --overrun hold: fly without the guidance "
+               "commands it lists (that campaign's bytes, on the local rig)",
+       .group = G::kWorkers,
+       .member = &O::drops,
+       .reach = kFlagOnly},
   };
 }
 

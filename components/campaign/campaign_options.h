@@ -42,6 +42,8 @@ struct CampaignOptions {
   std::filesystem::path out;
   bool replace = false;
   int jobs = 1;  ///< local-rig worker threads; the same files for any count
+  /// A hold campaign's drops.csv, flown without the commands it lists.
+  std::filesystem::path drops;
   /// What asked for the campaign (recorded_command(), or the Python call),
   /// for the record in campaign.json.
   std::string command;

@@ -26,6 +26,7 @@ class StepTiming {
 
   /// `budget`: the time a step's chain may take from its release.
   explicit StepTiming(Clock::duration budget);
+  Clock::duration budget() const { return budget_; }
 
   /// Step `step` of episode `episode` was planned for release at `planned`
   /// and its Tick went out at `sent`.

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "components/bus/convert.h"
+#include "components/bus/host_clock.h"
 #include "components/bus/node_setup.h"
 #include "components/bus/roles.h"
 #include "components/campaign/campaign.h"
@@ -67,8 +68,10 @@ LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, Cl
     step_timing_.emplace(timing_.budget.count() > 0 ? timing_.budget : slot);
     if (timing_.step_timing_rows)
       step_timing_->keep_rows();
-  } else if (timing_.budget.count() > 0 || timing_.step_timing_rows) {
-    throw InputError("--budget/--step-timing: a budget is a paced campaign's (--realtime F)");
+  } else if (timing_.budget.count() > 0 || timing_.step_timing_rows ||
+             timing_.overrun == OverrunPolicy::kHold) {
+    throw InputError(
+        "--budget/--step-timing/--overrun hold: a budget is a paced campaign's (--realtime F)");
   }
   membership_transport_.emplace(node_);
   members_.emplace(
@@ -77,6 +80,13 @@ LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, Cl
       !wind.components.empty(), needed_sources(setup_));
   for (const ScheduledChange& c : setup_.schedule)
     schedule_.add_every_episode(c.step, c.change);
+  if (timing_.overrun == OverrunPolicy::kHold) {
+    members_->require_host(bus::host_id(),
+                           "--overrun hold: every member must run on the clock's host, since the "
+                           "arbiter holds at a CLOCK_MONOTONIC time the clock gives");
+    actuator_reader_.emplace(node_.participant());
+    node_.waitset().attach(actuator_reader_->condition());
+  }
   // Tells this clock's samples from an earlier run's; it never enters a result.
   campaign_ = static_cast<std::uint32_t>(
       mix_seed(static_cast<std::uint64_t>(::getpid()),
@@ -120,8 +130,39 @@ void LockstepClock::drain() {
     }
     result_ = r.sample;
   }
+  if (actuator_reader_)
+    take_actuator_commands();
   desk_.answer([this](const ArbiterChange& c) { return refusal(c); }, schedule_, episode_,
                planner_.next_step());
+}
+
+void LockstepClock::take_actuator_commands() {
+  for (const auto& r : actuator_reader_->take_all()) {
+    if (!r.valid || r.sample.rig != node_.rig() || r.sample.campaign != campaign_ ||
+        r.sample.episode != episode_) {
+      continue;
+    }
+    const std::optional<std::string> arbiter = members_->member_of(bus::kArbiterRole);
+    if (!arbiter || members_->impersonates(actuator_reader_->writer_participant(r.writer), *arbiter,
+                                           "an actuator command"))
+      continue;
+    if (!commanded_steps_.insert(r.sample.step).second)
+      continue;
+    const std::uint32_t held =
+        std::min<std::uint32_t>(r.sample.held_count, hydestoc_msg_kMaxSources);
+    for (std::uint32_t i = 0; i < held; ++i)
+      drops_.push_back({episode_, r.sample.step, r.sample.held[i]});
+  }
+}
+
+void LockstepClock::await_actuator_commands(std::int64_t steps) {
+  const auto all_in = [&] { return static_cast<std::int64_t>(commanded_steps_.size()) >= steps; };
+  if (!wait_until(all_in, Clock::now() + timing_.step_deadline) && !node_.stop().requested()) {
+    spdlog::error(
+        "episode {}: the arbiter's commands of {} of its {} steps did not come: drops.csv may "
+        "lack its drops",
+        episode_, steps - static_cast<std::int64_t>(commanded_steps_.size()), steps);
+  }
 }
 
 bool LockstepClock::wait_until(const std::function<bool()>& ready, Clock::time_point deadline) {
@@ -162,9 +203,11 @@ std::string LockstepClock::refusal(const ArbiterChange& change) const {
   return "";
 }
 
-void LockstepClock::publish_tick(const PlannedTick& tick, std::uint32_t attempt, bool roll_call) {
+void LockstepClock::publish_tick(const PlannedTick& tick, std::uint32_t attempt, bool roll_call,
+                                 std::int64_t hold_at_us) {
   hydestoc_msg_Tick t{};
   t.roll_call = roll_call;
+  t.hold_at_us = hold_at_us;
   t.rig = node_.rig();
   t.campaign = campaign_;
   t.episode = episode_;
@@ -188,9 +231,9 @@ void LockstepClock::publish_tick(const PlannedTick& tick, std::uint32_t attempt,
 }
 
 void LockstepClock::publish_ticks(const std::vector<PlannedTick>& ticks, std::uint32_t attempt,
-                                  bool roll_call) {
+                                  bool roll_call, std::int64_t hold_at_us) {
   for (const PlannedTick& tick : ticks)
-    publish_tick(tick, attempt, roll_call);
+    publish_tick(tick, attempt, roll_call, hold_at_us);
 }
 
 void LockstepClock::note_change(std::int64_t step) {
@@ -214,7 +257,12 @@ void LockstepClock::tick_through(std::int64_t step) {
       wait_until([] { return false; }, *due - kReleaseSlack);
       std::this_thread::sleep_until(*due);
     }
-    publish_ticks(planner_.tick(step), 0, /*roll_call=*/false);
+    // Hold: the arbiter flies without what is late at 3/4 of the budget,
+    // leaving the last quarter to itself and the dynamics.
+    const std::int64_t hold_at_us = due && timing_.overrun == OverrunPolicy::kHold
+                                        ? bus::monotonic_us(*due + step_timing_->budget() * 3 / 4)
+                                        : 0;
+    publish_ticks(planner_.tick(step), 0, /*roll_call=*/false, hold_at_us);
     if (due && step_timing_)
       step_timing_->released(episode_, step, *due, Clock::now());
   }
@@ -270,6 +318,7 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
   flown_ = setup_.arbiter;
   changes_.clear();
   result_.reset();
+  commanded_steps_.clear();
   admit(/*episode_boundary=*/true);
   if (!members_->missing(false).empty())
     return std::nullopt;
@@ -339,6 +388,8 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
     if (step >= 0 && members_->episode_over(episode_, step))
       break;
   }
+  if (actuator_reader_)
+    await_actuator_commands(result_->steps);
   EpisodeRow row{index,
                  episode_seed(options_.seed, index),
                  options_.scenario,
@@ -347,6 +398,15 @@ std::optional<EpisodeRow> LockstepClock::run_episode(std::uint64_t index) {
                  flown_row_columns(),
                  changes_};
   return row;
+}
+
+std::string LockstepClock::progress_text(std::uint64_t landed) const {
+  std::string text = fmt::format("{} landed", landed);
+  if (step_timing_)
+    text += fmt::format("; {} overruns", step_timing_->overruns());
+  if (actuator_reader_)
+    text += fmt::format("; {} drops", drops_.size());
+  return text;
 }
 
 void LockstepClock::report_rate(Clock::duration elapsed) {
@@ -405,9 +465,7 @@ int LockstepClock::run() {
     }
     const bool fault = row->result.outcome == Outcome::kRigFault;
     record.add(std::move(*row));
-    progress.update(i + 1, step_timing_ ? fmt::format("{} landed; {} overruns", record.landed(),
-                                                      step_timing_->overruns())
-                                        : fmt::format("{} landed", record.landed()));
+    progress.update(i + 1, progress_text(record.landed()));
     if (step_timing_ && timing_.step_timing_rows)
       step_timing_rows += step_timing_->take_rows();
     if (fault) {
@@ -440,8 +498,13 @@ int LockstepClock::run() {
   }
   const Summary summary = record.write(out->path());
   if (step_timing_) {
-    write_file_atomically(out->path() / "timing.json",
-                          step_timing_->json(timing_.realtime_factor, "wait").dump(2) + "\n");
+    nlohmann::ordered_json timing = step_timing_->json(
+        timing_.realtime_factor, timing_.overrun == OverrunPolicy::kHold ? "hold" : "wait");
+    if (actuator_reader_) {
+      timing["drops"] = drops_.size();
+      write_file_atomically(out->path() / "drops.csv", drops_csv_text(drops_));
+    }
+    write_file_atomically(out->path() / "timing.json", timing.dump(2) + "\n");
     if (timing_.step_timing_rows)
       write_file_atomically(out->path() / "step_timing.csv", step_timing_rows);
   }

@@ -22,17 +22,31 @@
 // (hydestoc-ctl) are answered and scheduled (operator_desk.h). Who is on
 // the rig, and whom a late step blames, is membership.h's. Results are
 // written exactly as the local rig writes them.
+//
+// Paced, a step whose chain completes after its release plus the budget is
+// an overrun, and the overrun policy says what a late step does
+// (docs/real-time.md): under wait the plant waits (the lockstep; the local
+// rig's bytes); under hold each Tick carries the time, three quarters of the
+// budget after the release, at which the arbiter flies the step without the
+// guidance commands that have not come (as if never sent: it falls back),
+// so that the dynamics steps on time. Each such drop (episode, step,
+// source) is written to drops.csv, and hydestoc-mc --drops flies the same
+// campaign without them: the same bytes. A late sensor, wind or dynamics is
+// an overrun as under wait. Hold compares CLOCK_MONOTONIC times across the
+// rig's processes, so it refuses a member on another host.
 
 #include <chrono>
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "components/bus/node_runtime.h"
 #include "components/bus/topic_traits.h"
 #include "components/campaign/campaign.h"
+#include "components/campaign/drops_csv.h"
 #include "components/campaign/latency_histogram.h"
 #include "components/campaign/results.h"
 #include "components/campaign/step_timing.h"
@@ -42,6 +56,9 @@
 #include "components/clock/tick_planner.h"
 
 namespace hydestoc {
+
+/// What a paced step late past its budget does (see above).
+enum class OverrunPolicy { kWait, kHold };
 
 struct ClockTiming {
   std::chrono::milliseconds startup_timeout{20000};
@@ -55,6 +72,7 @@ struct ClockTiming {
   std::chrono::microseconds budget{0};
   /// Paced: also write each step's timing (step_timing.csv).
   bool step_timing_rows = false;
+  OverrunPolicy overrun = OverrunPolicy::kWait;
 };
 
 class LockstepClock {
@@ -77,8 +95,16 @@ class LockstepClock {
   std::string refusal(const ArbiterChange& change) const;
   /// Writes the Tick (the Ticks, in order); on a roll call every member
   /// reports its StepDone.
-  void publish_tick(const PlannedTick& tick, std::uint32_t attempt, bool roll_call);
-  void publish_ticks(const std::vector<PlannedTick>& ticks, std::uint32_t attempt, bool roll_call);
+  /// `hold_at_us`: the Tick's hold time (0: the arbiter waits).
+  void publish_tick(const PlannedTick& tick, std::uint32_t attempt, bool roll_call,
+                    std::int64_t hold_at_us = 0);
+  void publish_ticks(const std::vector<PlannedTick>& ticks, std::uint32_t attempt, bool roll_call,
+                     std::int64_t hold_at_us = 0);
+  /// Hold: takes the arbiter's commands of this episode, and the drops they name.
+  void take_actuator_commands();
+  /// Hold: waits (to the step deadline at most) for the arbiter's commands
+  /// of the episode's `steps` steps, so that its drops are all known.
+  void await_actuator_commands(std::int64_t steps);
   /// Ticks what may be ticked while `step` is awaited (tick_planner.h),
   /// waiting for its release time when paced.
   void tick_through(std::int64_t step);
@@ -92,6 +118,8 @@ class LockstepClock {
   CampaignColumns flown_row_columns() const;
   bool await_replacement(const std::string& role);
   void report_rate(Clock::duration elapsed);
+  /// The progress line's account: landings, and overruns and drops where counted.
+  std::string progress_text(std::uint64_t landed) const;
 
   bus::NodeRuntime& node_;
   CampaignOptions options_;
@@ -127,6 +155,11 @@ class LockstepClock {
     Clock::time_point at;
   };
   Barrier last_barrier_;  ///< the last barrier whose steps' latency is recorded
+  /// Hold: the arbiter's commands (drops.csv's source), the steps of this
+  /// episode they came for, and the drops of the campaign so far.
+  std::optional<bus::Reader<hydestoc_msg_ActuatorCommand>> actuator_reader_;
+  std::set<std::int64_t> commanded_steps_;
+  std::vector<DroppedCommand> drops_;
 };
 
 }  // namespace hydestoc

@@ -55,6 +55,13 @@ int main(int argc, char** argv) {
   app.add_option("--budget", budget,
                  "paced: the time a step's chain may take from its release, e.g. 4ms or 500us "
                  "(default: the step's slot); later is an overrun (not --step-deadline's loss)");
+  std::string overrun = "wait";
+  app.add_option("--overrun", overrun,
+                 "paced: what a step late past its budget does: wait (the plant waits; the local "
+                 "rig's bytes) or hold (the arbiter flies without late guidance, recorded in "
+                 "drops.csv; one host)")
+      ->check(CLI::IsMember({"wait", "hold"}))
+      ->capture_default_str();
   app.add_flag("--step-timing", step_timing_rows,
                "paced: also write each step's release jitter and completion latency "
                "(step_timing.csv)");
@@ -76,6 +83,8 @@ int main(int argc, char** argv) {
     if (!budget.empty())
       timing.budget = hydestoc::parse_duration_us(budget, "--budget");
     timing.step_timing_rows = step_timing_rows;
+    if (overrun == "hold")
+      timing.overrun = hydestoc::OverrunPolicy::kHold;
     hydestoc::bus::enter_real_time(real_time);  // before the participant: its threads inherit it
     hydestoc::bus::NodeRuntime node(rig);
     hydestoc::LockstepClock clock(node, options, timing);

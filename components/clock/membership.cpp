@@ -8,6 +8,7 @@
 #include "components/bus/convert.h"
 #include "components/bus/roles.h"
 #include "components/guidance/guidance_rule.h"
+#include "sim/base/input_error.h"
 
 namespace hydestoc {
 namespace {
@@ -59,6 +60,9 @@ void Membership::take_hellos() {
       known_.erase(name);
     } else if (retired_.count(name) || refused_.count(name)) {
       continue;
+    } else if (!host_.empty() && h.sample.host != host_) {
+      throw InputError(fmt::format("{}: {} runs on another host (boot id '{}', the clock's '{}')",
+                                   host_why_, name, h.sample.host, host_));
     } else if (h.sample.config_digest != config_digest_) {
       spdlog::error(
           "{} loaded other vehicle, scenarios or gains files than this clock: not admitted "

@@ -27,6 +27,14 @@ class Membership {
   Membership(MembershipTransport& transport, std::uint64_t config_digest, bool wind_needed,
              std::set<std::string> needed_sources);
 
+  /// From now on, a member announced from another host than `host` (its
+  /// Hello's boot id, host_clock.h) is refused by name (InputError): what
+  /// needs one clock across the rig (the overrun policy hold) asks for it.
+  void require_host(std::string host, std::string why) {
+    host_ = std::move(host);
+    host_why_ = std::move(why);
+  }
+
   /// Takes the announcements and `campaign`'s StepDone reports (a report
   /// under a known member's name from another participant is refused).
   void take(std::uint32_t campaign);
@@ -115,6 +123,7 @@ class Membership {
   std::map<std::string, std::string> roles_;    ///< role -> member
   std::map<std::string, std::string> sources_;  ///< source -> member
   std::uint32_t roster_version_ = 0;
+  std::string host_, host_why_;  ///< require_host()'s; empty: any host
 };
 
 /// "a, b, c".

@@ -82,7 +82,7 @@ std::string CdrReader::text(std::uint32_t bound) {
 void CdrReader::finish() const {
   // Cyclone pads the body to a multiple of 4 (the header's options say how
   // much; the padding is zero either way).
-  if (body_.size() - pos_ >= 4)
+  if (!at_end())
     throw InputError(fmt::format("{}: {} bytes after the last field", what_, body_.size() - pos_));
 }
 

@@ -28,6 +28,9 @@ class CdrReader {
   std::string text(std::uint32_t bound);
   /// Refuses bytes left over after the last field (beyond the padding).
   void finish() const;
+  /// Whether only the padding is left: a sample of an older IDL ends here,
+  /// before fields added at its end.
+  bool at_end() const { return body_.size() - pos_ < 4; }
 
  private:
   const std::uint8_t* take(std::size_t size, std::size_t align);

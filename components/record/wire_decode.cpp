@@ -90,6 +90,11 @@ hydestoc_msg_ActuatorCommand decode_actuator_command(WireBytes bytes, const std:
     read_command(in, m);
     m.fs_commanded = in.f64();
     m.fallbacks = in.i64();
+    if (in.at_end())
+      return;  // recorded before the overrun policy hold: nothing held
+    m.held_count = in.u32();
+    for (auto& source : m.held)
+      read_text(in, source);
   });
 }
 

@@ -52,6 +52,8 @@ EpisodeRecord LocalRig::run_episode(std::uint64_t base_seed, std::uint64_t index
 
 const Measurement& LocalRig::begin_episode(std::uint64_t base_seed, std::uint64_t index) {
   record_ = EpisodeRecord{};
+  const auto drops = setup_.drops.find(index);
+  drops_ = drops == setup_.drops.end() ? nullptr : &drops->second;
   record_.scenario = plan_episode(setup_.scenarios, setup_.scenario_set, setup_.wind.value_or(""),
                                   setup_.vehicle, base_seed, index);
   const Scenario& sc = record_.scenario;
@@ -95,6 +97,14 @@ const Measurement& LocalRig::step(const GuidanceCommands& external, const StepOb
   }
   for (const auto& [name, command] : external)
     commands_[name] = command;
+  bool dropped_any = false;
+  if (drops_) {
+    if (const auto dropped = drops_->find(state_.step); dropped != drops_->end()) {
+      for (const std::string& name : dropped->second)
+        commands_.erase(name);
+      dropped_any = true;
+    }
+  }
 
   Selection selection;
   static const std::string open_loop_source = "open_loop";
@@ -103,7 +113,8 @@ const Measurement& LocalRig::step(const GuidanceCommands& external, const StepOb
     selection.source = open_loop_source;
     selection.fs_commanded = setup_.open_loop->fs;
   } else {
-    selection = arbiter_.select(measurement_, commands_);
+    selection = dropped_any ? arbiter_.select_or_hold(measurement_, commands_)
+                            : arbiter_.select(measurement_, commands_);
   }
   for (const auto& [name, command] : external) {
     if (!sources_.count(name))

@@ -43,6 +43,11 @@ ScheduledChange parse_scheduled_change(const std::string& text, const std::strin
 /// row's). Beside its parser, since the local rig records its own changes.
 void add_change(std::string& changes, std::int64_t step, const std::string& change);
 
+/// Guidance commands to fly without, as a campaign under the overrun policy
+/// hold flew without them (its drops.csv): by episode index, then step, the
+/// sources. A dropped command is as one never sent: the arbiter falls back.
+using DroppedCommands = std::map<std::uint64_t, std::map<std::int64_t, std::vector<std::string>>>;
+
 /// What a source was made from, for the record (campaign.json).
 struct SourceSettingsRecord {
   std::string file;  ///< as given, or the shipped file's name
@@ -65,6 +70,7 @@ struct RigSetup {
   /// the settings file each was made from.
   std::map<std::string, SourceMaker> sources;
   std::map<std::string, SourceSettingsRecord> source_settings;
+  DroppedCommands drops;
 };
 
 /// One step as the rig saw it, for trajectory files.
@@ -135,6 +141,7 @@ class LocalRig {
   std::map<std::string, GuidanceSource> sources_;
   Arbiter arbiter_;
   // The episode in progress.
+  const std::map<std::int64_t, std::vector<std::string>>* drops_ = nullptr;  ///< its drops
   EpisodeRecord record_;
   VehicleState state_;
   WindForce wind_force_;

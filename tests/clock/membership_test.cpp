@@ -12,6 +12,7 @@
 
 #include "components/bus/convert.h"
 #include "components/guidance/guidance_rule.h"
+#include "sim/base/input_error.h"
 
 namespace hydestoc {
 namespace {
@@ -29,8 +30,10 @@ class FakeTransport : public MembershipTransport {
 
   /// `member` announces itself from participant `from` (its own, by default).
   void hello(const std::string& member, const std::string& role, const std::string& source = "",
-             std::uint64_t digest = kDigest, std::optional<std::uint8_t> from = std::nullopt) {
+             std::uint64_t digest = kDigest, std::optional<std::uint8_t> from = std::nullopt,
+             const std::string& host = "host-a") {
     hydestoc_msg_Hello h{};
+    bus::copy_text(h.host, host);
     h.rig = kRig;
     bus::copy_text(h.member, member);
     bus::copy_text(h.role, role);
@@ -100,6 +103,24 @@ TEST_F(MembershipTest, AdmitsTheSetAtTheStartAndNamesWhatIsMissing) {
   EXPECT_TRUE(members.missing(true).empty());
   EXPECT_EQ(members.member_of("arbiter"), "arbiter-1");
   EXPECT_EQ(sources(), (std::vector<std::string>{"ddpg", "pid"}));
+}
+
+TEST_F(MembershipTest, AMemberOnAnotherHostIsRefusedByNameWhereOneHostIsRequired) {
+  announce_the_set();
+  take_and_admit(true);  // any host, until one is required
+  members.require_host("host-a", "--overrun hold");
+  transport.hello("ddpg-1", "guidance", "ddpg", kDigest, std::nullopt, "host-a");
+  take_and_admit(true);
+  EXPECT_EQ(sources(), (std::vector<std::string>{"ddpg", "pid"}));
+  transport.hello("ddpg-2", "guidance", "ddpg", kDigest, std::nullopt, "host-b");
+  try {
+    members.take(kCampaign);
+    FAIL() << "a member on another host was taken";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "--overrun hold: ddpg-2 runs on another host (boot id 'host-b', the clock's "
+                 "'host-a')");
+  }
 }
 
 TEST_F(MembershipTest, TheRosterListsEachMemberWithTheParticipantThatAnnouncedIt) {

@@ -31,6 +31,37 @@ void put(GuidanceCommands& commands, const std::string& name, SourceState state,
       state == SourceState::kNaN ? std::numeric_limits<double>::quiet_NaN() : fe, 0.0, 0.0};
 }
 
+TEST(Arbiter, AStepFlownWithoutItsLateCommandsHoldsTheLastCommandWhereNoneIsUsable) {
+  const VehicleConfig v = testing::shipped_vehicle();
+  Arbiter arbiter(ArbiterSettings{parse_rule("hydestoc", "test"), 8.0, true, false}, v);
+  EXPECT_FALSE(arbiter.select_or_hold(at_feet_height(v, 12.0), {}).command)
+      << "nothing flown yet: a rig fault, as select() says";
+  GuidanceCommands both;
+  put(both, kPidSource, SourceState::kFinite, 0.25);
+  put(both, kDdpgSource, SourceState::kFinite, 0.75);
+  const Selection flown = arbiter.select_or_hold(at_feet_height(v, 12.0), both);
+  EXPECT_EQ(flown.source, kDdpgSource);
+  EXPECT_EQ(arbiter.fallbacks(), 0);
+  // DDPG late: PID flies, as select() falls back.
+  GuidanceCommands pid_only;
+  put(pid_only, kPidSource, SourceState::kFinite, 0.25);
+  const Selection fallback = arbiter.select_or_hold(at_feet_height(v, 12.0), pid_only);
+  EXPECT_EQ(fallback.source, kPidSource);
+  EXPECT_EQ(arbiter.fallbacks(), 1);
+  // Both late: the last command again, counted.
+  const Selection held = arbiter.select_or_hold(at_feet_height(v, 12.0), {});
+  ASSERT_TRUE(held.command);
+  EXPECT_EQ(held.command->fe, fallback.command->fe);
+  EXPECT_EQ(held.source, kPidSource);
+  EXPECT_TRUE(held.fell_back);
+  EXPECT_EQ(arbiter.fallbacks(), 2);
+  EXPECT_FALSE(arbiter.select(at_feet_height(v, 12.0), {}).command)
+      << "select() itself never holds";
+  arbiter.reset();
+  EXPECT_FALSE(arbiter.select_or_hold(at_feet_height(v, 12.0), {}).command)
+      << "a new episode holds nothing of the last";
+}
+
 TEST(Arbiter, SelectsFallsBackOrFaultsForEveryModeAltitudeAndSourceState) {
   const VehicleConfig v = testing::shipped_vehicle();
   const std::array<SourceState, 3> states{SourceState::kAbsent, SourceState::kFinite,

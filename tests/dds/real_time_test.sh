@@ -19,7 +19,7 @@ refused() {  # refused "fragment" COMMAND...
 pace=(--rig $rig --rule pid --episodes 1 --out "$work/refused")
 refused "--budget: 20000 us is longer than the step's slot, 16666 us at 1x" \
   "$clock" "${pace[@]}" --realtime 1 --budget 20ms --startup-timeout 1
-refused "--budget/--step-timing: a budget is a paced campaign's" "$clock" "${pace[@]}" --budget 4ms
+refused "--budget/--step-timing/--overrun hold: a budget is a paced campaign's" "$clock" "${pace[@]}" --budget 4ms
 refused "--budget: expected a positive duration" "$clock" "${pace[@]}" --realtime 1 --budget 0ms
 refused "--budget: expected a number and its unit (us, ms or s)" "$clock" "${pace[@]}" --realtime 1 --budget 4
 refused "--rt-priority: expected a SCHED_FIFO priority in [1, 99], got 100" \

@@ -10,3 +10,5 @@ float64 fs  # what the thrusters fly (after modulation)
 float64 psi_rad
 float64 fs_commanded  # the selected side command before modulation
 int64 fallbacks  # in this episode so far
+uint32 held_count  # overrun policy hold: the sources whose command was late ...
+string<=24[4] held  # ... flown without (their late command is dropped)

@@ -12,3 +12,4 @@ bool wind_active  # false: the wind member was dropped, no wind
 bool has_change  # a live change the arbiter applies before step k
 ArbiterChange change
 bool roll_call  # every member reports StepDone(k), not only the dynamics
+int64 hold_at_us  # hold: CLOCK_MONOTONIC (us) when the arbiter flies without late guidance; 0: wait
