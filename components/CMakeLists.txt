@@ -83,6 +83,7 @@ add_subdirectory(campaign)
 # The DDS rig: the bus layer, one node per component, the clock and ctl.
 add_library(hydestoc_bus STATIC
   bus/convert.cpp
+  bus/cyclone_threads.cpp
   bus/dds.cpp
   bus/guidance_node.cpp
   bus/listener_delivery.cpp

@@ -44,7 +44,7 @@ int run_node(int argc, char** argv, const char* name, const char* description,
     add_options(app);
   return run_tool(app, argc, argv, [&] {
     const NodeConfig config = load_node_config(options);
-    enter_real_time(real_time);  // before the participant: its threads inherit it
+    enter_real_time(real_time);  // before the participant, whose threads it sets
     NodeRuntime node(options.rig);
     return body(config, node);
   });

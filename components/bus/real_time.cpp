@@ -12,6 +12,7 @@
 #include <cstring>
 #include <memory>
 
+#include "components/bus/cyclone_threads.h"
 #include "sim/base/input_error.h"
 
 namespace hydestoc::bus {
@@ -99,6 +100,7 @@ void enter_real_time(const RealTimeOptions& o) {
   prefault_heap();
   spdlog::info("real-time mode: SCHED_FIFO priority {}, CPUs {}, memory locked", o.priority,
                o.cpus.empty() ? std::string("any") : fmt::format("{}", fmt::join(o.cpus, ",")));
+  configure_cyclone_threads(o.priority);
 }
 
 }  // namespace hydestoc::bus

@@ -4,8 +4,10 @@
 // process runs under SCHED_FIFO at its role's priority, optionally pinned to
 // CPUs, with its memory locked and its stack and heap touched beforehand, so
 // that a steady step neither waits for a page nor for a normal process.
-// Entered before the DDS participant is made, so that Cyclone's threads
-// inherit the policy. Nothing here changes a system setting.
+// Entered before the DDS participant is made: Cyclone's threads get their
+// own SCHED_FIFO priorities from its configuration (cyclone_threads.h), and
+// every other thread inherits the process's. Nothing here changes a system
+// setting.
 
 #include <CLI/CLI.hpp>
 #include <string>
