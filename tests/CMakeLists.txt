@@ -48,6 +48,14 @@ hydestoc_test(clock_tests
 target_link_libraries(clock_tests PRIVATE hydestoc_clock)
 hydestoc_test(bus_tests components/listener_delivery_test.cpp)
 target_link_libraries(bus_tests PRIVATE hydestoc_bus)
+# A steady step allocates nothing and takes no page fault (tests/realtime).
+# Its allocation counter replaces operator new and malloc for the whole
+# binary: it is linked into this test alone.
+hydestoc_test(realtime_tests
+  realtime/allocation_counter.cpp
+  realtime/allocation_counter_test.cpp
+  realtime/steady_step_test.cpp)
+target_link_libraries(realtime_tests PRIVATE hydestoc_bus hydestoc_ddpg hydestoc_mpc)
 
 add_subdirectory(bench)
 

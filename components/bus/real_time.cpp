@@ -62,6 +62,15 @@ void add_real_time_options(CLI::App& app, RealTimeOptions& o, int default_priori
       ->delimiter(',');
 }
 
+void lock_memory() {
+  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
+    refused("locking its memory (mlockall)", errno,
+            fmt::format("RLIMIT_MEMLOCK is {} bytes", limit_text(RLIMIT_MEMLOCK)));
+  }
+  prefault_stack();
+  prefault_heap();
+}
+
 void enter_real_time(const RealTimeOptions& o) {
   if (!o.enabled) {
     if (!o.cpus.empty())
@@ -91,12 +100,7 @@ void enter_real_time(const RealTimeOptions& o) {
     refused(fmt::format("SCHED_FIFO at priority {}", o.priority), errno,
             fmt::format("RLIMIT_RTPRIO is {}", limit_text(RLIMIT_RTPRIO)));
   }
-  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0) {
-    refused("locking its memory (mlockall)", errno,
-            fmt::format("RLIMIT_MEMLOCK is {} bytes", limit_text(RLIMIT_MEMLOCK)));
-  }
-  prefault_stack();
-  prefault_heap();
+  lock_memory();
   spdlog::info("real-time mode: SCHED_FIFO priority {}, CPUs {}, memory locked", o.priority,
                o.cpus.empty() ? std::string("any") : fmt::format("{}", fmt::join(o.cpus, ",")));
 }

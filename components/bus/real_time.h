@@ -26,6 +26,13 @@ void add_real_time_options(CLI::App& app, RealTimeOptions& options, int default_
 /// the system refuses, naming the call, the reason and the limit.
 void enter_real_time(const RealTimeOptions& options);
 
+/// The memory part of the real-time mode alone (enter_real_time does it
+/// after SCHED_FIFO): locks every present and future page (mlockall),
+/// touches a stack and a heap larger than a step needs and keeps the heap
+/// (no trimming, no mmap), so that a steady step takes no page fault.
+/// Refuses (InputError, exit 2) what the system refuses, naming the limit.
+void lock_memory();
+
 /// The default SCHED_FIFO priorities: the clock's above its members', so
 /// that a release is never held back by a step's work.
 constexpr int kClockPriority = 82;

@@ -6,10 +6,14 @@
 // (roster_senders.h). Samples of another rig are refused and counted; so are
 // samples the caller's validation rejects, and those of a step that came
 // from any other participant than its sender (foreign()).
+// Its entries come from a pool of its own: what an episode start drops is
+// used again for the next episode's steps, so that a steady step
+// allocates nothing (tests/realtime).
 
 #include <algorithm>
 #include <cstdint>
 #include <map>
+#include <memory_resource>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -29,13 +33,20 @@ StepKey step_key(const T& m) {
   return {m.campaign, m.episode, m.step};
 }
 
+/// Not copyable or movable (its pool).
 template <typename T, typename Key = StepKey>
 class StepCache {
  public:
-  /// Takes everything `reader` has; `key_of` gives a sample's key and
-  /// `accept` validates it (a refused sample is counted, never stored).
-  template <typename KeyOf, typename Accept>
-  void take_from(Reader<T>& reader, std::uint32_t rig, KeyOf key_of, Accept accept) {
+  StepCache() = default;
+  StepCache(const StepCache&) = delete;
+  StepCache& operator=(const StepCache&) = delete;
+
+  /// Takes everything `reader` (a Reader<T>, or anything with its
+  /// take_all() and writer_participant()) has; `key_of` gives a sample's
+  /// key and `accept` validates it (a refused sample is counted, never
+  /// stored).
+  template <typename SampleReader, typename KeyOf, typename Accept>
+  void take_from(SampleReader& reader, std::uint32_t rig, KeyOf key_of, Accept accept) {
     for (const Taken<T>& t : reader.take_all()) {
       if (!t.valid)
         continue;
@@ -44,7 +55,7 @@ class StepCache {
         continue;
       }
       const std::optional<ParticipantKey> from = reader.writer_participant(t.writer);
-      std::vector<Entry>& entries = samples_[key_of(t.sample)];
+      std::pmr::vector<Entry>& entries = samples_[key_of(t.sample)];
       const auto same = std::find_if(entries.begin(), entries.end(),
                                      [&](const Entry& e) { return e.from == from; });
       if (same != entries.end())
@@ -66,7 +77,7 @@ class StepCache {
     const auto it = samples_.find(key);
     if (!sender || it == samples_.end())
       return nullptr;
-    std::vector<Entry>& entries = it->second;
+    std::pmr::vector<Entry>& entries = it->second;
     const auto own = std::find_if(entries.begin(), entries.end(),
                                   [&](const Entry& e) { return e.from == sender; });
     if (own == entries.end())
@@ -114,7 +125,8 @@ class StepCache {
     T sample;
     std::optional<ParticipantKey> from;  ///< none: its writer was never seen matched
   };
-  std::map<Key, std::vector<Entry>> samples_;
+  std::pmr::unsynchronized_pool_resource pool_;  ///< before samples_, which it outlives
+  std::pmr::map<Key, std::pmr::vector<Entry>> samples_{&pool_};
   std::int64_t refused_ = 0;
   std::int64_t foreign_ = 0;
 };

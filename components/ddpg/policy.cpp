@@ -71,30 +71,30 @@ std::array<float, N> float_array(const Json& j, const char* key,
 
 }  // namespace
 
-Eigen::VectorXf Policy::features(const Measurement& m) {
+Policy::Features Policy::features(const Measurement& m) {
   const NormalisedState s = normalise(m);
-  Eigen::VectorXf f(kPolicyStateSize);
+  Features f;
   f << float(s.dx), float(s.dy), float(s.vx), float(s.vy), float(s.theta), float(s.omega),
       m.foot_contact[0] ? 1.0f : 0.0f, m.foot_contact[1] ? 1.0f : 0.0f;
   return f;
 }
 
-Eigen::VectorXf Policy::standardised(const Eigen::VectorXf& f) const {
-  Eigen::VectorXf z(f.size());
-  for (Eigen::Index i = 0; i < f.size(); ++i)
+Policy::Features Policy::standardised(const Eigen::Ref<const Eigen::VectorXf>& f) const {
+  Features z;
+  for (Eigen::Index i = 0; i < z.size(); ++i)
     z[i] = (f[i] - state_mean[i]) / state_std[i];
   if (state_clip > 0.0f)
     z = z.cwiseMax(-state_clip).cwiseMin(state_clip);
   return z;
 }
 
-Eigen::VectorXf Policy::act(const Eigen::VectorXf& f) {
-  const Eigen::MatrixXf z = standardised(f);
-  return actor.forward(z).col(0);
+Eigen::Ref<const Eigen::VectorXf> Policy::act(const Eigen::Ref<const Eigen::VectorXf>& f) {
+  act_input = standardised(f);
+  return actor.forward(act_input).col(0);
 }
 
 ActuatorCommand Policy::command(const Measurement& m) {
-  const Eigen::VectorXf a = act(features(m));
+  const Eigen::Ref<const Eigen::VectorXf> a = act(features(m));
   return ActuatorCommand{a[0] * action_scale[0], a[1] * action_scale[1], a[2] * action_scale[2]};
 }
 

@@ -62,14 +62,22 @@ struct Policy {
   std::uint64_t config_digest = 0;
   std::string build;
 
+  /// act()'s standardised input, kept so that a step allocates nothing.
+  Eigen::MatrixXf act_input;
+
+  /// A state vector; of fixed size, so that making one allocates nothing.
+  using Features = Eigen::Matrix<float, kPolicyStateSize, 1>;
+
   ActionSchedule schedule() const { return ActionSchedule{action_repeat, first_hold}; }
   /// The state vector the actor sees for a measurement (before standardising).
-  static Eigen::VectorXf features(const Measurement& m);
+  static Features features(const Measurement& m);
   /// z = (features - state_mean) / state_std within +-state_clip: what the
   /// actor sees.
-  Eigen::VectorXf standardised(const Eigen::VectorXf& features) const;
-  /// The actor's tanh-range actions for features(m) (before action_scale).
-  Eigen::VectorXf act(const Eigen::VectorXf& features);
+  Features standardised(const Eigen::Ref<const Eigen::VectorXf>& features) const;
+  /// The actor's tanh-range actions for `features` (before action_scale):
+  /// the actor's output, valid until the next act(). Allocates nothing after
+  /// the first call (the buffers keep their size).
+  Eigen::Ref<const Eigen::VectorXf> act(const Eigen::Ref<const Eigen::VectorXf>& features);
   /// The command for one measurement.
   ActuatorCommand command(const Measurement& m);
 };
