@@ -26,6 +26,7 @@ hydestoc_test(component_tests
   components/side_modulation_test.cpp)
 hydestoc_test(campaign_tests
   campaign/campaign_test.cpp
+  campaign/drops_csv_test.cpp
   campaign/step_timing_test.cpp)
 hydestoc_test(mpc_tests components/mpc_test.cpp)
 hydestoc_test(ddpg_tests

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "components/campaign/drops_csv.h"
 #include "components/campaign/old_spellings.h"
 #include "components/campaign/results.h"
 #include "components/campaign/step_timing.h"
@@ -93,25 +94,56 @@ CampaignColumns columns_of(const Json& summary, const fs::path& file) {
   }
 }
 
-/// The parts' timing.json (paced campaigns) as one account; nullopt where
-/// no part has one, refused where some have and some have not.
-std::optional<Json> merged_timing(const std::vector<Part>& parts) {
+/// Each part's file `name`, or none where no part has one; refused where
+/// some have and some have not.
+std::vector<fs::path> every_parts(const std::vector<Part>& parts, const std::string& name) {
   std::vector<fs::path> files;
   for (const Part& p : parts) {
-    if (fs::exists(p.dir / "timing.json"))
-      files.push_back(p.dir / "timing.json");
+    if (fs::exists(p.dir / name))
+      files.push_back(p.dir / name);
   }
+  if (!files.empty() && files.size() != parts.size())
+    throw InputError(fmt::format("{}: only {} of the {} parts have a {}: not one campaign",
+                                 files.front().string(), files.size(), parts.size(), name));
+  return files;
+}
+
+/// The parts' timing.json (paced campaigns) as one account, their drops
+/// (the overrun policy hold's) added; nullopt where no part has one.
+std::optional<nlohmann::ordered_json> merged_timing(const std::vector<Part>& parts) {
+  const std::vector<fs::path> files = every_parts(parts, "timing.json");
   if (files.empty())
     return std::nullopt;
-  if (files.size() != parts.size())
-    throw InputError(fmt::format("{}: only {} of the {} parts have a timing.json: not one campaign",
-                                 files.front().string(), files.size(), parts.size()));
   const Json first = read_json(files.front());
   StepTiming timing(
       std::chrono::microseconds(static_cast<std::int64_t>(first.value("budget_us", 0.0))));
+  std::uint64_t drops = 0;
+  for (const fs::path& file : files) {
+    const Json part = read_json(file);
+    if (part.value("policy", "") != first.value("policy", "")) {
+      throw InputError(fmt::format("{}: policy '{}', not {}'s '{}': not one campaign",
+                                   file.string(), part.value("policy", ""), files.front().string(),
+                                   first.value("policy", "")));
+    }
+    timing.merge(part, file);
+    drops += part.value("drops", std::uint64_t{0});
+  }
+  nlohmann::ordered_json out =
+      timing.json(first.value("realtime_factor", 0.0), first.value("policy", ""));
+  if (first.contains("drops"))
+    out["drops"] = drops;
+  return out;
+}
+
+/// The parts' drops.csv as one; nullopt where no part has one.
+std::optional<std::string> merged_drops(const std::vector<Part>& parts) {
+  const std::vector<fs::path> files = every_parts(parts, "drops.csv");
+  if (files.empty())
+    return std::nullopt;
+  DroppedCommands drops;
   for (const fs::path& file : files)
-    timing.merge(read_json(file), file);
-  return timing.json(first.value("realtime_factor", 0.0), first.value("policy", ""));
+    drops.merge(read_drops_csv(file));  // the parts' episodes are disjoint
+  return drops_csv_text(drops);
 }
 
 }  // namespace
@@ -160,7 +192,8 @@ void merge_campaigns(const MergeOptions& o) {
   Json campaign = parts.front().campaign;
   campaign["episodes"] = parts.back().first + parts.back().episodes - parts.front().first;
   campaign["command"] = o.command;
-  const std::optional<Json> timing = merged_timing(parts);
+  const std::optional<nlohmann::ordered_json> timing = merged_timing(parts);
+  const std::optional<std::string> drops = merged_drops(parts);
 
   StagedDir out(o.out, o.replace);
   write_file_atomically(out.path() / "episodes.csv", csv);
@@ -171,6 +204,8 @@ void merge_campaigns(const MergeOptions& o) {
   write_file_atomically(out.path() / "campaign.json", campaign.dump(2) + "\n");
   if (timing)
     write_file_atomically(out.path() / "timing.json", timing->dump(2) + "\n");
+  if (drops)
+    write_file_atomically(out.path() / "drops.csv", *drops);
   for (const Part& p : parts) {
     if (!fs::is_directory(p.dir / "trajectories"))
       continue;

@@ -10,10 +10,14 @@
 
 namespace hydestoc {
 
-std::string drops_csv_text(const std::vector<DroppedCommand>& drops) {
+std::string drops_csv_text(const DroppedCommands& drops) {
   std::string text = "episode,step,source\n";
-  for (const DroppedCommand& d : drops)
-    text += fmt::format("{},{},{}\n", d.episode, d.step, d.source);
+  for (const auto& [episode, steps] : drops) {
+    for (const auto& [step, sources] : steps) {
+      for (const std::string& source : sources)
+        text += fmt::format("{},{},{}\n", episode, step, source);
+    }
+  }
   return text;
 }
 

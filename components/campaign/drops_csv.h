@@ -8,20 +8,14 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
-#include <vector>
 
 #include "components/rig/local_rig.h"
 
 namespace hydestoc {
 
-struct DroppedCommand {
-  std::uint64_t episode = 0;
-  std::int64_t step = 0;
-  std::string source;
-};
-
-/// The file's text: "episode,step,source" and the rows in the order given.
-std::string drops_csv_text(const std::vector<DroppedCommand>& drops);
+/// The file's text: "episode,step,source", then a row per drop in order
+/// of episode and step, a step's sources in the order given.
+std::string drops_csv_text(const DroppedCommands& drops);
 
 /// Reads a drops.csv; refused (InputError, naming the file and row) where a
 /// field is not what the header says, or a row is repeated.

@@ -151,7 +151,8 @@ void LockstepClock::take_actuator_commands() {
     const std::uint32_t held =
         std::min<std::uint32_t>(r.sample.held_count, hydestoc_msg_kMaxSources);
     for (std::uint32_t i = 0; i < held; ++i)
-      drops_.push_back({episode_, r.sample.step, r.sample.held[i]});
+      drops_[episode_][r.sample.step].emplace_back(r.sample.held[i]);
+    drop_count_ += held;
   }
 }
 
@@ -405,7 +406,7 @@ std::string LockstepClock::progress_text(std::uint64_t landed) const {
   if (step_timing_)
     text += fmt::format("; {} overruns", step_timing_->overruns());
   if (actuator_reader_)
-    text += fmt::format("; {} drops", drops_.size());
+    text += fmt::format("; {} drops", drop_count_);
   return text;
 }
 
@@ -501,7 +502,7 @@ int LockstepClock::run() {
     nlohmann::ordered_json timing = step_timing_->json(
         timing_.realtime_factor, timing_.overrun == OverrunPolicy::kHold ? "hold" : "wait");
     if (actuator_reader_) {
-      timing["drops"] = drops_.size();
+      timing["drops"] = drop_count_;
       write_file_atomically(out->path() / "drops.csv", drops_csv_text(drops_));
     }
     write_file_atomically(out->path() / "timing.json", timing.dump(2) + "\n");

@@ -159,7 +159,8 @@ class LockstepClock {
   /// episode they came for, and the drops of the campaign so far.
   std::optional<bus::Reader<hydestoc_msg_ActuatorCommand>> actuator_reader_;
   std::set<std::int64_t> commanded_steps_;
-  std::vector<DroppedCommand> drops_;
+  DroppedCommands drops_;
+  std::uint64_t drop_count_ = 0;
 };
 
 }  // namespace hydestoc
