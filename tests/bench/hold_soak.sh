@@ -7,7 +7,7 @@
 # the arbiter's log), that no step's chain overran --budget (the dynamics
 # stepped on time), and that the local rig flying the same campaign with
 # --drops gives the same episodes.csv and summary.json. Everything it
-# starts is stopped.
+# starts is stopped. Each overrun is listed (step_timing.csv is kept).
 #   tests/bench/hold_soak.sh [--minutes 10] [--freeze 2] [--every 60] [--budget 4ms] [--out DIR]
 # Exit 0: all held; 1: a check failed (named); 2: bad arguments.
 set -euo pipefail
@@ -42,14 +42,16 @@ cleanup() {
 }
 trap cleanup EXIT
 secure_rig "$dir"
-"$root/launch/up.sh" hydestoc --rig "$rig" --run-dir "$dir" --policy "$policy" -- --rt > /dev/null
+"$root/launch/up.sh" hydestoc --rig "$rig" --run-dir "$dir" --policy "$policy" -- --rt \
+  --gains "$tuned_gains" > /dev/null
 ddpg=$(awk '$2 == "ddpg" {p = $1} END {print p}' "$dir/pids")
 [ -n "$ddpg" ] || die "the set has no ddpg process ($dir/pids)"
 stress-ng --cpu "$(nproc)" --timeout 0 > /dev/null 2>&1 &
 stress=$!
 role_uri clock
 CYCLONEDDS_URI="$uri" "$bin/hydestoc-clock" --rig "$rig" "${flags[@]}" --realtime 1 \
-  --budget "$budget" --overrun hold --rt --out "$out/run" --log-file "$dir/logs/clock.log" \
+  --budget "$budget" --overrun hold --rt --step-timing --out "$out/run" \
+  --log-file "$dir/logs/clock.log" \
   > "$out/clock.txt" 2>&1 &
 clock=$!
 freezes=0
@@ -81,6 +83,10 @@ print(f"{len(rows)} episodes, {t['steps']} steps at 1x, budget {t['budget_us']} 
 print(f"drops: {len(drops)} (sources: {sorted({d['source'] for d in drops})}); holds begun in the arbiter's log: {holds}")
 print(f"completion latency p50 {lat['p50_us']:.0f} us, p99.9 {lat['p999_us']:.0f} us, max {lat['max_us']:.0f} us; overruns {t['overruns']}")
 print(f"rig faults: {faults}; landed: {sum(1 for r in rows if r['outcome'] == 'landed')}")
+for r in csv.DictReader(open(run / "step_timing.csv")):
+    if r["overrun"] == "1":
+        print(f"overrun: episode {r['episode']} step {r['step']}: release jitter "
+              f"{float(r['release_jitter_us']):.0f} us, completion latency {float(r['completion_latency_us']):.0f} us")
 print(f"replay of the drops on the local rig: {'the same bytes' if same else 'DIFFERENT'}")
 ok = faults == 0 and t["overruns"] == 0 and same and len(drops) > 0 and holds > 0
 print("all held" if ok else "FAIL: a check did not hold")
