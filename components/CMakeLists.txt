@@ -84,6 +84,7 @@ add_subdirectory(campaign)
 add_library(hydestoc_bus STATIC
   bus/convert.cpp
   bus/dds.cpp
+  bus/execution_batch.cpp
   bus/guidance_node.cpp
   bus/listener_delivery.cpp
   bus/lockstep_member.cpp
@@ -105,6 +106,7 @@ endforeach()
 add_library(hydestoc_clock STATIC
   clock/campaign_file.cpp
   clock/change_schedule.cpp
+  clock/execution_collector.cpp
   clock/lockstep_clock.cpp
   clock/membership.cpp
   clock/membership_transport.cpp

@@ -6,7 +6,8 @@ Security permissions (launch/credentials.sh), what each reads from its code
 (its Reader<...> types; sensor and wind through bus/state_node.h, every
 guidance source through bus/guidance_node.h), and the topics' names from
 components/bus/topic_traits.h. The lockstep's own topics (Hello, StepDone,
-Roster, EpisodeStart, Tick) link the clock to one box for every member.
+ExecutionTimes, Roster, EpisodeStart, Tick) link the clock to one box for
+every member.
 
     docs/make_architecture.py            rewrite docs/architecture.dot (and,
                                          with Graphviz's dot, the .svg)
@@ -21,8 +22,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 DOT = ROOT / "docs" / "architecture.dot"
-LOCKSTEP = {"hydestoc_hello", "hydestoc_step_done", "hydestoc_roster", "hydestoc_episode_start",
-            "hydestoc_tick"}
+LOCKSTEP = {"hydestoc_hello", "hydestoc_step_done", "hydestoc_execution_times", "hydestoc_roster",
+            "hydestoc_episode_start", "hydestoc_tick"}
 
 
 def sets():
@@ -40,7 +41,7 @@ def sets():
 
 def topic_names():
     text = (ROOT / "components" / "bus" / "topic_traits.h").read_text()
-    return dict(re.findall(r'^HYDESTOC_TOPIC\((\w+), "(\w+)"', text, re.M))
+    return dict(re.findall(r'^HYDESTOC_TOPIC(?:_OF_DEPTH)?\((\w+), "(\w+)"', text, re.M))
 
 
 def writes(role, sources):
@@ -92,7 +93,7 @@ def dot():
                 out.append(f'  "{t}" -> "{p}";')
     for t in ("hydestoc_roster", "hydestoc_episode_start", "hydestoc_tick"):
         out.append(f'  "{t}" -> "every";')
-    for t in ("hydestoc_hello", "hydestoc_step_done"):
+    for t in ("hydestoc_hello", "hydestoc_step_done", "hydestoc_execution_times"):
         out.append(f'  "{t}" -> "clock";')
     out.append("}")
     return "\n".join(out) + "\n"

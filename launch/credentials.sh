@@ -57,8 +57,9 @@ done
 
 # What each role may write; every role reads every topic (a member reads
 # what its stage needs; the recorder reads all). Members announce themselves
-# (hello) and report their steps (step_done).
-member="hydestoc_hello hydestoc_step_done"
+# (hello), report their steps (step_done) and their own execution times
+# (execution_times, for a paced clock's account).
+member="hydestoc_hello hydestoc_step_done hydestoc_execution_times"
 publishes() {
   case "$1" in
     dynamics) echo "$member hydestoc_vehicle_state hydestoc_episode_result" ;;

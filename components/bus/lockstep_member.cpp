@@ -27,7 +27,8 @@ LockstepMember::LockstepMember(const Participant& participant, WaitSet& waitset,
       done_(participant),
       starts_(participant),
       ticks_(participant),
-      rosters_(participant) {
+      rosters_(participant),
+      execution_(participant, name_, identity_.role, identity_.source) {
   waitset_.attach(starts_.condition());
   waitset_.attach(ticks_.condition());
   waitset_.attach(rosters_.condition());
@@ -101,6 +102,7 @@ void LockstepMember::report_foreign() {
 
 void LockstepMember::begin_episode(const hydestoc_msg_EpisodeStart& start,
                                    dds_instance_handle_t clock) {
+  execution_.send_all();  // the last episode's, before this one's StepDone(-1)
   report_foreign();
   episode_ = start;
   clock_ = clock;
@@ -141,6 +143,7 @@ void LockstepMember::take_tick(const hydestoc_msg_Tick& tick) {
 }
 
 void LockstepMember::on_wake() {
+  execution_.send_if_idle();
   handlers_.drain(may_act());
   for (const auto& r : rosters_.take_all()) {
     if (!r.valid || r.sample.rig != participant_.rig())
@@ -261,18 +264,24 @@ void LockstepMember::on_wake() {
   while (!ahead_.empty()) {
     const hydestoc_msg_Tick& tick = ahead_.begin()->second;
     const auto place = places_.find(tick.campaign);
+    const auto began = ExecutionBatch::Clock::now();
     const StepStatus status =
         handlers_.step(tick, place == places_.end() ? kNone : place->second.senders);
     if (status == StepStatus::kWaiting)
       return;
+    execution_.add(tick.campaign, tick.episode, tick.step, ExecutionBatch::Clock::now() - began);
     last_done_ = tick.step;
     last_over_ = status == StepStatus::kEpisodeOver;
     if (reports(tick, last_over_))
       report_done(tick.step, tick.attempt, last_over_);
-    if (last_over_)
+    // Execution times go after the step's report, off its path.
+    if (last_over_) {
+      execution_.send_all();
       ahead_.clear();
-    else
+    } else {
+      execution_.send_full();
       ahead_.erase(ahead_.begin());
+    }
   }
 }
 

@@ -24,7 +24,9 @@
 // readmit nor retire the member (they only say whether it is on them), so a
 // second clock on a rig never takes members from the first.
 // Samples are handled as they arrive, in the receiving thread
-// (listener_delivery.h); nothing sleeps.
+// (listener_delivery.h); nothing sleeps. Each step's own execution time
+// (the call of the step that completed it, outputs written) goes to the
+// clock in batches (execution_batch.h).
 
 #include <atomic>
 #include <cstdint>
@@ -34,6 +36,7 @@
 #include <string>
 
 #include "components/bus/dds.h"
+#include "components/bus/execution_batch.h"
 #include "components/bus/roster_senders.h"
 #include "components/bus/stop_signal.h"
 #include "components/bus/topic_traits.h"
@@ -123,6 +126,7 @@ class LockstepMember {
   Reader<hydestoc_msg_EpisodeStart> starts_;
   Reader<hydestoc_msg_Tick> ticks_;
   Reader<hydestoc_msg_Roster> rosters_;
+  ExecutionBatch execution_;
 
   std::optional<hydestoc_msg_EpisodeStart> episode_;               ///< the current one
   dds_instance_handle_t clock_ = 0;                                ///< the writer of episode_

@@ -13,7 +13,7 @@ namespace hydestoc::bus {
 
 // descriptor() is the type under ROS names or not (ros_names.h); the two C
 // structs are the same fields in the same order, so either describes T.
-#define HYDESTOC_TOPIC(Type, name, transient)                                         \
+#define HYDESTOC_TOPIC_OF_DEPTH(Type, name, transient, depth)                         \
   static_assert(sizeof(hydestoc_msg_##Type) == sizeof(hydestoc_msg_dds__##Type##_));  \
   template <>                                                                         \
   struct TopicTraits<hydestoc_msg_##Type> {                                           \
@@ -24,8 +24,9 @@ namespace hydestoc::bus {
     static const dds_topic_descriptor_t* descriptor() {                               \
       return ros_names_on() ? &hydestoc_msg_dds__##Type##__desc : plain_descriptor(); \
     }                                                                                 \
-    static TopicQos qos() { return TopicQos{transient, 16}; }                         \
+    static TopicQos qos() { return TopicQos{transient, depth}; }                      \
   }
+#define HYDESTOC_TOPIC(Type, name, transient) HYDESTOC_TOPIC_OF_DEPTH(Type, name, transient, 16)
 
 // Membership and configuration: a late joiner needs the last of each.
 HYDESTOC_TOPIC(Hello, "hydestoc_hello", true);
@@ -44,8 +45,14 @@ HYDESTOC_TOPIC(EpisodeResult, "hydestoc_episode_result", false);
 // Operator requests and answers: only those present at the time matter.
 HYDESTOC_TOPIC(Control, "hydestoc_control", false);
 HYDESTOC_TOPIC(ControlAck, "hydestoc_control_ack", false);
+// Members' execution times, for a paced clock's account: volatile, as the
+// step reports are. 64 batches per member (4096 steps) wait for the clock,
+// which takes them between episodes; a batch lost only leaves a histogram
+// short.
+HYDESTOC_TOPIC_OF_DEPTH(ExecutionTimes, "hydestoc_execution_times", false, 64);
 
 #undef HYDESTOC_TOPIC
+#undef HYDESTOC_TOPIC_OF_DEPTH
 
 /// One topic of a rig, for code that handles every topic alike (the
 /// recorder).
@@ -69,7 +76,7 @@ inline const std::vector<RigTopic>& rig_topics() {
                     hydestoc_msg_Tick, hydestoc_msg_VehicleState, hydestoc_msg_Measurement,
                     hydestoc_msg_WindForce, hydestoc_msg_GuidanceCommand,
                     hydestoc_msg_ActuatorCommand, hydestoc_msg_StepDone, hydestoc_msg_EpisodeResult,
-                    hydestoc_msg_Control, hydestoc_msg_ControlAck>();
+                    hydestoc_msg_Control, hydestoc_msg_ControlAck, hydestoc_msg_ExecutionTimes>();
   return all;
 }
 

@@ -5,6 +5,7 @@ add_library(hydestoc_campaign STATIC
   campaign.cpp
   campaign_options.cpp
   campaign_merge.cpp
+  execution_account.cpp
   latency_histogram.cpp
   old_spellings.cpp
   campaign_record.cpp

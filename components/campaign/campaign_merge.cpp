@@ -109,8 +109,19 @@ std::optional<Json> merged_timing(const std::vector<Part>& parts) {
   const Json first = read_json(files.front());
   StepTiming timing(
       std::chrono::microseconds(static_cast<std::int64_t>(first.value("budget_us", 0.0))));
-  for (const fs::path& file : files)
-    timing.merge(read_json(file), file);
+  for (const fs::path& file : files) {
+    const Json part = read_json(file);
+    // An older clock's file has no execution times: merged only with its
+    // like, so that no member's histogram holds some rigs' steps only.
+    if (part.contains("execution") != first.contains("execution")) {
+      throw InputError(fmt::format(
+          "{} has {} 'execution' (the members' execution times) and {} {}: not one version's "
+          "timing files",
+          files.front().string(), first.contains("execution") ? "an" : "no", file.string(),
+          part.contains("execution") ? "has" : "has not"));
+    }
+    timing.merge(part, file);
+  }
   return timing.json(first.value("realtime_factor", 0.0), first.value("policy", ""));
 }
 

@@ -7,7 +7,8 @@
 // the time from the planned release is its completion latency, and a step
 // complete after its release plus the budget is an overrun. Under the
 // `wait` policy the plant waits for a late step, so an overrun changes no
-// result, only this account. Knows no DDS.
+// result, only this account. Each member's own execution time per step is
+// in execution() (execution_account.h). Knows no DDS.
 
 #include <chrono>
 #include <cstdint>
@@ -15,7 +16,9 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "components/campaign/execution_account.h"
 #include "components/campaign/latency_histogram.h"
 
 namespace hydestoc {
@@ -38,25 +41,29 @@ class StepTiming {
   std::uint64_t overruns() const { return overruns_; }
   const LatencyHistogram& jitter() const { return jitter_; }
   const LatencyHistogram& latency() const { return latency_; }
+  /// The members' and the clock's own execution times.
+  ExecutionAccount& execution() { return execution_; }
+  const ExecutionAccount& execution() const { return execution_; }
 
   /// One line for the log and the progress line.
   std::string text() const;
-  /// timing.json: the budget, the steps, the overruns and both histograms.
+  /// timing.json: the budget, the steps, the overruns, both histograms
+  /// and the execution times.
   nlohmann::ordered_json json(double realtime_factor, const std::string& policy) const;
-  /// The per-step rows (step_timing.csv) since the last call, for a file
-  /// written as the campaign goes; empty unless rows are kept.
-  std::string take_rows();
-  void keep_rows() { keep_rows_ = true; }
+  /// step_timing.csv: a row per step with each execution() label's time
+  /// (empty where none came); only the header unless rows are kept.
+  std::string rows_csv() const;
+  void keep_rows();
 
   /// Another rig's timing.json added in (a campaign over several rigs);
   /// throws InputError naming `file` if it is not one or has another budget.
+  /// One without "execution" (an older clock's) adds no execution times.
   void merge(const nlohmann::json& timing, const std::filesystem::path& file);
-
-  static std::string rows_header();
 
  private:
   Clock::duration budget_;
   LatencyHistogram jitter_, latency_;
+  ExecutionAccount execution_;
   std::uint64_t overruns_ = 0;
   struct Released {
     std::uint32_t episode = 0;
@@ -66,7 +73,13 @@ class StepTiming {
   };
   std::optional<Released> pending_;
   bool keep_rows_ = false;
-  std::string rows_;
+  struct Row {
+    std::uint32_t episode = 0;
+    std::int64_t step = 0;
+    double jitter_us = 0.0, latency_us = 0.0;
+    bool overrun = false;
+  };
+  std::vector<Row> rows_;
 };
 
 }  // namespace hydestoc

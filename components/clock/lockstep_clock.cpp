@@ -28,6 +28,10 @@ constexpr const char* kDynamics = bus::kDynamicsRole;
 constexpr const char* kWind = bus::kWindRole;
 constexpr const char* kGuidance = bus::kGuidanceRole;
 constexpr auto kReleaseSlack = std::chrono::microseconds(500);
+/// How long a paced campaign's end waits for the last execution times:
+/// a member sends them once idle (bus/execution_batch.h), seen within its
+/// 1 s wake-up.
+constexpr auto kLastExecutionTimes = std::chrono::milliseconds(3000);
 
 }  // namespace
 
@@ -67,6 +71,7 @@ LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, Cl
     step_timing_.emplace(timing_.budget.count() > 0 ? timing_.budget : slot);
     if (timing_.step_timing_rows)
       step_timing_->keep_rows();
+    execution_.emplace(node_);
   } else if (timing_.budget.count() > 0 || timing_.step_timing_rows) {
     throw InputError("--budget/--step-timing: a budget is a paced campaign's (--realtime F)");
   }
@@ -89,6 +94,7 @@ LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, Cl
 }
 
 void LockstepClock::drain() {
+  own_work_.woke = Clock::now();
   members_->take(campaign_);
   // Two clocks on one rig would split its members: the one that started
   // later stops, saying why; its members then come over (lockstep_member.h).
@@ -213,10 +219,14 @@ void LockstepClock::tick_through(std::int64_t step) {
       // wait set's timeout wakes late by its own slack.
       wait_until([] { return false; }, *due - kReleaseSlack);
       std::this_thread::sleep_until(*due);
+      own_work_.woke = Clock::now();
     }
     publish_ticks(planner_.tick(step), 0, /*roll_call=*/false);
-    if (due && step_timing_)
-      step_timing_->released(episode_, step, *due, Clock::now());
+    if (due && step_timing_) {
+      const Clock::time_point sent = Clock::now();
+      step_timing_->released(episode_, step, *due, sent);
+      own_work_.release = sent - own_work_.woke;
+    }
   }
   publish_ticks(
       planner_.tick_ahead(step, {.episode_over = members_->episode_over(episode_, step),
@@ -239,6 +249,42 @@ void LockstepClock::note_barrier(std::int64_t step) {
                         static_cast<double>(steps),
                     steps);
   last_barrier_ = {step, now};
+  note_own_work(step);
+}
+
+void LockstepClock::note_own_work(std::int64_t step) {
+  if (!step_timing_)
+    return;
+  const Clock::duration work = own_work_.release + (Clock::now() - own_work_.woke);
+  step_timing_->execution().add(kClockExecutionLabel, episode_, step,
+                                std::chrono::duration<double, std::micro>(work).count());
+  own_work_.release = {};
+}
+
+void LockstepClock::await_execution_times() {
+  // The members on the roster at the end have done every step (a member
+  // lost on the way just leaves its histogram short).
+  node_.waitset().attach(execution_->condition());
+  ExecutionAccount& account = step_timing_->execution();
+  const std::vector<std::string> labels = ExecutionCollector::roster_labels(*members_);
+  const auto short_of_steps = [&] {
+    std::vector<std::string> out;
+    for (const std::string& label : labels) {
+      if (account.count(label) < step_timing_->steps())
+        out.push_back(label);
+    }
+    return out;
+  };
+  const bool all = wait_until(
+      [&] {
+        execution_->take(campaign_, *members_, account);
+        return short_of_steps().empty();
+      },
+      Clock::now() + kLastExecutionTimes);
+  if (!all && !node_.stop().requested()) {
+    spdlog::warn("execution times: {} short of the {} steps after {} ms", joined(short_of_steps()),
+                 step_timing_->steps(), kLastExecutionTimes.count());
+  }
 }
 
 CampaignColumns LockstepClock::flown_row_columns() const {
@@ -384,10 +430,13 @@ int LockstepClock::run() {
   }
 
   publish_roster();
+  if (execution_) {
+    for (const std::string& label : ExecutionCollector::roster_labels(*members_))
+      step_timing_->execution().expect(label);
+  }
   CampaignRecord record(options_, flown_columns(setup_.arbiter, wind_name_),
                         setup_.source_settings);
   Progress progress("episodes", options_.episodes);
-  std::string step_timing_rows = StepTiming::rows_header();
   int status = 0;
   const Clock::time_point campaign_start = Clock::now();
   for (std::uint64_t i = 0; i < options_.episodes; ++i) {
@@ -405,11 +454,12 @@ int LockstepClock::run() {
     }
     const bool fault = row->result.outcome == Outcome::kRigFault;
     record.add(std::move(*row));
-    progress.update(i + 1, step_timing_ ? fmt::format("{} landed; {} overruns", record.landed(),
-                                                      step_timing_->overruns())
+    if (execution_)
+      execution_->take(campaign_, *members_, step_timing_->execution());
+    progress.update(i + 1, step_timing_ ? fmt::format("{} landed; {} overruns; {}", record.landed(),
+                                                      step_timing_->overruns(),
+                                                      step_timing_->execution().text())
                                         : fmt::format("{} landed", record.landed()));
-    if (step_timing_ && timing_.step_timing_rows)
-      step_timing_rows += step_timing_->take_rows();
     if (fault) {
       const std::vector<std::string> missing = members_->missing(false);
       if (!missing.empty() &&
@@ -422,7 +472,10 @@ int LockstepClock::run() {
       }
     }
   }
-  report_rate(Clock::now() - campaign_start);
+  const Clock::duration flown = Clock::now() - campaign_start;
+  if (execution_ && !node_.stop().requested())
+    await_execution_times();
+  report_rate(flown);
   if (members_->foreign() > 0) {
     spdlog::warn(
         "refused {} sample(s) under members' names from participants that did not "
@@ -443,7 +496,7 @@ int LockstepClock::run() {
     write_file_atomically(out->path() / "timing.json",
                           step_timing_->json(timing_.realtime_factor, "wait").dump(2) + "\n");
     if (timing_.step_timing_rows)
-      write_file_atomically(out->path() / "step_timing.csv", step_timing_rows);
+      write_file_atomically(out->path() / "step_timing.csv", step_timing_->rows_csv());
   }
   out->commit();
   if (status != 0)

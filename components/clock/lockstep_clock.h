@@ -37,6 +37,7 @@
 #include "components/campaign/results.h"
 #include "components/campaign/step_timing.h"
 #include "components/clock/change_schedule.h"
+#include "components/clock/execution_collector.h"
 #include "components/clock/membership.h"
 #include "components/clock/operator_desk.h"
 #include "components/clock/tick_planner.h"
@@ -92,6 +93,10 @@ class LockstepClock {
   CampaignColumns flown_row_columns() const;
   bool await_replacement(const std::string& role);
   void report_rate(Clock::duration elapsed);
+  /// Paced: the clock's own work for `step` (own_work_), into the account.
+  void note_own_work(std::int64_t step);
+  /// Paced: waits (bounded) for the members' last execution times.
+  void await_execution_times();
 
   bus::NodeRuntime& node_;
   CampaignOptions options_;
@@ -127,6 +132,15 @@ class LockstepClock {
     Clock::time_point at;
   };
   Barrier last_barrier_;  ///< the last barrier whose steps' latency is recorded
+  /// Paced: the members' execution times, and the clock's own work per
+  /// step: from its wake at the step's release to the Tick written, plus
+  /// from the wake that took the step's barrier to its account done.
+  std::optional<ExecutionCollector> execution_;
+  struct OwnWork {
+    Clock::time_point woke;     ///< the last wake, at a release or draining the bus
+    Clock::duration release{};  ///< this step's release's share
+  };
+  OwnWork own_work_;
 };
 
 }  // namespace hydestoc

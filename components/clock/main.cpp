@@ -56,8 +56,8 @@ int main(int argc, char** argv) {
                  "paced: the time a step's chain may take from its release, e.g. 4ms or 500us "
                  "(default: the step's slot); later is an overrun (not --step-deadline's loss)");
   app.add_flag("--step-timing", step_timing_rows,
-               "paced: also write each step's release jitter and completion latency "
-               "(step_timing.csv)");
+               "paced: also write each step's release jitter, completion latency and each "
+               "member's execution time (step_timing.csv)");
   return hydestoc::run_tool(app, argc, argv, [&] {
     if (!options.trajectories.empty()) {
       throw hydestoc::InputError(

@@ -3,7 +3,9 @@
 # (SCHED_FIFO, every thread, Cyclone's included) writes timing.json (each
 # step's release jitter and completion latency, overruns of --budget), and
 # under the wait policy the same episodes.csv and summary.json as the local
-# rig. Refused by name, exit 2, with nothing left running: a budget longer
+# rig; each member's and the clock's own execution time of every step is
+# in timing.json (a histogram each) and step_timing.csv (a column each).
+# Refused by name, exit 2, with nothing left running: a budget longer
 # than the slot, not positive, without a unit or unpaced; a priority out of
 # the system's range; --rt where the system refuses it (an unprivileged
 # user, whose RLIMIT_RTPRIO is 0).
@@ -58,7 +60,25 @@ steps = int(sys.argv[2])
 assert t["budget_us"] == 4000 and t["policy"] == "wait", t
 assert t["steps"] == steps == t["release_jitter"]["n"] == t["completion_latency"]["n"], (t["steps"], steps)
 assert 0 <= t["overruns"] <= steps
+# Every member of the set did every step, and the clock waited for their last batches.
+ex = t["execution"]
+labels = ["arbiter", "clock", "dynamics", "guidance:pid", "sensor", "wind"]
+assert list(ex) == labels, list(ex)
+for label in labels:
+    h = ex[label]
+    assert h["n"] == steps, (label, h["n"], steps)
+    assert 0 < h["p50_us"] <= h["p99_us"] <= h["p999_us"] and h["max_us"] > 0, (label, h)
 PY
-[ "$(($(wc -l < "$work/rt/run/step_timing.csv") - 1))" -eq "$steps" ] || fail "step_timing.csv lacks steps"
-grep -q "real time: $steps steps paced" "$work/rt/logs/clock.log" || fail "the clock's log lacks the account"
-echo "ok: --rt on every thread, $steps steps accounted for, the local rig's bytes"
+python3 - "$work/rt/run/step_timing.csv" "$steps" <<'PY' || fail "step_timing.csv lacks steps or times"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert len(rows) == int(sys.argv[2]), len(rows)
+columns = ["exec_arbiter_us", "exec_clock_us", "exec_dynamics_us", "exec_guidance_pid_us",
+           "exec_sensor_us", "exec_wind_us"]
+assert list(rows[0])[5:] == columns, list(rows[0])
+for r in rows:
+    assert all(float(r[c]) > 0 for c in columns), r
+PY
+grep -q "real time: $steps steps paced.*; execution p99.9 [a-z:]* [0-9]* us, max [a-z:]* [0-9]* us$" \
+  "$work/rt/logs/clock.log" || fail "the clock's log lacks the account"
+echo "ok: --rt on every thread, $steps steps and each member's execution times accounted for, the local rig's bytes"
