@@ -3,10 +3,10 @@
 // A member's own execution time of each step it completes, sent to the
 // clock in batches (ExecutionTimes, idl/lander.idl) off the steps' path:
 // a full batch after the step that filled it is reported, the rest at the
-// episode's end, before the next episode's StepDone(-1), or once the member
-// has been idle a while (a paced campaign's last episode: its members never
-// learn that it ended). Steps of a batch are consecutive; a gap, or another
-// episode, starts a new one.
+// episode's end, before the next episode's StepDone(-1), once the member
+// has been idle a while (a paced campaign's last episode: its members
+// never learn that it ended), or when it leaves. Steps of a batch are
+// consecutive; a gap, or another episode, starts a new one.
 
 #include <chrono>
 #include <cstdint>

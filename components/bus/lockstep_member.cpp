@@ -308,6 +308,7 @@ int LockstepMember::run(const StopSignal& stop) {
   report_foreign();
   if (retired_)
     spdlog::info("{}: replaced on the roster; retiring", name_);
+  execution_.send_all();  // the listeners have gone: no step runs meanwhile
   say_hello(true);
   hello_.wait_for_acks(std::chrono::milliseconds(500));
   done_.wait_for_acks(std::chrono::milliseconds(500));

@@ -15,7 +15,7 @@ void ExecutionAccount::expect(const std::string& label) {
 void ExecutionAccount::add(const std::string& label, std::uint32_t episode, std::int64_t step,
                            double us) {
   histograms_[label].add(us);
-  if (!keep_steps_ || step < 0)
+  if (!keep_steps_ || step < 0 || step >= kKeptSteps)
     return;
   std::vector<float>& times = steps_[label][episode];
   const auto index = static_cast<std::size_t>(step);

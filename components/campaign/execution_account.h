@@ -25,8 +25,11 @@ class ExecutionAccount {
   void expect(const std::string& label);
   /// `label` took `us` for step `step` of episode `episode`.
   void add(const std::string& label, std::uint32_t episode, std::int64_t step, double us);
-  /// Keep each step's time too, for step_timing.csv.
+  /// Keep each step's time too, for step_timing.csv: of steps below
+  /// kKeptSteps (far past any episode's timeout; a later one is only in
+  /// the histogram, so that no step number can claim unbounded memory).
   void keep_steps() { keep_steps_ = true; }
+  static constexpr std::int64_t kKeptSteps = std::int64_t{1} << 20;
 
   /// The times `label` has given (0: none, or not expected).
   std::uint64_t count(const std::string& label) const;

@@ -42,6 +42,7 @@ void ExecutionCollector::take(std::uint32_t campaign, Membership& members,
   for (const auto& t : reader_.take_all()) {
     const hydestoc_msg_ExecutionTimes& b = t.sample;
     if (!t.valid || b.rig != node_.rig() || b.campaign != campaign ||
+        !members.admitted_once(b.member) ||
         members.impersonates(reader_.writer_participant(t.writer), b.member, "execution times"))
       continue;
     const std::string label = label_of(b.role, b.source);

@@ -26,10 +26,10 @@ class ExecutionCollector {
 
   /// The account's labels of the roster's members now, and the clock's.
   static std::vector<std::string> roster_labels(const Membership& members);
-  /// Takes `campaign`'s batches into `account`. A batch under a member's
-  /// name from another participant than the one that announced it is
-  /// refused (Membership::impersonates), as is one of no role or too many
-  /// steps.
+  /// Takes `campaign`'s batches into `account`: only those under the name
+  /// of a member admitted once, from the participant that announced it
+  /// (Membership::impersonates counts the others), of a role and at most
+  /// kMaxExecTimes steps.
   void take(std::uint32_t campaign, Membership& members, ExecutionAccount& account);
   dds_entity_t condition() const { return reader_.condition(); }
 

@@ -70,6 +70,9 @@ class Membership {
   /// foreign.
   bool impersonates(const std::optional<bus::ParticipantKey>& from, const std::string& member,
                     const std::string& what);
+  /// Whether `member` is a name admitted once (bound to the participant
+  /// that announced it).
+  bool admitted_once(const std::string& member) const { return bound_.count(member) > 0; }
   /// Samples under members' names from other participants, so far.
   std::int64_t foreign() const { return foreign_; }
 
