@@ -85,6 +85,7 @@ add_library(hydestoc_bus STATIC
   bus/convert.cpp
   bus/cyclone_threads.cpp
   bus/dds.cpp
+  bus/execution_batch.cpp
   bus/guidance_node.cpp
   bus/host_clock.cpp
   bus/listener_delivery.cpp
@@ -107,6 +108,7 @@ endforeach()
 add_library(hydestoc_clock STATIC
   clock/campaign_file.cpp
   clock/change_schedule.cpp
+  clock/execution_collector.cpp
   clock/lockstep_clock.cpp
   clock/membership.cpp
   clock/membership_transport.cpp

@@ -29,7 +29,8 @@ LockstepMember::LockstepMember(const Participant& participant, WaitSet& waitset,
       done_(participant),
       starts_(participant),
       ticks_(participant),
-      rosters_(participant) {
+      rosters_(participant),
+      execution_(participant, name_, identity_.role, identity_.source) {
   waitset_.attach(starts_.condition());
   waitset_.attach(ticks_.condition());
   waitset_.attach(rosters_.condition());
@@ -104,6 +105,7 @@ void LockstepMember::report_foreign() {
 
 void LockstepMember::begin_episode(const hydestoc_msg_EpisodeStart& start,
                                    dds_instance_handle_t clock) {
+  execution_.send_all();  // the last episode's, before this one's StepDone(-1)
   report_foreign();
   episode_ = start;
   clock_ = clock;
@@ -144,6 +146,7 @@ void LockstepMember::take_tick(const hydestoc_msg_Tick& tick) {
 }
 
 void LockstepMember::on_wake() {
+  execution_.send_if_idle();
   handlers_.drain(may_act());
   for (const auto& r : rosters_.take_all()) {
     if (!r.valid || r.sample.rig != participant_.rig())
@@ -274,18 +277,24 @@ void LockstepMember::run_ticked_steps() {
   while (!ahead_.empty()) {
     const hydestoc_msg_Tick& tick = ahead_.begin()->second;
     const auto place = places_.find(tick.campaign);
+    const auto began = ExecutionBatch::Clock::now();
     const StepStatus status =
         handlers_.step(tick, place == places_.end() ? kNone : place->second.senders);
     if (status == StepStatus::kWaiting)
       return;
+    execution_.add(tick.campaign, tick.episode, tick.step, ExecutionBatch::Clock::now() - began);
     last_done_ = tick.step;
     last_over_ = status == StepStatus::kEpisodeOver;
     if (reports(tick, last_over_))
       report_done(tick.step, tick.attempt, last_over_);
-    if (last_over_)
+    // Execution times go after the step's report, off its path.
+    if (last_over_) {
+      execution_.send_all();
       ahead_.clear();
-    else
+    } else {
+      execution_.send_full();
       ahead_.erase(ahead_.begin());
+    }
   }
 }
 
@@ -323,6 +332,7 @@ int LockstepMember::run(const StopSignal& stop) {
   report_foreign();
   if (retired_)
     spdlog::info("{}: replaced on the roster; retiring", name_);
+  execution_.send_all();  // the listeners have gone: no step runs meanwhile
   say_hello(true);
   hello_.wait_for_acks(std::chrono::milliseconds(500));
   done_.wait_for_acks(std::chrono::milliseconds(500));

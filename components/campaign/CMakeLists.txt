@@ -6,6 +6,7 @@ add_library(hydestoc_campaign STATIC
   campaign_options.cpp
   campaign_merge.cpp
   drops_csv.cpp
+  execution_account.cpp
   latency_histogram.cpp
   old_spellings.cpp
   campaign_record.cpp

@@ -125,6 +125,15 @@ std::optional<nlohmann::ordered_json> merged_timing(const std::vector<Part>& par
                                    file.string(), part.value("policy", ""), files.front().string(),
                                    first.value("policy", "")));
     }
+    // An older clock's file has no execution times: merged only with its
+    // like, so that no member's histogram holds some rigs' steps only.
+    if (part.contains("execution") != first.contains("execution")) {
+      throw InputError(fmt::format(
+          "{} has {} 'execution' (the members' execution times) and {} {}: not one version's "
+          "timing files",
+          files.front().string(), first.contains("execution") ? "an" : "no", file.string(),
+          part.contains("execution") ? "has" : "has not"));
+    }
     timing.merge(part, file);
     drops += part.value("drops", std::uint64_t{0});
   }

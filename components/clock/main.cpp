@@ -63,8 +63,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"wait", "hold"}))
       ->capture_default_str();
   app.add_flag("--step-timing", step_timing_rows,
-               "paced: also write each step's release jitter and completion latency "
-               "(step_timing.csv)");
+               "paced: also write each step's release jitter, completion latency and each "
+               "member's execution time (step_timing.csv)");
   return hydestoc::run_tool(app, argc, argv, [&] {
     if (!options.trajectories.empty()) {
       throw hydestoc::InputError(
