@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
     timing.step_timing_rows = step_timing_rows;
     if (overrun == "hold")
       timing.overrun = hydestoc::OverrunPolicy::kHold;
-    hydestoc::bus::enter_real_time(real_time);  // before the participant: its threads inherit it
+    // Before the participant: Cyclone's threads take the priorities --rt gives them.
+    hydestoc::bus::enter_real_time(real_time);
     hydestoc::bus::NodeRuntime node(rig);
     hydestoc::LockstepClock clock(node, options, timing);
     return clock.run();

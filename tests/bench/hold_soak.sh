@@ -85,8 +85,11 @@ print(f"completion latency p50 {lat['p50_us']:.0f} us, p99.9 {lat['p999_us']:.0f
 print(f"rig faults: {faults}; landed: {sum(1 for r in rows if r['outcome'] == 'landed')}")
 for r in csv.DictReader(open(run / "step_timing.csv")):
     if r["overrun"] == "1":
+        took = ", ".join(f"{c[5:-3]} {float(v):.0f}" for c, v in r.items()
+                         if c.startswith("exec_") and v)
         print(f"overrun: episode {r['episode']} step {r['step']}: release jitter "
-              f"{float(r['release_jitter_us']):.0f} us, completion latency {float(r['completion_latency_us']):.0f} us")
+              f"{float(r['release_jitter_us']):.0f} us, completion latency "
+              f"{float(r['completion_latency_us']):.0f} us; took (us): {took}")
 print(f"replay of the drops on the local rig: {'the same bytes' if same else 'DIFFERENT'}")
 ok = faults == 0 and t["overruns"] == 0 and same and len(drops) > 0 and holds > 0
 print("all held" if ok else "FAIL: a check did not hold")
