@@ -57,6 +57,7 @@ while [ $# -gt 0 ]; do
       [ $# -ge 2 ] || die "--overrun: expected wait or hold"
       [ "$2" = hold ] && hold=1
       flags+=("$1" "$2"); shift 2 ;;
+    --overrun=*) [ "${1#--overrun=}" = hold ] && hold=1; flags+=("$1"); shift ;;
     --vehicle|--scenarios|--gains) files+=("$1" "$2"); flags+=("$1" "$2"); shift 2 ;;
     --isolated) shift ;;  # done above
     *)

@@ -98,6 +98,7 @@ Selection Arbiter::select_or_hold(const Measurement& m, const GuidanceCommands& 
   if (s.command || !last_.command)
     return s;
   s = last_;
+  s.command = clamp(*s.command);  // a change to TVC applies to it too
   s.fell_back = true;
   ++fallbacks_;
   return s;

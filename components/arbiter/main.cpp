@@ -99,7 +99,6 @@ int main(int argc, char** argv) {
           }
           arbiter = Arbiter(settings, config.vehicle);
           changed_at = -1;
-          late.clear();
           falling_back = false;
           hold_at_us = 0;
         };

@@ -86,7 +86,13 @@ LockstepClock::LockstepClock(bus::NodeRuntime& node, CampaignOptions options, Cl
   for (const ScheduledChange& c : setup_.schedule)
     schedule_.add_every_episode(c.step, c.change);
   if (timing_.overrun == OverrunPolicy::kHold) {
-    members_->require_host(bus::host_id(),
+    const std::string host = bus::host_id();
+    if (host.empty()) {
+      throw InputError(
+          "--overrun hold: cannot read /proc/sys/kernel/random/boot_id, which tells the members "
+          "on this host from others");
+    }
+    members_->require_host(host,
                            "--overrun hold: every member must run on the clock's host, since the "
                            "arbiter holds at a CLOCK_MONOTONIC time the clock gives");
     actuator_reader_.emplace(node_.participant());
@@ -266,10 +272,14 @@ void LockstepClock::tick_through(std::int64_t step) {
       own_work_.woke = Clock::now();
     }
     // Hold: the arbiter flies without what is late at 3/4 of the budget,
-    // leaving the last quarter to itself and the dynamics.
-    const std::int64_t hold_at_us = due && timing_.overrun == OverrunPolicy::kHold
-                                        ? bus::monotonic_us(*due + step_timing_->budget() * 3 / 4)
-                                        : 0;
+    // leaving the last quarter to itself and the dynamics; counted from the
+    // Tick going out where that is late (after a stall, the steps that
+    // catch up get their time too), and never at step 0, where nothing has
+    // been flown to fly again.
+    const std::int64_t hold_at_us =
+        due && step > 0 && timing_.overrun == OverrunPolicy::kHold
+            ? bus::monotonic_us(std::max(*due, Clock::now()) + step_timing_->budget() * 3 / 4)
+            : 0;
     publish_ticks(planner_.tick(step), 0, /*roll_call=*/false, hold_at_us);
     if (due && step_timing_) {
       const Clock::time_point sent = Clock::now();
@@ -491,6 +501,8 @@ int LockstepClock::run() {
     return 1;
   }
 
+  // From here on a member from another host is refused, not the campaign.
+  members_->host_refusal_stops(false);
   publish_roster();
   if (execution_) {
     for (const std::string& label : ExecutionCollector::roster_labels(*members_))

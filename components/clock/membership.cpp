@@ -61,8 +61,13 @@ void Membership::take_hellos() {
     } else if (retired_.count(name) || refused_.count(name)) {
       continue;
     } else if (!host_.empty() && h.sample.host != host_) {
-      throw InputError(fmt::format("{}: {} runs on another host (boot id '{}', the clock's '{}')",
-                                   host_why_, name, h.sample.host, host_));
+      const std::string why =
+          fmt::format("{}: {} runs on another host (boot id '{}', the clock's '{}')", host_why_,
+                      name, h.sample.host, host_);
+      if (host_refusal_stops_)
+        throw InputError(why);
+      spdlog::error("{}: not admitted", why);
+      refused_.insert(name);
     } else if (h.sample.config_digest != config_digest_) {
       spdlog::error(
           "{} loaded other vehicle, scenarios or gains files than this clock: not admitted "

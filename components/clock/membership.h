@@ -28,12 +28,16 @@ class Membership {
              std::set<std::string> needed_sources);
 
   /// From now on, a member announced from another host than `host` (its
-  /// Hello's boot id, host_clock.h) is refused by name (InputError): what
-  /// needs one clock across the rig (the overrun policy hold) asks for it.
+  /// Hello's boot id, host_clock.h) is refused by name: what needs one
+  /// clock across the rig (the overrun policy hold) asks for it. The
+  /// refusal throws (InputError: the clock stops, exit 2) until
+  /// host_refusal_stops(false), from when it only refuses the member, so
+  /// that a stray process cannot end a running campaign.
   void require_host(std::string host, std::string why) {
     host_ = std::move(host);
     host_why_ = std::move(why);
   }
+  void host_refusal_stops(bool stops) { host_refusal_stops_ = stops; }
 
   /// Takes the announcements and `campaign`'s StepDone reports (a report
   /// under a known member's name from another participant is refused).
@@ -127,6 +131,7 @@ class Membership {
   std::map<std::string, std::string> sources_;  ///< source -> member
   std::uint32_t roster_version_ = 0;
   std::string host_, host_why_;  ///< require_host()'s; empty: any host
+  bool host_refusal_stops_ = true;
 };
 
 /// "a, b, c".

@@ -3,10 +3,11 @@
 # over DDS paced at 1x, the clock and every member in --rt, stress-ng
 # loading every core, for --minutes; every --every seconds the DDPG process
 # is frozen (SIGSTOP) for --freeze seconds. Then it checks that the vehicle
-# flew on (no rig fault), that every drop is recorded (drops.csv against
-# the arbiter's log), that no step's chain overran --budget (the dynamics
-# stepped on time), and that the local rig flying the same campaign with
-# --drops gives the same episodes.csv and summary.json. Everything it
+# flew on (no rig fault), that the freezes' drops are recorded (DDPG's rows
+# in drops.csv: at least half the steps frozen, since a freeze can fall on
+# an episode's start, which waits), that no step's chain overran --budget
+# (the dynamics stepped on time), and that the local rig flying the same
+# campaign with --drops gives the same episodes.csv and summary.json. Everything it
 # starts is stopped. Each overrun is listed (step_timing.csv is kept).
 #   tests/bench/hold_soak.sh [--minutes 10] [--freeze 2] [--every 60] [--budget 4ms] [--out DIR]
 # Exit 0: all held; 1: a check failed (named); 2: bad arguments.
@@ -69,9 +70,10 @@ kill "$stress"; wait "$stress" 2> /dev/null || true; stress=""
 
 run="$out/run"
 "$bin/hydestoc-mc" --log-level warn "${flags[@]}" --drops "$run/drops.csv" --out "$out/replay" > /dev/null
-python3 - "$run" "$out/replay" "$dir/logs/arbiter.log" "$freezes" <<'PY' | tee "$out/figures.txt"
+python3 - "$run" "$out/replay" "$dir/logs/arbiter.log" "$freezes" "$freeze" <<'PY' | tee "$out/figures.txt"
 import csv, json, sys, pathlib
 run, replay, log, freezes = pathlib.Path(sys.argv[1]), pathlib.Path(sys.argv[2]), sys.argv[3], int(sys.argv[4])
+frozen_steps = freezes * int(sys.argv[5]) * 60
 t = json.load(open(run / "timing.json"))
 rows = list(csv.DictReader(open(run / "episodes.csv")))
 drops = list(csv.DictReader(open(run / "drops.csv")))
@@ -80,7 +82,8 @@ faults = sum(1 for r in rows if r["outcome"] == "rig_fault")
 same = all((run / f).read_bytes() == (replay / f).read_bytes() for f in ("episodes.csv", "summary.json"))
 lat = t["completion_latency"]
 print(f"{len(rows)} episodes, {t['steps']} steps at 1x, budget {t['budget_us']} us, {freezes} freezes")
-print(f"drops: {len(drops)} (sources: {sorted({d['source'] for d in drops})}); holds begun in the arbiter's log: {holds}")
+ddpg = sum(1 for d in drops if d["source"] == "ddpg")
+print(f"drops: {len(drops)}, DDPG's {ddpg} of {frozen_steps} steps frozen (sources: {sorted({d['source'] for d in drops})}); holds begun in the arbiter's log: {holds}")
 print(f"completion latency p50 {lat['p50_us']:.0f} us, p99.9 {lat['p999_us']:.0f} us, max {lat['max_us']:.0f} us; overruns {t['overruns']}")
 print(f"rig faults: {faults}; landed: {sum(1 for r in rows if r['outcome'] == 'landed')}")
 for r in csv.DictReader(open(run / "step_timing.csv")):
@@ -91,7 +94,7 @@ for r in csv.DictReader(open(run / "step_timing.csv")):
               f"{float(r['release_jitter_us']):.0f} us, completion latency "
               f"{float(r['completion_latency_us']):.0f} us; took (us): {took}")
 print(f"replay of the drops on the local rig: {'the same bytes' if same else 'DIFFERENT'}")
-ok = faults == 0 and t["overruns"] == 0 and same and len(drops) > 0 and holds > 0
+ok = faults == 0 and t["overruns"] == 0 and same and 2 * ddpg >= frozen_steps and holds > 0
 print("all held" if ok else "FAIL: a check did not hold")
 sys.exit(0 if ok else 1)
 PY

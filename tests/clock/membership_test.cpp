@@ -121,6 +121,11 @@ TEST_F(MembershipTest, AMemberOnAnotherHostIsRefusedByNameWhereOneHostIsRequired
                  "--overrun hold: ddpg-2 runs on another host (boot id 'host-b', the clock's "
                  "'host-a')");
   }
+  // Once the campaign runs, such a member is refused, and the campaign goes on.
+  members.host_refusal_stops(false);
+  transport.hello("ddpg-3", "guidance", "ddpg", kDigest, std::nullopt, "host-b");
+  EXPECT_NO_THROW(take_and_admit(false));
+  EXPECT_EQ(members.sources().at("ddpg"), "ddpg-1");
 }
 
 TEST_F(MembershipTest, TheRosterListsEachMemberWithTheParticipantThatAnnouncedIt) {

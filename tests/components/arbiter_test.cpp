@@ -57,6 +57,14 @@ TEST(Arbiter, AStepFlownWithoutItsLateCommandsHoldsTheLastCommandWhereNoneIsUsab
   EXPECT_EQ(arbiter.fallbacks(), 2);
   EXPECT_FALSE(arbiter.select(at_feet_height(v, 12.0), {}).command)
       << "select() itself never holds";
+  GuidanceCommands steering;
+  steering[kPidSource] = ActuatorCommand{0.5, 0.0, 0.05};
+  EXPECT_EQ(arbiter.select_or_hold(at_feet_height(v, 12.0), steering).command->psi_rad, 0.05);
+  ArbiterChange tvc_off;
+  tvc_off.tvc = false;
+  arbiter.apply(tvc_off);
+  EXPECT_EQ(arbiter.select_or_hold(at_feet_height(v, 12.0), {}).command->psi_rad, 0.0)
+      << "TVC turned off holds the nozzle at zero in a held step too";
   arbiter.reset();
   EXPECT_FALSE(arbiter.select_or_hold(at_feet_height(v, 12.0), {}).command)
       << "a new episode holds nothing of the last";
