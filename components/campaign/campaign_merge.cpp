@@ -150,8 +150,17 @@ std::optional<std::string> merged_drops(const std::vector<Part>& parts) {
   if (files.empty())
     return std::nullopt;
   DroppedCommands drops;
-  for (const fs::path& file : files)
-    drops.merge(read_drops_csv(file));  // the parts' episodes are disjoint
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    // Each part's drops in its own episodes, so that no row is lost in the join.
+    for (auto& [episode, steps] : read_drops_csv(files[i])) {
+      if (episode < parts[i].first || episode >= parts[i].first + parts[i].episodes) {
+        throw InputError(fmt::format("{}: drops in episode {}, not in its part ({}..{})",
+                                     files[i].string(), episode, parts[i].first,
+                                     parts[i].first + parts[i].episodes - 1));
+      }
+      drops[episode] = std::move(steps);
+    }
+  }
   return drops_csv_text(drops);
 }
 
